@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.22)
+# C is enabled on purpose: PCL's config pulls in MPI::MPI_C through VTK's
+# dependency chain, and the generate step fails in a CXX-only project.
+project(agpush VERSION 0.1.0 LANGUAGES C CXX)
+
+option(AGPUSH_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(AGPUSH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(AgpushTargetDefaults)
+include(GNUInstallDirs)
+
+# PCL's config otherwise drags VTK (and through it MPI and Qt) into every
+# consumer; agpush uses no PCL visualisation.
+set(CMAKE_DISABLE_FIND_PACKAGE_VTK ON)
+find_package(PCL 1.12 REQUIRED COMPONENTS common io features filters kdtree search octree sample_consensus segmentation)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+
+add_subdirectory(features)
+add_subdirectory(tools)
+
+if(AGPUSH_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(AgpushAddTest)
+  add_subdirectory(tests)
+endif()
+
+install(EXPORT agpushTargets NAMESPACE agpush:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/agpush)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/agpushConfig.cmake.in
+  "${CMAKE_CURRENT_BINARY_DIR}/agpushConfig.cmake"
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/agpush)
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/agpushConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/agpushConfig.cmake"
+              "${CMAKE_CURRENT_BINARY_DIR}/agpushConfigVersion.cmake"
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/agpush)

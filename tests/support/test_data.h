@@ -1,0 +1,26 @@
+#pragma once
+/// @file
+/// Where test inputs live. CMake passes the locations in; nothing here guesses
+/// from the working directory.
+
+#include <string>
+
+namespace agpush::test {
+
+/// A file under ../shared/data (the read-only data beside the checkout).
+std::string SharedDataPath(const std::string& relative);
+/// A file under tests/data.
+std::string TestDataPath(const std::string& relative);
+/// A file under the source tree.
+std::string SourcePath(const std::string& relative);
+/// The built `agpush` executable.
+std::string AgpushExecutable();
+/// A fresh empty directory under the build tree, unique to the running test.
+std::string MakeScratchDir();
+
+/// Marks the running test as one that expects output on stderr (for example
+/// from a child process it does not capture); otherwise any stderr output
+/// fails the test as a logged warning.
+void AllowStderr();
+
+}  // namespace agpush::test
