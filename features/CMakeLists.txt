@@ -1,0 +1,23 @@
+agpush_add_library(features SOURCES
+  src/action_features.cc
+  src/agosf.cc
+  src/agsf.cc
+  src/atomic_file.cc
+  src/csv.cc
+  src/descriptor_input.cc
+  src/gfpfh.cc
+  src/grounding.cc
+  src/grsd.cc
+  src/object_cloud.cc
+  src/octree_cells.cc
+  src/omsegi.cc
+  src/pfh.cc
+  src/push_action.cc
+  src/registry.cc
+  src/trajectory.cc
+  src/vfh.cc
+)
+# PCL and Eigen types appear in the public headers, so they are PUBLIC.
+target_link_libraries(agpush_features PUBLIC Eigen3::Eigen ${PCL_LIBRARIES})
+target_include_directories(agpush_features SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
+target_compile_definitions(agpush_features PUBLIC ${PCL_DEFINITIONS})

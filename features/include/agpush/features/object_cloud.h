@@ -1,0 +1,42 @@
+#pragma once
+/// @file
+/// The segmented object cloud every descriptor consumes, and its PCD I/O.
+///
+/// Frames (Drake monogram notation): W is the table frame. z is up along the
+/// table normal and the table surface is z = 0; the origin is the camera's foot
+/// point (its orthogonal projection onto the table); +y is the camera's optical
+/// axis projected onto the table; +x = y × z. C is the camera frame (z along the
+/// optical axis, x right, y down in the image), stored as the PCD VIEWPOINT.
+
+#include <Eigen/Geometry>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <string>
+
+namespace agpush::features {
+
+/// A segmented object cloud in the table frame W.
+struct ObjectCloud {
+  pcl::PointCloud<pcl::PointXYZ>::ConstPtr points;  ///< non-empty, all finite
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();  ///< camera pose in W (PCD VIEWPOINT)
+};
+
+/// Reads a PCD file (any point type with x, y, z fields) into an ObjectCloud.
+/// VIEWPOINT becomes X_WC. Throws std::runtime_error naming the file when it is
+/// missing or unreadable, and std::invalid_argument when the cloud fails
+/// ValidateObjectCloud (the message names the file).
+ObjectCloud LoadObjectCloud(const std::string& pcd_path);
+
+/// Builds an ObjectCloud from points and a camera pose (copies the points and
+/// stores X_WC in the cloud's sensor origin/orientation as well).
+ObjectCloud MakeObjectCloud(const pcl::PointCloud<pcl::PointXYZ>& points, const Eigen::Isometry3d& X_WC);
+
+/// Throws std::invalid_argument when the cloud is null, empty or holds a
+/// non-finite point; `what` prefixes the message (e.g. the file name).
+void ValidateObjectCloud(const ObjectCloud& cloud, const std::string& what = "object cloud");
+
+/// The camera pose a PCD VIEWPOINT (sensor origin + orientation) stands for.
+Eigen::Isometry3d ViewpointToPose(const Eigen::Vector4f& sensor_origin, const Eigen::Quaternionf& sensor_orientation);
+
+}  // namespace agpush::features

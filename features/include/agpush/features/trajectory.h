@@ -1,0 +1,31 @@
+#pragma once
+/// @file
+/// Fingertip trajectories: CSV with header `t,x,y,z`, seconds and metres, in
+/// the table frame W, sampled at 60 Hz (the Polhemus tracker's rate).
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace agpush::features {
+
+struct TrajectorySample {
+  double t = 0;                                ///< time [s]
+  Eigen::Vector3d p_WF = Eigen::Vector3d::Zero();  ///< fingertip position in W [m]
+};
+
+using Trajectory = std::vector<TrajectorySample>;
+
+/// Parses a `t,x,y,z` CSV. Throws std::runtime_error naming the file when it
+/// cannot be read, and std::invalid_argument naming the file and line for a
+/// wrong header, a malformed or non-finite number, or times that go backwards.
+Trajectory LoadTrajectoryCsv(const std::string& path);
+
+/// The same parser over in-memory text; `source` names it in errors.
+Trajectory ParseTrajectoryCsv(const std::string& text, const std::string& source);
+
+/// Formats a trajectory as `t,x,y,z` CSV text, every number with %.9g.
+std::string FormatTrajectoryCsv(const Trajectory& trajectory);
+
+}  // namespace agpush::features

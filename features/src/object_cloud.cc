@@ -1,0 +1,68 @@
+#include "agpush/features/object_cloud.h"
+
+#include <pcl/io/pcd_io.h>
+
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+namespace agpush::features {
+
+Eigen::Isometry3d ViewpointToPose(const Eigen::Vector4f& sensor_origin, const Eigen::Quaternionf& sensor_orientation) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = sensor_orientation.cast<double>().normalized().toRotationMatrix();
+  X.translation() = sensor_origin.head<3>().cast<double>();
+  return X;
+}
+
+void ValidateObjectCloud(const ObjectCloud& cloud, const std::string& what) {
+  if (!cloud.points) throw std::invalid_argument(what + ": no point cloud");
+  if (cloud.points->empty()) throw std::invalid_argument(what + ": the cloud is empty");
+  for (std::size_t i = 0; i < cloud.points->size(); ++i) {
+    const auto& p = (*cloud.points)[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+      throw std::invalid_argument(what + ": point " + std::to_string(i) +
+                                  " is not finite (NaN or Inf); segmented object clouds must be dense");
+    }
+  }
+}
+
+ObjectCloud MakeObjectCloud(const pcl::PointCloud<pcl::PointXYZ>& points, const Eigen::Isometry3d& X_WC) {
+  auto copy = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(points);
+  copy->sensor_origin_ = Eigen::Vector4f(X_WC.translation().x(), X_WC.translation().y(), X_WC.translation().z(), 0.f);
+  copy->sensor_orientation_ = Eigen::Quaternionf(X_WC.linear().cast<float>());
+  ObjectCloud cloud;
+  cloud.points = copy;
+  cloud.X_WC = X_WC;
+  return cloud;
+}
+
+ObjectCloud LoadObjectCloud(const std::string& pcd_path) {
+  // Checked here so the error names the file instead of PCL printing its own.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(pcd_path, ec)) {
+    throw std::runtime_error(pcd_path + ": no such PCD file");
+  }
+  pcl::PCLPointCloud2 blob;
+  Eigen::Vector4f origin;
+  Eigen::Quaternionf orientation;
+  int version = 0;
+  pcl::PCDReader reader;
+  if (reader.read(pcd_path, blob, origin, orientation, version) < 0) {
+    throw std::runtime_error(pcd_path + ": not a readable PCD file");
+  }
+  bool has_x = false, has_y = false, has_z = false;
+  for (const auto& f : blob.fields) {
+    has_x |= f.name == "x";
+    has_y |= f.name == "y";
+    has_z |= f.name == "z";
+  }
+  if (!(has_x && has_y && has_z)) throw std::invalid_argument(pcd_path + ": the PCD has no x, y, z fields");
+  pcl::PointCloud<pcl::PointXYZ> points;
+  pcl::fromPCLPointCloud2(blob, points);
+  ObjectCloud cloud = MakeObjectCloud(points, ViewpointToPose(origin, orientation));
+  ValidateObjectCloud(cloud, pcd_path);
+  return cloud;
+}
+
+}  // namespace agpush::features

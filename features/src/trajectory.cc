@@ -1,0 +1,57 @@
+#include "agpush/features/trajectory.h"
+
+#include "agpush/features/csv.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace agpush::features {
+
+Trajectory ParseTrajectoryCsv(const std::string& text, const std::string& source) {
+  std::istringstream in(text);
+  std::string line;
+  int line_no = 0;
+  if (!std::getline(in, line)) throw std::invalid_argument(source + ": empty trajectory file, expected header t,x,y,z");
+  ++line_no;
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line != "t,x,y,z") {
+    throw std::invalid_argument(source + ":1: trajectory header must be 't,x,y,z', got '" + line + "'");
+  }
+  Trajectory trajectory;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const std::string where = source + ":" + std::to_string(line_no);
+    const std::vector<std::string> fields = SplitCsvLine(line);
+    if (fields.size() != 4) {
+      throw std::invalid_argument(where + ": expected 4 fields t,x,y,z, got " + std::to_string(fields.size()));
+    }
+    TrajectorySample s;
+    s.t = ParseCsvDouble(fields[0], where + ": t");
+    for (int i = 0; i < 3; ++i) s.p_WF[i] = ParseCsvDouble(fields[i + 1], where + ": " + "xyz"[i]);
+    if (!trajectory.empty() && s.t < trajectory.back().t) {
+      throw std::invalid_argument(where + ": time goes backwards (" + FormatG9(s.t) + " after " +
+                                  FormatG9(trajectory.back().t) + ")");
+    }
+    trajectory.push_back(s);
+  }
+  if (trajectory.empty()) throw std::invalid_argument(source + ": trajectory has no samples");
+  return trajectory;
+}
+
+Trajectory LoadTrajectoryCsv(const std::string& path) {
+  return ParseTrajectoryCsv(ReadTextFile(path, "trajectory"), path);
+}
+
+std::string FormatTrajectoryCsv(const Trajectory& trajectory) {
+  std::string out = "t,x,y,z\n";
+  for (const auto& s : trajectory) {
+    out += FormatG9(s.t) + "," + FormatG9(s.p_WF.x()) + "," + FormatG9(s.p_WF.y()) + "," + FormatG9(s.p_WF.z()) + "\n";
+  }
+  return out;
+}
+
+}  // namespace agpush::features

@@ -1,0 +1,64 @@
+#include "agpush/features/atomic_file.h"
+
+#include "agpush/features/csv.h"
+#include "support/test_data.h"
+
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+
+#include <csignal>
+#include <filesystem>
+
+namespace agpush::features {
+namespace {
+
+TEST(WriteFileAtomically, WritesExactBytesAndLeavesNoTemporary) {
+  const std::string dir = test::MakeScratchDir();
+  const std::string path = dir + "/out.csv";
+  const std::string content = std::string("a,b\n1,2\n") + std::string(1, '\0') + "tail";
+  WriteFileAtomically(path, content);
+  EXPECT_EQ(ReadTextFile(path, "test"), content);
+  WriteFileAtomically(path, "replaced\n");
+  EXPECT_EQ(ReadTextFile(path, "test"), "replaced\n");
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 1);
+}
+
+TEST(WriteFileAtomically, MissingDirectoryIsAnErrorNamingThePath) {
+  try {
+    WriteFileAtomically("/nonexistent-agpush-dir/out.csv", "x");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "/nonexistent-agpush-dir/out.csv: cannot write: No such file or directory");
+  }
+}
+
+// A full disk, simulated with RLIMIT_FSIZE: the old file must survive intact.
+TEST(WriteFileAtomically, FailedWriteKeepsTheExistingFile) {
+  const std::string dir = test::MakeScratchDir();
+  const std::string path = dir + "/keep.csv";
+  WriteFileAtomically(path, "original\n");
+  rlimit old{};
+  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old), 0);
+  auto* previous = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit tight = old;
+  tight.rlim_cur = 1024;
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &tight), 0);
+  std::string error;
+  try {
+    WriteFileAtomically(path, std::string(1 << 20, 'x'));
+  } catch (const std::runtime_error& e) {
+    error = e.what();
+  }
+  setrlimit(RLIMIT_FSIZE, &old);
+  std::signal(SIGXFSZ, previous);
+  EXPECT_EQ(error, path + ": cannot write: File too large");
+  EXPECT_EQ(ReadTextFile(path, "test"), "original\n");
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 1);
+}
+
+}  // namespace
+}  // namespace agpush::features

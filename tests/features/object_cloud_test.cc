@@ -1,0 +1,112 @@
+#include "agpush/features/object_cloud.h"
+
+#include "agpush/features/atomic_file.h"
+#include "support/test_data.h"
+
+#include <gtest/gtest.h>
+#include <pcl/io/pcd_io.h>
+
+#include <cmath>
+#include <limits>
+
+namespace agpush::features {
+namespace {
+
+TEST(ObjectCloud, LoadsMilkWorldWithItsViewpoint) {
+  const ObjectCloud c = LoadObjectCloud(test::SharedDataPath("kinect/milk_world.pcd"));
+  ASSERT_EQ(c.points->size(), 13704u);
+  // VIEWPOINT -0 0 0.464498 0.463412 -0.886142 -0.001025 -0.000536
+  EXPECT_NEAR(c.X_WC.translation().x(), 0.0, 1e-9);
+  EXPECT_NEAR(c.X_WC.translation().z(), 0.464498, 1e-6);
+  // Table frame: the optical axis (camera z) projects onto +y and looks down.
+  const Eigen::Vector3d optical = c.X_WC.linear().col(2);
+  EXPECT_NEAR(optical.x(), 0.0, 2e-3);
+  EXPECT_GT(optical.y(), 0.5);
+  EXPECT_LT(optical.z(), -0.5);
+  const Eigen::Quaterniond q(c.X_WC.linear());
+  EXPECT_NEAR(std::abs(q.w()), 0.463412, 1e-5);
+  EXPECT_NEAR(std::abs(q.x()), 0.886142, 1e-5);
+}
+
+TEST(ObjectCloud, MakeStoresThePoseInTheSensorFields) {
+  pcl::PointCloud<pcl::PointXYZ> p;
+  p.push_back({1, 2, 3});
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(0.5, -0.25, 0.75);
+  X.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const ObjectCloud c = MakeObjectCloud(p, X);
+  EXPECT_EQ(c.points->sensor_origin_.head<3>(), Eigen::Vector3f(0.5f, -0.25f, 0.75f));
+  const Eigen::Isometry3d back = ViewpointToPose(c.points->sensor_origin_, c.points->sensor_orientation_);
+  EXPECT_TRUE(back.isApprox(X, 1e-6));
+}
+
+TEST(ObjectCloud, MissingFileNamesTheFile) {
+  try {
+    LoadObjectCloud("/nonexistent/cloud.pcd");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/cloud.pcd: no such PCD file");
+  }
+}
+
+TEST(ObjectCloud, CorruptFilesNameTheFile) {
+  const std::string dir = test::MakeScratchDir();
+  // A header PCL accepts but no points: the cloud is empty.
+  WriteFileAtomically(dir + "/headless.pcd", "VERSION 0.7\nFIELDS x y z\nthis is not a pcd\n");
+  try {
+    LoadObjectCloud(dir + "/headless.pcd");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), dir + "/headless.pcd: the cloud is empty");
+  }
+  // A binary body shorter than its header promises.
+  WriteFileAtomically(dir + "/truncated.pcd",
+                      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 100\nHEIGHT 1\n"
+                      "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 100\nDATA binary\n0123456789");
+  test::AllowStderr();  // PCL's reader reports the short file on its console
+  try {
+    LoadObjectCloud(dir + "/truncated.pcd");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), dir + "/truncated.pcd: not a readable PCD file");
+  }
+}
+
+TEST(ObjectCloud, RejectsEmptyAndNonFiniteClouds) {
+  pcl::PointCloud<pcl::PointXYZ> empty;
+  try {
+    ValidateObjectCloud(MakeObjectCloud(empty, Eigen::Isometry3d::Identity()), "scene.pcd");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "scene.pcd: the cloud is empty");
+  }
+  pcl::PointCloud<pcl::PointXYZ> nan;
+  nan.push_back({0, 0, 0});
+  nan.push_back({std::numeric_limits<float>::quiet_NaN(), 0, 0});
+  try {
+    ValidateObjectCloud(MakeObjectCloud(nan, Eigen::Isometry3d::Identity()), "scene.pcd");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "scene.pcd: point 1 is not finite (NaN or Inf); segmented object clouds must be dense");
+  }
+}
+
+TEST(ObjectCloud, LoadRejectsANanCloudFromDisk) {
+  const std::string path = test::MakeScratchDir() + "/nan.pcd";
+  pcl::PointCloud<pcl::PointXYZ> c;
+  c.push_back({0.f, 0.f, 0.f});
+  c.push_back({std::numeric_limits<float>::quiet_NaN(), 0.f, 0.f});
+  c.width = 2;
+  c.height = 1;
+  c.is_dense = false;
+  ASSERT_EQ(pcl::io::savePCDFileASCII(path, c), 0);
+  try {
+    LoadObjectCloud(path);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": point 1 is not finite (NaN or Inf); segmented object clouds must be dense");
+  }
+}
+
+}  // namespace
+}  // namespace agpush::features
