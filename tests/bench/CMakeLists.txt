@@ -1,0 +1,12 @@
+# Google Benchmark programs: they print tables (with ratios to a baseline run
+# in the same process) and are never timed tests.
+find_package(benchmark REQUIRED)
+add_library(agpush_bench_support STATIC ratio_reporter.cc)
+agpush_set_target_defaults(agpush_bench_support)
+target_include_directories(agpush_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(agpush_bench_support PUBLIC benchmark::benchmark)
+
+add_executable(features_bench features_bench.cc)
+agpush_set_target_defaults(features_bench)
+target_link_libraries(features_bench PRIVATE agpush::features agpush_bench_support)
+target_compile_definitions(features_bench PRIVATE AGPUSH_SHARED_DIR="${AGPUSH_SHARED_DIR}")

@@ -1,0 +1,13 @@
+# The CLI: main.cc dispatches to one thin file per subcommand.
+add_library(agpush_cli STATIC
+  agpush/args.cc
+  agpush/describe.cc
+)
+agpush_set_target_defaults(agpush_cli)
+target_include_directories(agpush_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(agpush_cli PUBLIC agpush::features)
+
+add_executable(agpush agpush/main.cc)
+agpush_set_target_defaults(agpush)
+target_link_libraries(agpush PRIVATE agpush_cli)
+install(TARGETS agpush RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,39 @@
+#include "agpush/subcommands.h"
+
+#include <exception>
+#include <functional>
+#include <iostream>
+#include <map>
+
+namespace {
+
+const char* kUsage =
+    "usage: agpush <subcommand> [options]\n"
+    "\n"
+    "subcommands:\n"
+    "  describe   compute descriptors of an object cloud and a push\n"
+    "\n"
+    "Run `agpush <subcommand> --help` for its options.\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::map<std::string, std::function<int(const std::vector<std::string>&)>> commands = {
+      {"describe", agpush::cli::RunDescribe},
+  };
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
+    std::cout << kUsage;
+    return argc < 2 ? 1 : 0;
+  }
+  const auto it = commands.find(argv[1]);
+  if (it == commands.end()) {
+    std::cerr << "agpush: error: unknown subcommand '" << argv[1] << "'\n" << kUsage;
+    return 1;
+  }
+  try {
+    return it->second(std::vector<std::string>(argv + 2, argv + argc));
+  } catch (const std::exception& e) {
+    std::cerr << "agpush: error: " << e.what() << "\n";
+    return 1;
+  }
+}

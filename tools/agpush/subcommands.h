@@ -1,0 +1,13 @@
+#pragma once
+/// @file
+/// One entry point per `agpush <subcommand>`; each returns the exit code and
+/// throws std::exception on bad input (main prints "agpush: error: ...").
+
+#include <string>
+#include <vector>
+
+namespace agpush::cli {
+
+int RunDescribe(const std::vector<std::string>& args);
+
+}  // namespace agpush::cli
