@@ -20,8 +20,10 @@ set(CMAKE_DISABLE_FIND_PACKAGE_VTK ON)
 find_package(PCL 1.12 REQUIRED COMPONENTS common io features filters kdtree search octree sample_consensus segmentation)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
+find_package(assimp REQUIRED)
 
 add_subdirectory(features)
+add_subdirectory(sim)
 add_subdirectory(tools)
 
 if(AGPUSH_BUILD_TESTS)

@@ -1,0 +1,3 @@
+foreach(name mesh)
+  agpush_add_test(${name} LIBS agpush::sim)
+endforeach()

@@ -1,0 +1,62 @@
+#include "agpush/sim/mesh.h"
+
+#include "agpush/features/atomic_file.h"
+#include "support/test_data.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+namespace agpush::sim {
+namespace {
+
+// A unit cube written by hand: 8 vertices, 12 triangles.
+const char* kCubeObj =
+    "o cube\n"
+    "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+    "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
+
+TEST(Mesh, LoadsAnObjWithScale) {
+  const std::string path = test::MakeScratchDir() + "/cube.obj";
+  features::WriteFileAtomically(path, kCubeObj);
+  MeshLoadOptions o;
+  o.scale = 0.1;
+  const TriangleMesh m = LoadMesh(path, o);
+  EXPECT_EQ(m.vertices.size(), 8u);
+  EXPECT_EQ(m.triangles.size(), 12u);
+  EXPECT_TRUE(m.Min().isApprox(Eigen::Vector3d::Zero()));
+  EXPECT_TRUE(m.Max().isApprox(Eigen::Vector3d::Constant(0.1)));
+}
+
+TEST(Mesh, ConvexPiecesAreSeparateParts) {
+  const auto parts = LoadMeshParts(test::SharedDataPath("ycb/YcbMustardBottle/collision_vhacd.obj"));
+  EXPECT_EQ(parts.size(), 4u);  // four "o ..._hull_N" objects
+  // assimp splits vertices by texture coordinate; the distinct positions are
+  // the file's 57 "v" lines.
+  std::set<std::array<double, 3>> positions;
+  for (const auto& p : parts)
+    for (const auto& v : p.vertices) positions.insert({v.x(), v.y(), v.z()});
+  EXPECT_EQ(positions.size(), 57u);
+  const TriangleMesh visual = LoadMesh(test::SharedDataPath("ycb/YcbMustardBottle/textured_simple_reoriented.obj"));
+  EXPECT_EQ(visual.triangles.size(), 15728u);
+}
+
+TEST(Mesh, MissingAndCorruptFilesNameTheFile) {
+  try {
+    LoadMesh("/nonexistent/cup.obj");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/cup.obj: no such mesh file");
+  }
+  const std::string path = test::MakeScratchDir() + "/corrupt.stl";
+  features::WriteFileAtomically(path, "solid x\nfacet normal 0 0 1\n outer loop\n vertex 0 0\n");
+  try {
+    LoadMesh(path);
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace agpush::sim
