@@ -1,0 +1,61 @@
+#pragma once
+/// @file
+/// samples.csv: one row per complete sample, in id order. Columns, in order:
+///
+///   id, object, pose, push_category, label, status, reason, seed,
+///   start_x, start_y, start_yaw_deg, scale, mass, friction,
+///   contact_true_x, contact_true_y, contact_true_z,
+///   push_dx, push_dy, push_dz,
+///   disp_x, disp_y, disp_z, yaw_change_deg, tilt_deg, travel_m,
+///   points
+///
+/// - id: the zero-padded 8-digit sample index (as in the file names).
+/// - label: topple, translate, rotate_left, rotate_right; `unknown` when invalid.
+/// - status: valid or invalid; reason: always quoted, "" for valid rows.
+/// - seed: the sample's own seed (decimal uint64).
+/// - contact_true_*: Bullet's first contact point in W; empty when there was
+///   no contact. push_d*: the commanded unit push direction in W.
+/// - disp_*, yaw_change_deg, tilt_deg, travel_m: the continuous outcome.
+/// - points: points in the segmented cloud (0 when none was rendered).
+/// - Floats use %.9g; a value that does not apply is an empty field.
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace agpush::sim {
+
+struct SampleRow {
+  static constexpr double kMissing = std::numeric_limits<double>::quiet_NaN();
+
+  std::int64_t index = 0;
+  std::string object, pose, push_category, label = "unknown", status = "invalid", reason;
+  std::uint64_t seed = 0;
+  double start_x = kMissing, start_y = kMissing, start_yaw_deg = kMissing;
+  double scale = kMissing, mass = kMissing, friction = kMissing;
+  double contact_true_x = kMissing, contact_true_y = kMissing, contact_true_z = kMissing;
+  double push_dx = kMissing, push_dy = kMissing, push_dz = kMissing;
+  double disp_x = kMissing, disp_y = kMissing, disp_z = kMissing;
+  double yaw_change_deg = kMissing, tilt_deg = kMissing, travel_m = kMissing;
+  std::int64_t points = 0;
+
+  bool valid() const { return status == "valid"; }
+};
+
+/// The header line (no newline).
+const std::string& SamplesCsvHeader();
+
+/// One row as a CSV line (no newline).
+std::string FormatSampleRow(const SampleRow& row);
+
+/// Parses one line; `where` (e.g. "DIR/samples.csv:17") prefixes errors,
+/// which are std::invalid_argument naming the column.
+SampleRow ParseSampleRow(const std::string& line, const std::string& where);
+
+/// Reads a whole samples.csv (header checked). Throws std::runtime_error when
+/// the file cannot be read, std::invalid_argument for malformed content.
+std::vector<SampleRow> ReadSamplesCsv(const std::string& path);
+
+}  // namespace agpush::sim

@@ -1,0 +1,30 @@
+#pragma once
+/// @file
+/// Per-sample seeds by construction: sample i's randomness depends only on
+/// (master seed, i), never on thread count, shard or order of completion.
+
+#include <cstdint>
+
+namespace agpush::sim {
+
+/// One step of Vigna's splitmix64 finaliser: a bijective 64-bit mix.
+constexpr std::uint64_t SplitMix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+/// The seed of sample `index` in a dataset generated with `master_seed`.
+constexpr std::uint64_t SampleSeed(std::uint64_t master_seed, std::int64_t index) {
+  return SplitMix64(SplitMix64(master_seed) ^ static_cast<std::uint64_t>(index));
+}
+
+/// An independent stream derived from a sample seed, for one purpose (e.g.
+/// setup sampling, tracker noise, depth noise), so that adding a random draw to
+/// one purpose never shifts the others.
+constexpr std::uint64_t SubSeed(std::uint64_t sample_seed, std::uint64_t purpose) {
+  return SplitMix64(sample_seed + SplitMix64(purpose));
+}
+
+}  // namespace agpush::sim
