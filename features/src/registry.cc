@@ -48,6 +48,19 @@ void DescriptorOptions::Validate() const {
   gfpfh.Validate();
 }
 
+std::string OptionsFingerprint(const DescriptorOptions& o) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "normals.k=" << o.normals.k << ";push.contact_distance=" << o.push.contact_distance
+    << ";push.max_explicit_contact_offset=" << o.push.max_explicit_contact_offset
+    << ";push.min_motion_after_contact=" << o.push.min_motion_after_contact
+    << ";push.min_horizontal=" << o.push.min_horizontal << ";pfh.max_pair_points=" << o.pfh.max_pair_points
+    << ";vfh.binning=" << static_cast<int>(o.vfh.binning) << ";grsd.radius=" << o.grsd.radius
+    << ";gfpfh.octree_leaf=" << o.gfpfh.octree_leaf << ";gfpfh.edge_curvature=" << o.gfpfh.edge_curvature
+    << ";agosf.count_as_fraction=" << o.agosf.count_as_fraction;
+  return s.str();
+}
+
 DescriptorSpec ParseDescriptorName(const std::string& name) {
   DescriptorSpec spec;
   std::string base = name;

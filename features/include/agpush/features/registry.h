@@ -34,6 +34,10 @@ struct DescriptorOptions {
   void Validate() const;
 };
 
+/// Every option value as canonical text ("normals.k=9;push.contact_distance=0.015;..."),
+/// for cache keys: equal text ⇔ equal descriptor values for the same input.
+std::string OptionsFingerprint(const DescriptorOptions& options);
+
 /// Bumped whenever any descriptor's values change for the same input, so
 /// that feature caches keyed by it are invalidated.
 constexpr int kDescriptorVersion = 1;

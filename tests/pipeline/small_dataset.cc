@@ -1,0 +1,59 @@
+#include "pipeline/small_dataset.h"
+
+#include "agpush/features/atomic_file.h"
+#include "agpush/features/object_cloud.h"
+#include "agpush/features/trajectory.h"
+#include "agpush/sim/samples_csv.h"
+#include "support/test_data.h"
+
+#include <pcl/io/pcd_io.h>
+
+#include <filesystem>
+
+namespace agpush::test {
+
+sim::DatasetLayout WriteSmallDataset(const std::string& dir, const std::vector<SmallSample>& samples) {
+  const auto milk = features::LoadObjectCloud(SharedDataPath("kinect/milk_world.pcd"));
+  const Eigen::Vector3d centre(-0.0565, 0.7138, 0.135);
+  sim::DatasetLayout layout{dir};
+  std::string csv = sim::SamplesCsvHeader() + "\n";
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const auto& s = samples[i];
+    const auto index = static_cast<std::int64_t>(i);
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = centre;
+    X.rotate(Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ()));
+    X.translate(-centre);
+    pcl::PointCloud<pcl::PointXYZ> moved;
+    for (const auto& p : *milk.points) {
+      const Eigen::Vector3f q = (X * p.getVector3fMap().cast<double>()).cast<float>();
+      moved.push_back(pcl::PointXYZ(q.x(), q.y(), q.z()));
+    }
+    const auto cloud = features::MakeObjectCloud(moved, milk.X_WC);
+    std::filesystem::create_directories(layout.Cloud(index).parent_path());
+    std::filesystem::create_directories(layout.Trajectory(index).parent_path());
+    pcl::io::savePCDFileBinaryCompressed(layout.Cloud(index).string(), *cloud.points);
+    features::Trajectory t;
+    const double x = centre.x() + s.lateral + (s.misses ? 0.3 : 0.0);
+    for (int k = 0; k < 60; ++k) t.push_back({k / 60.0, {x, 0.6 + 0.0025 * k, 0.1}});
+    features::WriteFileAtomically(layout.Trajectory(index).string(), features::FormatTrajectoryCsv(t));
+    sim::SampleRow row;
+    row.index = index;
+    row.object = "milk";
+    row.pose = "upright";
+    row.push_category = "centre";
+    row.seed = i;
+    row.points = static_cast<std::int64_t>(moved.size());
+    if (s.label.empty()) {
+      row.reason = "no_effect";
+    } else {
+      row.label = s.label;
+      row.status = "valid";
+    }
+    csv += sim::FormatSampleRow(row) + "\n";
+  }
+  features::WriteFileAtomically(layout.SamplesCsv().string(), csv);
+  return layout;
+}
+
+}  // namespace agpush::test

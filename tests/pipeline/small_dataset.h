@@ -1,0 +1,24 @@
+#pragma once
+/// @file
+/// A small dataset in agpush's on-disk layout, written from the real Kinect
+/// milk carton: sample i is the carton moved by a yaw and offset, pushed
+/// through its middle, with a label chosen by the test.
+
+#include "agpush/sim/dataset_layout.h"
+
+#include <string>
+#include <vector>
+
+namespace agpush::test {
+
+struct SmallSample {
+  std::string label;          ///< "" for an invalid row
+  double yaw = 0;             ///< [rad] about the carton's centroid
+  double lateral = 0;         ///< push offset along x [m]
+  bool misses = false;        ///< the push passes beside the carton
+};
+
+/// Writes samples.csv, clouds and trajectories under `dir`.
+sim::DatasetLayout WriteSmallDataset(const std::string& dir, const std::vector<SmallSample>& samples);
+
+}  // namespace agpush::test

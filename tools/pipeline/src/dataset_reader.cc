@@ -1,0 +1,44 @@
+#include "agpush/pipeline/dataset_reader.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
+
+namespace agpush::pipeline {
+namespace fs = std::filesystem;
+
+const std::vector<std::string>& Dataset::ClassNames() {
+  static const std::vector<std::string> kNames = {"topple", "translate", "rotate_left", "rotate_right"};
+  return kNames;
+}
+
+int Dataset::ClassIndex(const std::string& label) {
+  const auto& names = ClassNames();
+  const auto it = std::find(names.begin(), names.end(), label);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+}
+
+Dataset ReadDataset(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw std::runtime_error(dir + ": no such dataset directory");
+  Dataset d;
+  d.layout.root = dir;
+  if (!fs::is_regular_file(d.layout.SamplesCsv(), ec)) {
+    throw std::runtime_error(dir + ": not an agpush dataset (no samples.csv)");
+  }
+  d.rows = sim::ReadSamplesCsv(d.layout.SamplesCsv().string());
+  for (std::size_t k = 0; k < d.rows.size(); ++k) {
+    const auto& r = d.rows[k];
+    if (k > 0 && r.index <= d.rows[k - 1].index) {
+      throw std::runtime_error(d.layout.SamplesCsv().string() + ": ids are not increasing at " + sim::SampleId(r.index));
+    }
+    if (!r.valid()) continue;
+    for (const fs::path& p : {d.layout.Cloud(r.index), d.layout.Trajectory(r.index)}) {
+      if (!fs::is_regular_file(p, ec)) throw std::runtime_error(p.string() + ": missing (sample " + sim::SampleId(r.index) + ")");
+    }
+    d.valid.push_back(k);
+  }
+  return d;
+}
+
+}  // namespace agpush::pipeline
