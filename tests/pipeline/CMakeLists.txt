@@ -1,4 +1,4 @@
-foreach(name dataset_reader feature_table)
+foreach(name dataset_reader feature_table progress)
   agpush_add_test(${name} LIBS agpush::pipeline agpush_pipeline_test_support)
 endforeach()
 
