@@ -3,6 +3,7 @@
 agpush_add_library(pipeline SOURCES
   src/dataset_reader.cc
   src/feature_table.cc
+  src/paper_reference.cc
   src/progress.cc
 )
 target_link_libraries(agpush_pipeline PUBLIC agpush::features agpush::sim Threads::Threads)
