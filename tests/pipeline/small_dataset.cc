@@ -3,7 +3,7 @@
 #include "agpush/features/atomic_file.h"
 #include "agpush/features/object_cloud.h"
 #include "agpush/features/trajectory.h"
-#include "agpush/sim/samples_csv.h"
+#include "agpush/pipeline/samples_csv.h"
 #include "support/test_data.h"
 
 #include <pcl/io/pcd_io.h>
@@ -12,11 +12,11 @@
 
 namespace agpush::test {
 
-sim::DatasetLayout WriteSmallDataset(const std::string& dir, const std::vector<SmallSample>& samples) {
+pipeline::DatasetLayout WriteSmallDataset(const std::string& dir, const std::vector<SmallSample>& samples) {
   const auto milk = features::LoadObjectCloud(SharedDataPath("kinect/milk_world.pcd"));
   const Eigen::Vector3d centre(-0.0565, 0.7138, 0.135);
-  sim::DatasetLayout layout{dir};
-  std::string csv = sim::SamplesCsvHeader() + "\n";
+  pipeline::DatasetLayout layout{dir};
+  std::string csv = pipeline::SamplesCsvHeader() + "\n";
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const auto& s = samples[i];
     const auto index = static_cast<std::int64_t>(i);
@@ -37,7 +37,7 @@ sim::DatasetLayout WriteSmallDataset(const std::string& dir, const std::vector<S
     const double x = centre.x() + s.lateral + (s.misses ? 0.3 : 0.0);
     for (int k = 0; k < 60; ++k) t.push_back({k / 60.0, {x, 0.6 + 0.0025 * k, 0.1}});
     features::WriteFileAtomically(layout.Trajectory(index).string(), features::FormatTrajectoryCsv(t));
-    sim::SampleRow row;
+    pipeline::SampleRow row;
     row.index = index;
     row.object = "milk";
     row.pose = "upright";
@@ -50,7 +50,7 @@ sim::DatasetLayout WriteSmallDataset(const std::string& dir, const std::vector<S
       row.label = s.label;
       row.status = "valid";
     }
-    csv += sim::FormatSampleRow(row) + "\n";
+    csv += pipeline::FormatSampleRow(row) + "\n";
   }
   features::WriteFileAtomically(layout.SamplesCsv().string(), csv);
   return layout;

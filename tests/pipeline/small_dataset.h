@@ -4,7 +4,7 @@
 /// milk carton: sample i is the carton moved by a yaw and offset, pushed
 /// through its middle, with a label chosen by the test.
 
-#include "agpush/sim/dataset_layout.h"
+#include "agpush/pipeline/dataset_layout.h"
 
 #include <string>
 #include <vector>
@@ -19,6 +19,6 @@ struct SmallSample {
 };
 
 /// Writes samples.csv, clouds and trajectories under `dir`.
-sim::DatasetLayout WriteSmallDataset(const std::string& dir, const std::vector<SmallSample>& samples);
+pipeline::DatasetLayout WriteSmallDataset(const std::string& dir, const std::vector<SmallSample>& samples);
 
 }  // namespace agpush::test

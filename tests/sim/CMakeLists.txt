@@ -1,3 +1,3 @@
-foreach(name dataset_layout mesh samples_csv samples_writer seeds)
+foreach(name mesh)
   agpush_add_test(${name} LIBS agpush::sim)
 endforeach()

@@ -26,15 +26,15 @@ Dataset ReadDataset(const std::string& dir) {
   if (!fs::is_regular_file(d.layout.SamplesCsv(), ec)) {
     throw std::runtime_error(dir + ": not an agpush dataset (no samples.csv)");
   }
-  d.rows = sim::ReadSamplesCsv(d.layout.SamplesCsv().string());
+  d.rows = pipeline::ReadSamplesCsv(d.layout.SamplesCsv().string());
   for (std::size_t k = 0; k < d.rows.size(); ++k) {
     const auto& r = d.rows[k];
     if (k > 0 && r.index <= d.rows[k - 1].index) {
-      throw std::runtime_error(d.layout.SamplesCsv().string() + ": ids are not increasing at " + sim::SampleId(r.index));
+      throw std::runtime_error(d.layout.SamplesCsv().string() + ": ids are not increasing at " + pipeline::SampleId(r.index));
     }
     if (!r.valid()) continue;
     for (const fs::path& p : {d.layout.Cloud(r.index), d.layout.Trajectory(r.index)}) {
-      if (!fs::is_regular_file(p, ec)) throw std::runtime_error(p.string() + ": missing (sample " + sim::SampleId(r.index) + ")");
+      if (!fs::is_regular_file(p, ec)) throw std::runtime_error(p.string() + ": missing (sample " + pipeline::SampleId(r.index) + ")");
     }
     d.valid.push_back(k);
   }

@@ -4,8 +4,8 @@
 /// same layout by `agpush import-real`) for evaluation: samples.csv plus the
 /// clouds and trajectories of its valid rows.
 
-#include "agpush/sim/dataset_layout.h"
-#include "agpush/sim/samples_csv.h"
+#include "agpush/pipeline/dataset_layout.h"
+#include "agpush/pipeline/samples_csv.h"
 
 #include <string>
 #include <vector>
@@ -13,8 +13,8 @@
 namespace agpush::pipeline {
 
 struct Dataset {
-  sim::DatasetLayout layout;
-  std::vector<sim::SampleRow> rows;  ///< every row of samples.csv, in id order
+  pipeline::DatasetLayout layout;
+  std::vector<pipeline::SampleRow> rows;  ///< every row of samples.csv, in id order
   std::vector<std::size_t> valid;    ///< positions in `rows` of the valid samples
 
   /// Class names in the paper's order: topple, translate, rotate_left, rotate_right.

@@ -1,8 +1,8 @@
-#include "agpush/sim/samples_csv.h"
+#include "agpush/pipeline/samples_csv.h"
 
 #include <gtest/gtest.h>
 
-namespace agpush::sim {
+namespace agpush::pipeline {
 namespace {
 
 SampleRow Valid() {
@@ -81,4 +81,4 @@ TEST(SamplesCsv, BadRowsNameTheColumn) {
 }
 
 }  // namespace
-}  // namespace agpush::sim
+}  // namespace agpush::pipeline

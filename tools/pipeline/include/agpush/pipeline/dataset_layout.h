@@ -19,7 +19,7 @@
 #include <filesystem>
 #include <string>
 
-namespace agpush::sim {
+namespace agpush::pipeline {
 
 constexpr int kSamplesPerBucket = 1000;
 
@@ -49,4 +49,4 @@ struct DatasetLayout {
   }
 };
 
-}  // namespace agpush::sim
+}  // namespace agpush::pipeline

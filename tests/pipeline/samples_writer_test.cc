@@ -1,4 +1,4 @@
-#include "agpush/sim/samples_writer.h"
+#include "agpush/pipeline/samples_writer.h"
 
 #include "agpush/features/atomic_file.h"
 #include "agpush/features/csv.h"
@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <thread>
 
-namespace agpush::sim {
+namespace agpush::pipeline {
 namespace {
 
 namespace fs = std::filesystem;
@@ -136,4 +136,4 @@ TEST(SamplesWriter, AFullDiskLeavesOnlyCompleteRows) {
 }
 
 }  // namespace
-}  // namespace agpush::sim
+}  // namespace agpush::pipeline

@@ -16,15 +16,15 @@
 /// else past the last appended row is simply not done and is generated again,
 /// identically, by the deterministic generator.
 
-#include "agpush/sim/dataset_layout.h"
-#include "agpush/sim/samples_csv.h"
+#include "agpush/pipeline/dataset_layout.h"
+#include "agpush/pipeline/samples_csv.h"
 
 #include <cstdio>
 #include <map>
 #include <memory>
 #include <mutex>
 
-namespace agpush::sim {
+namespace agpush::pipeline {
 
 /// The ids a dataset (or shard) holds: first, first + stride, ... (count of them).
 struct IndexSequence {
@@ -68,4 +68,4 @@ class SamplesWriter {
   std::map<std::int64_t, std::string> buffer_;  ///< position → formatted row
 };
 
-}  // namespace agpush::sim
+}  // namespace agpush::pipeline

@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-namespace agpush::sim {
+namespace agpush::pipeline {
 
 /// One step of Vigna's splitmix64 finaliser: a bijective 64-bit mix.
 constexpr std::uint64_t SplitMix64(std::uint64_t x) {
@@ -27,4 +27,4 @@ constexpr std::uint64_t SubSeed(std::uint64_t sample_seed, std::uint64_t purpose
   return SplitMix64(sample_seed + SplitMix64(purpose));
 }
 
-}  // namespace agpush::sim
+}  // namespace agpush::pipeline

@@ -1,4 +1,4 @@
-#include "agpush/sim/samples_writer.h"
+#include "agpush/pipeline/samples_writer.h"
 
 #include "agpush/features/atomic_file.h"
 #include "agpush/features/csv.h"
@@ -11,7 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace agpush::sim {
+namespace agpush::pipeline {
 namespace fs = std::filesystem;
 
 std::int64_t IndexSequence::PositionOf(std::int64_t index) const {
@@ -138,4 +138,4 @@ void SamplesWriter::AppendContiguousLocked() {
   }
 }
 
-}  // namespace agpush::sim
+}  // namespace agpush::pipeline

@@ -1,10 +1,10 @@
-#include "agpush/sim/seeds.h"
+#include "agpush/pipeline/seeds.h"
 
 #include <gtest/gtest.h>
 
 #include <set>
 
-namespace agpush::sim {
+namespace agpush::pipeline {
 namespace {
 
 // The reference splitmix64 generator seeded with 0 outputs these three values
@@ -26,4 +26,4 @@ TEST(Seeds, SampleSeedsAreDistinctAndDependOnlyOnMasterAndIndex) {
 }
 
 }  // namespace
-}  // namespace agpush::sim
+}  // namespace agpush::pipeline

@@ -1,4 +1,4 @@
-#include "agpush/sim/samples_csv.h"
+#include "agpush/pipeline/samples_csv.h"
 
 #include "agpush/features/csv.h"
 
@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace agpush::sim {
+namespace agpush::pipeline {
 namespace {
 
 using features::FormatG9;
@@ -117,4 +117,4 @@ std::vector<SampleRow> ReadSamplesCsv(const std::string& path) {
   return rows;
 }
 
-}  // namespace agpush::sim
+}  // namespace agpush::pipeline

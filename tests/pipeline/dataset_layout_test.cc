@@ -1,8 +1,8 @@
-#include "agpush/sim/dataset_layout.h"
+#include "agpush/pipeline/dataset_layout.h"
 
 #include <gtest/gtest.h>
 
-namespace agpush::sim {
+namespace agpush::pipeline {
 namespace {
 
 TEST(DatasetLayout, IdsAndBuckets) {
@@ -27,4 +27,4 @@ TEST(DatasetLayout, PathsFollowTheDocumentedLayout) {
 }
 
 }  // namespace
-}  // namespace agpush::sim
+}  // namespace agpush::pipeline

@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-namespace agpush::sim {
+namespace agpush::pipeline {
 
 struct SampleRow {
   static constexpr double kMissing = std::numeric_limits<double>::quiet_NaN();
@@ -58,4 +58,4 @@ SampleRow ParseSampleRow(const std::string& line, const std::string& where);
 /// the file cannot be read, std::invalid_argument for malformed content.
 std::vector<SampleRow> ReadSamplesCsv(const std::string& path);
 
-}  // namespace agpush::sim
+}  // namespace agpush::pipeline

@@ -1,9 +1,9 @@
-#include "agpush/sim/dataset_layout.h"
+#include "agpush/pipeline/dataset_layout.h"
 
 #include <cstdio>
 #include <stdexcept>
 
-namespace agpush::sim {
+namespace agpush::pipeline {
 namespace {
 std::string Padded(std::int64_t value, int digits) {
   char buf[32];
@@ -28,4 +28,4 @@ std::string DatasetLayout::Relative(const std::string& kind, std::int64_t i, con
   return kind + "/" + SampleBucket(i) + "/" + SampleId(i) + extension;
 }
 
-}  // namespace agpush::sim
+}  // namespace agpush::pipeline
