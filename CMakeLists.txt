@@ -21,6 +21,12 @@ find_package(PCL 1.12 REQUIRED COMPONENTS common io features filters kdtree sear
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 find_package(assimp REQUIRED)
+find_package(yaml-cpp REQUIRED)
+# Debian's BulletConfig.cmake has broken relative include paths; pkg-config's
+# file is right. Double precision: poses and contact points are stored as
+# doubles, and float32 rounding at 1 m from the origin is ~0.1 um per step.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 
 add_subdirectory(features)
 add_subdirectory(sim)

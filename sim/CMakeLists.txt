@@ -1,6 +1,15 @@
 agpush_add_library(sim SOURCES
+  src/catalogue.cc
+  src/labels.cc
+  src/mass_properties.cc
   src/mesh.cc
+  src/object_model.cc
+  src/physics_world.cc
+  src/push_simulation.cc
 )
+# Bullet stays PRIVATE: no public header names a Bullet type, and
+# BT_USE_DOUBLE_PRECISION (from bullet-float64's pkg-config) must reach only
+# the files that include Bullet.
 target_link_libraries(agpush_sim
   PUBLIC agpush::features Eigen3::Eigen
-  PRIVATE assimp::assimp)
+  PRIVATE assimp::assimp yaml-cpp PkgConfig::BULLET)

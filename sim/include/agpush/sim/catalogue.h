@@ -1,0 +1,89 @@
+#pragma once
+/// @file
+/// The object catalogue, `assets/objects.yaml`: for each object its meshes,
+/// mass, friction, restitution and the resting poses a scenario can choose.
+///
+/// Loaded strictly: an unknown key is an error naming the file, line and key;
+/// a bad value is an error naming the file, object and field, e.g.
+/// "assets/objects.yaml: object 'cup': mass must be > 0, got -1". Mesh paths
+/// in the YAML are relative to the YAML file and absolute after loading.
+///
+/// Schema (optional keys with their defaults):
+/// ```yaml
+/// objects:
+///   - name: coffee_cup                 # [A-Za-z0-9_-]+, unique
+///     visual_mesh: meshes/coffee_cup.obj
+///     collision_mesh: meshes/coffee_cup_collision.obj   # default: visual_mesh
+///     convex_pieces: true              # default false (see ObjectSpec)
+///     mesh_scale: 1.0                  # mesh units to metres, > 0
+///     mass: 0.32                       # kg, > 0
+///     friction: 0.45                   # object–table Coulomb coefficient, >= 0
+///     restitution: 0.1                 # [0, 1], default 0
+///     rolling_friction: 0.0            # Bullet rolling friction [m], >= 0, default 0
+///     spinning_friction: 0.0           # Bullet spinning friction [m], >= 0, default 0
+///     visual_origin: {xyz: [0, 0, 0], rpy: [0, 0, 0]}     # URDF convention: metres, radians
+///     collision_origin: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
+///     poses:                           # at least one
+///       - {name: upright, rpy_deg: [0, 0, 0], can_topple: true}
+/// ```
+/// `rpy` follows URDF: R = Rz(yaw) Ry(pitch) Rx(roll), fixed axes.
+
+#include <Eigen/Geometry>
+
+#include <string>
+#include <vector>
+
+namespace agpush::sim {
+
+/// One way the object can be set on the table.
+struct RestingPose {
+  std::string name;  ///< e.g. "upright", "side", "flat"; unique per object
+  /// Rotation that brings the object from its catalogue frame into this pose;
+  /// the start yaw about +z is applied after it.
+  Eigen::Quaterniond q_OP = Eigen::Quaterniond::Identity();
+  bool can_topple = true;  ///< whether pushes in this pose can topple the object (Table I: the book never does)
+};
+
+struct ObjectSpec {
+  std::string name;
+  std::string visual_mesh;     ///< absolute path after loading
+  std::string collision_mesh;  ///< absolute; equals visual_mesh when the YAML gives none
+  /// true: every part of the collision mesh (OBJ object, glTF primitive) is
+  /// one convex piece and the collision shape is their compound (concave
+  /// objects: the mug, YCB's collision_vhacd.obj). false: one convex hull of
+  /// all collision-mesh vertices.
+  bool convex_pieces = false;
+  double mesh_scale = 1.0;       ///< mesh units to metres, applied to both meshes
+  double mass = 0;               ///< [kg]
+  double friction = 0;           ///< object–table Coulomb coefficient
+  double restitution = 0;        ///< [0, 1]
+  double rolling_friction = 0;   ///< Bullet rolling friction [m]
+  double spinning_friction = 0;  ///< Bullet spinning friction [m]
+  /// Mesh frames in the object's catalogue frame O (the URDF link frame):
+  /// a mesh vertex p_V is at X_OV * p_V in O.
+  Eigen::Isometry3d X_OV = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_OC = Eigen::Isometry3d::Identity();
+  std::vector<RestingPose> poses;  ///< at least one
+
+  /// Throws std::invalid_argument "object 'x': unknown pose 'p' (known: a, b)".
+  const RestingPose& FindPose(const std::string& pose_name) const;
+};
+
+struct Catalogue {
+  std::string source;  ///< the YAML path as given to LoadCatalogue
+  std::vector<ObjectSpec> objects;
+
+  /// Throws std::invalid_argument "unknown object 'x' (known: a, b, ...)".
+  const ObjectSpec& Find(const std::string& name) const;
+};
+
+/// Loads and validates a catalogue (see the file comment). Throws
+/// std::runtime_error when the file cannot be read and std::invalid_argument
+/// for a YAML syntax error, an unknown or missing key, a bad value or a mesh
+/// file that does not exist.
+Catalogue LoadCatalogue(const std::string& yaml_path);
+
+/// URDF roll-pitch-yaw [rad] to a rotation: Rz(yaw) Ry(pitch) Rx(roll).
+Eigen::Quaterniond QuaternionFromRpy(const Eigen::Vector3d& rpy);
+
+}  // namespace agpush::sim

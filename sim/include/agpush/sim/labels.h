@@ -1,0 +1,92 @@
+#pragma once
+/// @file
+/// Outcome labels of a push and the rules that derive them from the object's
+/// motion (issue #3's label table).
+///
+/// Rules, checked in this order on the motion between the settled pose before
+/// the push and the settled pose after it:
+///  1. `topple` when the up axis of the start pose tilted past
+///     `topple_tilt_deg` at any recorded instant, or the object came to rest on
+///     another face: at rest its up axis is tilted past `rest_face_tilt_deg`.
+///     On a plane an object at rest lies on a face, so a rest tilt of more than
+///     a few degrees means it rolled or tipped onto another face (a cylinder
+///     rolled onto a neighbouring facet of its hull counts).
+///  2. `rotate_left` / `rotate_right` when the yaw change (twist about +z,
+///     accumulated over the recorded poses so that a spin past 180° keeps its
+///     sign) is ≥ `rotate_yaw_deg` / ≤ −`rotate_yaw_deg`. Yaw increases
+///     counter-clockwise seen from above.
+///  3. `translate` when the object moved forward (its centre-of-mass
+///     displacement along the horizontal push direction) ≥ `min_translation`.
+///  4. Otherwise the sample is invalid with reason `no_effect`.
+
+#include <Eigen/Geometry>
+
+#include <array>
+#include <string>
+
+namespace agpush::sim {
+
+enum class Label { kTopple, kTranslate, kRotateLeft, kRotateRight, kUnknown };
+
+/// "topple", "translate", "rotate_left", "rotate_right", "unknown".
+std::string ToString(Label label);
+/// The inverse of ToString; throws std::invalid_argument naming the value.
+Label LabelFromString(const std::string& name);
+/// The paper's class order, used by every CSV, confusion matrix and plot:
+/// topple, translate, rotate_left, rotate_right.
+const std::array<Label, 4>& PaperLabelOrder();
+
+enum class SampleStatus { kValid, kInvalid };
+
+/// "valid", "invalid".
+std::string ToString(SampleStatus status);
+/// The inverse of ToString; throws std::invalid_argument naming the value.
+SampleStatus SampleStatusFromString(const std::string& name);
+
+/// Thresholds of the label rules (see the file comment). Angles in degrees,
+/// lengths in metres.
+struct LabelThresholds {
+  double topple_tilt_deg = 45;     ///< tilt at any instant that means a topple, in (0, 180)
+  double rest_face_tilt_deg = 20;  ///< tilt at rest that means another face, in (0, topple_tilt_deg]
+  double rotate_yaw_deg = 15;      ///< |yaw change| that means a rotation, in (0, 180)
+  double min_translation = 0.02;   ///< forward motion that means a translation [m], > 0
+  void Validate() const;           ///< throws std::invalid_argument naming the field
+};
+
+/// The continuous outcome of a push, also kept for regression.
+struct Motion {
+  Eigen::Vector3d displacement_W = Eigen::Vector3d::Zero();  ///< centre of mass, end − start [m]
+  double forward_m = 0;       ///< displacement along the horizontal push direction [m]
+  double yaw_change_deg = 0;  ///< accumulated twist about +z, counter-clockwise positive [deg]
+  double tilt_deg = 0;        ///< tilt of the start pose's up axis at the end, [0, 180]
+  double max_tilt_deg = 0;    ///< the largest tilt over the recorded poses, ≥ tilt_deg
+  double travel_m = 0;        ///< horizontal path length of the centre of mass [m]
+};
+
+/// Angle [deg] between the world up axis and where the rotation from q_start
+/// to q_end (R_end R_start⁻¹) carries it: 0 when the object kept its up axis.
+double TiltDeg(const Eigen::Quaterniond& q_WO_start, const Eigen::Quaterniond& q_WO_end);
+
+/// Twist [deg] about +z of R_end R_start⁻¹ (swing–twist decomposition), in
+/// (−180, 180]; counter-clockwise seen from above is positive. 0 when the
+/// rotation is a half-turn about a horizontal axis (no twist is defined).
+double YawChangeDeg(const Eigen::Quaterniond& q_WO_start, const Eigen::Quaterniond& q_WO_end);
+
+/// The motion between two poses of the object frame O (origin at the centre
+/// of mass) when no trajectory is known: yaw is not accumulated, max_tilt_deg
+/// equals tilt_deg and travel_m is the horizontal distance. `push_direction_W`
+/// needs a horizontal component.
+Motion MeasureMotion(const Eigen::Isometry3d& X_WO_start, const Eigen::Isometry3d& X_WO_end,
+                     const Eigen::Vector3d& push_direction_W);
+
+struct LabelResult {
+  SampleStatus status = SampleStatus::kInvalid;
+  std::string reason = "not labelled";  ///< "" when valid, else "no_effect"
+  Label label = Label::kUnknown;        ///< kUnknown when invalid
+};
+
+/// Applies the rules of the file comment. Throws std::invalid_argument when
+/// the thresholds are invalid.
+LabelResult LabelMotion(const Motion& motion, const LabelThresholds& thresholds);
+
+}  // namespace agpush::sim

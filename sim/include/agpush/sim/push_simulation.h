@@ -1,0 +1,153 @@
+#pragma once
+/// @file
+/// One simulated push: an object settles on the table, a kinematic fingertip
+/// pushes it along a straight line, the object settles again, and the motion
+/// is labelled (labels.h). Everything is in the table frame W (README
+/// "Frames"): z up, table at z = 0, +y away from the camera.
+///
+/// The push, for a settled object whose collision geometry spans the
+/// axis-aligned box [x0, x1] × [y0, y1] × [0, h] in W:
+///  - direction n = +y rotated about +z by `direction_jitter_deg`
+///    (counter-clockwise positive);
+///  - target on the visible (−y, camera-facing) face: x = centre of [x0, x1],
+///    moved by ∓ side_offset · half-width for left / right (camera-left is
+///    −x), plus `lateral_offset`; z = the category's height fraction of h
+///    plus `vertical_offset`, never below fingertip radius + min_clearance;
+///    y = y0;
+///  - the fingertip (a sphere) starts where its surface is
+///    `approach_distance` in front of y0 and moves along n at `speed` until it
+///    is `distance_past_contact` past its first touch of the object (or,
+///    without one, past the far side of the box: reason `no_contact`);
+///  - then it withdraws and the object settles.
+/// Pushing the right (+x) side turns the object counter-clockwise
+/// (rotate_left); pushing high on a tall object topples it.
+///
+/// SimulatePush builds a fresh PhysicsWorld per call and shares nothing
+/// mutable, so it may run concurrently on one ObjectModel from many threads;
+/// the same (model, setup, options) give bit-identical outcomes.
+
+#include "agpush/features/trajectory.h"
+#include "agpush/sim/labels.h"
+#include "agpush/sim/object_model.h"
+#include "agpush/sim/physics_world.h"
+
+#include <Eigen/Geometry>
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace agpush::sim {
+
+/// Where on the object the push aims, as seen from the camera.
+enum class PushCategory { kTop, kBottom, kLeft, kRight, kCentre };
+
+/// "top", "bottom", "left", "right", "centre".
+std::string ToString(PushCategory category);
+/// The inverse of ToString; throws std::invalid_argument naming the value.
+PushCategory PushCategoryFromString(const std::string& name);
+/// top, bottom, left, right, centre (the paper's order).
+const std::array<PushCategory, 5>& AllPushCategories();
+
+/// A Polhemus-like tracker: what is recorded is the sensor, a fixed offset
+/// from the fingertip centre, with white position jitter.
+struct TrackerNoise {
+  double position_stddev = 0;  ///< Gaussian jitter per axis and sample [m], >= 0
+  Eigen::Vector3d sensor_offset_W = Eigen::Vector3d::Zero();  ///< sensor − fingertip centre, fixed [m]
+  void Validate() const;       ///< throws std::invalid_argument naming the field
+};
+
+/// One push with concrete values; the generator samples them from its
+/// scenario with its own random generator. Lengths in metres, angles in
+/// degrees.
+struct PushSetup {
+  std::string pose = "upright";         ///< resting pose name of the object's catalogue entry
+  Eigen::Vector2d start_xy{0.0, 0.7};   ///< centre of mass on the table before settling, inside the table
+  double start_yaw_deg = 0;             ///< about +z, applied after the pose rotation
+  PushCategory category = PushCategory::kCentre;
+  double lateral_offset = 0;            ///< contact-target jitter along +x (camera right), sampled
+  double vertical_offset = 0;           ///< contact-target jitter along +z, sampled
+  double direction_jitter_deg = 0;      ///< push direction from +y about +z, |.| <= 45
+  double speed = 0.15;                  ///< fingertip speed [m/s], > 0 (human pushes: 0.1–0.2)
+  double distance_past_contact = 0.12;  ///< push length after first contact, > 0 (0.10–0.15)
+  double approach_distance = 0.03;      ///< gap between fingertip and object at the start, >= 0
+  std::optional<double> friction;       ///< object–table coefficient replacing the model's, >= 0
+  TrackerNoise tracker;
+  std::uint64_t noise_seed = 0;         ///< seeds the tracker jitter (any value; no value means "random")
+  void Validate() const;                ///< throws std::invalid_argument naming the field
+};
+
+/// Heights of the five categories as fractions of the object's height h, and
+/// the lateral offset of left/right as a fraction of its half-width.
+struct PushTargets {
+  double top_height = 0.85;
+  double bottom_height = 0.15;
+  double centre_height = 0.5;
+  /// Left/right aim low enough that a tall object turns rather than tips.
+  double side_height = 0.35;
+  double side_offset = 0.7;        ///< in (0, 1)
+  double min_clearance = 0.002;    ///< fingertip bottom above the table [m], >= 0
+  void Validate() const;           ///< fractions in [0, 1]; throws std::invalid_argument naming the field
+};
+
+struct SimOptions {
+  WorldSettings world;              ///< time step (default 1/240 s), gravity, solver
+  double record_rate_hz = 60;       ///< fingertip and pose samples [Hz]; the step rate must be a multiple
+  double fingertip_radius = 0.01;   ///< [m], > 0
+  double fingertip_friction = 0.5;  ///< Bullet multiplies it by the object's friction
+  PushTargets targets;
+  /// Still = linear speed below settle_linear_speed and angular speed below
+  /// settle_angular_speed for settle_steps consecutive steps.
+  double settle_linear_speed = 0.005;  ///< [m/s], > 0
+  double settle_angular_speed = 0.05;  ///< [rad/s], > 0
+  int settle_steps = 24;               ///< >= 1 (0.1 s at 240 Hz)
+  double max_settle_time = 2.0;        ///< before the push; longer is `not_settled` [s]
+  double max_post_push_time = 3.0;     ///< after the fingertip withdraws; longer is `not_settled` [s]
+  double blow_up_speed = 5.0;          ///< faster is `blow_up` [m/s]
+  double blow_up_angular_speed = 100;  ///< [rad/s]
+  Eigen::Vector2d table_min_xy{-0.6, 0.2};  ///< the table top [m]: leaving it is `left_table`
+  Eigen::Vector2d table_max_xy{0.6, 1.4};
+  double fall_through_depth = 0.05;    ///< centre of mass below −this is `left_table` [m]
+  LabelThresholds labels;
+  void Validate() const;               ///< throws std::invalid_argument naming the field
+};
+
+struct PoseSample {
+  double t = 0;                                             ///< [s], 0 at the start of the push
+  Eigen::Vector3d p_WO = Eigen::Vector3d::Zero();           ///< centre of mass in W [m]
+  Eigen::Quaterniond q_WO = Eigen::Quaterniond::Identity();
+};
+
+/// Starts "not simulated"; when status == kValid every field has its meaning.
+struct PushOutcome {
+  SampleStatus status = SampleStatus::kInvalid;
+  /// "" when valid; else no_contact | no_effect | left_table | blow_up | not_settled.
+  std::string reason = "not simulated";
+  Label label = Label::kUnknown;
+  features::Trajectory fingertip;       ///< as tracked (offset + jitter), record rate, W, from the push start to its end
+  features::Trajectory fingertip_true;  ///< the fingertip centre at the same instants
+  std::vector<PoseSample> object_poses; ///< record rate, from the push start until settled again
+  bool has_contact = false;
+  Eigen::Vector3d contact_true_W = Eigen::Vector3d::Zero();  ///< Bullet's first contact point, on the object
+  double contact_time = 0;              ///< [s] since the push start
+  Eigen::Vector3d push_direction_W = Eigen::Vector3d::UnitY();
+  Eigen::Vector3d target_W = Eigen::Vector3d::Zero();  ///< the aim point on the visible face
+  Eigen::Isometry3d X_WO_settled = Eigen::Isometry3d::Identity();  ///< before the push: the renderer draws this
+  Eigen::Isometry3d X_WO_final = Eigen::Isometry3d::Identity();    ///< after settling again
+  Eigen::Vector3d displacement_W = Eigen::Vector3d::Zero();  ///< final − settled centre of mass [m]
+  double forward_m = 0;       ///< displacement along the horizontal push direction [m]
+  double yaw_change_deg = 0;  ///< accumulated, counter-clockwise positive
+  double tilt_deg = 0;        ///< final tilt of the settled up axis
+  double max_tilt_deg = 0;
+  double travel_m = 0;        ///< horizontal path length of the centre of mass [m]
+  long steps = 0;             ///< Bullet steps simulated
+};
+
+/// Simulates one push (see the file comment). Bad options, setup or pose name
+/// throw std::invalid_argument; expected per-sample failures are outcomes
+/// with a reason.
+PushOutcome SimulatePush(const ObjectModel& model, const PushSetup& setup, const SimOptions& options);
+
+}  // namespace agpush::sim

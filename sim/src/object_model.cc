@@ -1,0 +1,116 @@
+#include "agpush/sim/object_model.h"
+
+#include "agpush/features/csv.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace agpush::sim {
+namespace {
+
+using features::FormatG9;
+
+std::vector<Eigen::Vector3d> Transformed(const std::vector<Eigen::Vector3d>& points, const Eigen::Isometry3d& X,
+                                         double scale) {
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(points.size());
+  for (const auto& p : points) out.push_back(scale * (X * p));
+  return out;
+}
+
+void PrincipalAxes(const Eigen::Matrix3d& inertia, Eigen::Matrix3d* R_OB, Eigen::Vector3d* moments) {
+  const double off = std::abs(inertia(0, 1)) + std::abs(inertia(0, 2)) + std::abs(inertia(1, 2));
+  if (off <= 1e-9 * inertia.trace()) {
+    // Keep O's axes when they are principal: no rotation to carry around.
+    *R_OB = Eigen::Matrix3d::Identity();
+    *moments = inertia.diagonal();
+    return;
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(inertia);
+  *R_OB = solver.eigenvectors();
+  if (R_OB->determinant() < 0) R_OB->col(2) = -R_OB->col(2);
+  *moments = solver.eigenvalues();
+}
+
+}  // namespace
+
+void ObjectModelOptions::Validate() const {
+  if (!(collision_margin >= 0 && collision_margin < 0.05))
+    throw std::invalid_argument("object model options: collision_margin must be in [0, 0.05) m, got " +
+                                FormatG9(collision_margin));
+}
+
+const PoseGeometry& ObjectModel::FindPose(const std::string& pose_name) const {
+  std::string known;
+  for (const auto& p : poses) {
+    if (p.pose.name == pose_name) return p;
+    known += (known.empty() ? "" : ", ") + p.pose.name;
+  }
+  throw std::invalid_argument("object '" + name + "': unknown pose '" + pose_name + "' (known: " + known + ")");
+}
+
+ObjectModel BuildObjectModel(const ObjectSpec& spec, double scale, double mass, const ObjectModelOptions& options) {
+  options.Validate();
+  const std::string what = "object '" + spec.name + "'";
+  if (!(scale > 0 && std::isfinite(scale))) throw std::invalid_argument(what + ": scale must be > 0, got " + FormatG9(scale));
+  if (!(mass > 0 && std::isfinite(mass))) throw std::invalid_argument(what + ": mass must be > 0, got " + FormatG9(mass));
+  if (spec.poses.empty()) throw std::invalid_argument(what + ": no resting pose");
+
+  MeshLoadOptions load;
+  load.scale = spec.mesh_scale;
+  const std::vector<TriangleMesh> parts = LoadMeshParts(spec.collision_mesh, load);
+  std::vector<std::vector<Eigen::Vector3d>> piece_points;
+  if (spec.convex_pieces) {
+    for (const auto& part : parts) piece_points.push_back(Transformed(part.vertices, spec.X_OC, scale));
+  } else {
+    piece_points.push_back(Transformed(MergeMeshes(parts).vertices, spec.X_OC, scale));
+  }
+  std::vector<TriangleMesh> hulls;
+  for (const auto& points : piece_points) hulls.push_back(ComputeConvexHull(points));
+
+  ObjectModel model;
+  model.name = spec.name;
+  model.scale = scale;
+  model.mass = mass;
+  model.friction = spec.friction;
+  model.restitution = spec.restitution;
+  model.rolling_friction = spec.rolling_friction;
+  model.spinning_friction = spec.spinning_friction;
+  model.mass_properties = ComputeMassProperties(hulls, mass, spec.collision_mesh);
+  PrincipalAxes(model.mass_properties.inertia, &model.R_OB, &model.principal_inertia);
+  const Eigen::Vector3d com = model.mass_properties.center_of_mass;
+
+  for (const auto& hull : hulls) {
+    ConvexPiece piece;
+    for (const auto& v : hull.vertices) piece.hull_O.push_back(v - com);
+    const ShrunkHull core = ShrinkConvexHull(piece.hull_O, options.collision_margin);
+    piece.core_O = core.vertices;
+    piece.margin = core.shrink;
+    model.pieces.push_back(std::move(piece));
+  }
+
+  model.visual = LoadMesh(spec.visual_mesh, load);
+  for (auto& v : model.visual.vertices) v = scale * (spec.X_OV * v) - com;
+
+  for (const auto& pose : spec.poses) {
+    PoseGeometry g;
+    g.pose = pose;
+    g.box_min = Eigen::Vector3d::Constant(INFINITY);
+    g.box_max = Eigen::Vector3d::Constant(-INFINITY);
+    for (const auto& piece : model.pieces) {
+      for (const auto& v : piece.hull_O) {
+        const Eigen::Vector3d p = pose.q_OP * v;
+        g.box_min = g.box_min.cwiseMin(p);
+        g.box_max = g.box_max.cwiseMax(p);
+      }
+    }
+    model.poses.push_back(g);
+  }
+  return model;
+}
+
+ObjectModel BuildObjectModel(const ObjectSpec& spec) { return BuildObjectModel(spec, 1.0, spec.mass); }
+
+}  // namespace agpush::sim
