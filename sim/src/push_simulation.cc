@@ -2,7 +2,9 @@
 
 #include "agpush/features/csv.h"
 
+#include <algorithm>
 #include <cmath>
+#include <deque>
 #include <random>
 #include <stdexcept>
 
@@ -70,6 +72,49 @@ double TargetHeight(const PushTargets& t, PushCategory c) {
   return t.centre_height;
 }
 
+// Static equilibrium on the table: the centre of mass lies over the support
+// polygon (the hull vertices within support_tolerance of the lowest one) by
+// at least support_margin.
+bool RestsStably(const ObjectModel& model, const Eigen::Isometry3d& X_WO, const SimOptions& options) {
+  std::vector<Eigen::Vector3d> points;
+  double z_min = INFINITY;
+  for (const auto& piece : model.pieces) {
+    for (const auto& v : piece.hull_O) {
+      points.push_back(X_WO * v);
+      z_min = std::min(z_min, points.back().z());
+    }
+  }
+  std::vector<Eigen::Vector2d> support;
+  for (const auto& p : points)
+    if (p.z() <= z_min + options.support_tolerance) support.push_back(p.head<2>());
+  // Andrew's monotone chain: the counter-clockwise hull of the support points.
+  std::sort(support.begin(), support.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  };
+  std::vector<Eigen::Vector2d> hull(2 * support.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < support.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], support[i]) <= 0) --k;
+    hull[k++] = support[i];
+  }
+  for (std::size_t i = support.size(), lower = k + 1; i-- > 1;) {
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], support[i - 1]) <= 0) --k;
+    hull[k++] = support[i - 1];
+  }
+  if (k < 4) return false;  // fewer than 3 distinct corners: an edge or a point
+  hull.resize(k - 1);
+  const Eigen::Vector2d c = X_WO.translation().head<2>();
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const Eigen::Vector2d& a = hull[i];
+    const Eigen::Vector2d& b = hull[(i + 1) % hull.size()];
+    if (cross(a, b, c) / (b - a).norm() < options.support_margin) return false;
+  }
+  return true;
+}
+
 // Tracks what every step must check and what the labels need.
 class Monitor {
  public:
@@ -100,12 +145,26 @@ class Monitor {
     p_last_ = X_WO.translation();
   }
 
-  // Counts consecutive still steps; true once there were settle_steps of them.
-  bool Still(const PhysicsWorld& world) {
-    const bool still = world.ObjectLinearVelocity().norm() < options_.settle_linear_speed &&
-                       world.ObjectAngularVelocity().norm() < options_.settle_angular_speed;
-    still_steps_ = still ? still_steps_ + 1 : 0;
-    return still_steps_ >= options_.settle_steps;
+  // True once every pose of the last settle_steps steps lies within
+  // (speed threshold × window duration) of the current one, and the object
+  // rests stably. The largest deviation rather than instantaneous speed:
+  // Bullet's contacts make a resting compound jitter in single steps, while
+  // a rocking object slows to zero speed at each turning point. The
+  // stability test rejects an object balanced on an edge, which can be
+  // nearly motionless for longer than the window.
+  bool Still(const ObjectModel& model, const Eigen::Isometry3d& X_WO) {
+    const std::size_t n = static_cast<std::size_t>(options_.settle_steps);
+    window_.push_back(X_WO);
+    if (window_.size() > n + 1) window_.pop_front();
+    if (window_.size() < n + 1) return false;
+    const double duration = static_cast<double>(n) * options_.world.time_step;
+    for (const auto& X_old : window_) {
+      if ((X_WO.translation() - X_old.translation()).norm() >= options_.settle_linear_speed * duration) return false;
+      if (Eigen::AngleAxisd(X_WO.linear() * X_old.linear().transpose()).angle() >=
+          options_.settle_angular_speed * duration)
+        return false;
+    }
+    return RestsStably(model, X_WO, options_);
   }
 
   double yaw_deg() const { return yaw_deg_; }
@@ -117,7 +176,7 @@ class Monitor {
   Eigen::Quaterniond q_reference_, q_last_;
   Eigen::Vector3d p_last_;
   double yaw_deg_ = 0, max_tilt_deg_ = 0, travel_m_ = 0;
-  int still_steps_ = 0;
+  std::deque<Eigen::Isometry3d> window_;
 };
 
 PoseSample Sample(double t, const Eigen::Isometry3d& X_WO) {
@@ -208,6 +267,9 @@ void SimOptions::Validate() const {
   if (!(table_min_xy.allFinite() && table_max_xy.allFinite() && (table_min_xy.array() < table_max_xy.array()).all()))
     throw std::invalid_argument(w + ": table_min_xy must be below table_max_xy in x and y");
   Require(fall_through_depth > 0, w, "fall_through_depth must be > 0", fall_through_depth);
+  Require(support_tolerance > 0 && support_tolerance < 0.01, w, "support_tolerance must be in (0, 0.01) m",
+          support_tolerance);
+  Require(support_margin >= 0 && support_margin < 0.05, w, "support_margin must be in [0, 0.05) m", support_margin);
   labels.Validate();
 }
 
@@ -257,7 +319,7 @@ PushOutcome SimulatePush(const ObjectModel& model, const PushSetup& setup, const
       ++out.steps;
       const std::string bad = settle.Check(world);
       if (!bad.empty()) return finish_invalid(bad);
-      settled = settle.Still(world);
+      settled = settle.Still(model, world.ObjectPose());
     }
     out.X_WO_settled = world.ObjectPose();
     if (!settled) return finish_invalid("not_settled");
@@ -339,7 +401,7 @@ PushOutcome SimulatePush(const ObjectModel& model, const PushSetup& setup, const
       const Eigen::Isometry3d X_WO = world.ObjectPose();
       motion.Track(X_WO);
       if (k % record_every == 0) out.object_poses.push_back(Sample(dt * static_cast<double>(k), X_WO));
-      settled = motion.Still(world);
+      settled = motion.Still(model, X_WO);
     }
     out.X_WO_final = world.ObjectPose();
     Motion m = MeasureMotion(out.X_WO_settled, out.X_WO_final, n);

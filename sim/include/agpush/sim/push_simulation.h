@@ -98,11 +98,18 @@ struct SimOptions {
   double fingertip_radius = 0.01;   ///< [m], > 0
   double fingertip_friction = 0.5;  ///< Bullet multiplies it by the object's friction
   PushTargets targets;
-  /// Still = linear speed below settle_linear_speed and angular speed below
-  /// settle_angular_speed for settle_steps consecutive steps.
+  /// Settled = still and stable. Still: over the last settle_steps steps no
+  /// pose strayed from the current one by more than the speed thresholds
+  /// times the window's duration (single-step contact jitter does not count,
+  /// a slow rock through a turning point does). Stable: the centre of mass
+  /// lies over the support polygon, the hull vertices within
+  /// support_tolerance of the lowest, by at least support_margin (an object
+  /// balanced on an edge is not at rest).
   double settle_linear_speed = 0.005;  ///< [m/s], > 0
   double settle_angular_speed = 0.05;  ///< [rad/s], > 0
   int settle_steps = 24;               ///< >= 1 (0.1 s at 240 Hz)
+  double support_tolerance = 0.002;    ///< [m], in (0, 0.01); round hulls rest on a facet edge with neighbours ~0.6 mm up
+  double support_margin = 0.001;       ///< [m], >= 0
   double max_settle_time = 2.0;        ///< before the push; longer is `not_settled` [s]
   double max_post_push_time = 3.0;     ///< after the fingertip withdraws; longer is `not_settled` [s]
   double blow_up_speed = 5.0;          ///< faster is `blow_up` [m/s]
