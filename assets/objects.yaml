@@ -58,7 +58,8 @@ objects:
     mass: 0.32
     friction: 0.45
     restitution: 0.2
-    rolling_friction: 0.001
+    # No rolling friction: Bullet's makes a resting compound creep ~0.1 mm/s,
+    # and the handle keeps a toppled mug from rolling anyway.
     spinning_friction: 0.001
     poses:
       - {name: upright, rpy_deg: [0, 0, 0], can_topple: true}

@@ -67,10 +67,9 @@ TriangleMesh ComputeConvexHull(const std::vector<Eigen::Vector3d>& points) {
   btConvexHullComputer hull;
   hull.compute(coords.data(), 3 * sizeof(double), static_cast<int>(points.size()), 0, 0);
   TriangleMesh mesh;
-  for (int i = 0; i < hull.vertices.size(); ++i) {
-    const btVector3& v = hull.vertices[i];
-    mesh.vertices.emplace_back(v.x(), v.y(), v.z());
-  }
+  // Bullet computes in scaled integer coordinates; its output vertices are
+  // rounded copies of input points, so take the exact inputs instead.
+  for (int i = 0; i < hull.vertices.size(); ++i) mesh.vertices.push_back(points[hull.original_vertex_index[i]]);
   for (int f = 0; f < hull.faces.size(); ++f) {
     const btConvexHullComputer::Edge* first = &hull.edges[hull.faces[f]];
     const int apex = first->getSourceVertex();

@@ -1,0 +1,346 @@
+#include "agpush/sim/push_simulation.h"
+
+#include "support/test_data.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <thread>
+
+namespace agpush::sim {
+namespace {
+
+const Catalogue& Repo() {
+  static const Catalogue c = LoadCatalogue(test::SourcePath("assets/objects.yaml"));
+  return c;
+}
+
+const ObjectModel& Model(const std::string& name) {
+  static std::map<std::string, ObjectModel> models;
+  auto it = models.find(name);
+  if (it == models.end()) it = models.emplace(name, BuildObjectModel(Repo().Find(name))).first;
+  return it->second;
+}
+
+PushSetup MakeSetup(const std::string& pose, PushCategory category, double yaw_deg = 0) {
+  PushSetup s;
+  s.pose = pose;
+  s.category = category;
+  s.start_yaw_deg = yaw_deg;
+  return s;
+}
+
+std::string Describe(const PushOutcome& o) {
+  return ToString(o.status) + " " + o.reason + " " + ToString(o.label) + " forward " + std::to_string(o.forward_m) +
+         " yaw " + std::to_string(o.yaw_change_deg) + " tilt " + std::to_string(o.tilt_deg);
+}
+
+// Every recorded number, bit for bit.
+void ExpectIdentical(const PushOutcome& a, const PushOutcome& b) {
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.reason, b.reason);
+  EXPECT_EQ(a.label, b.label);
+  EXPECT_EQ(a.steps, b.steps);
+  ASSERT_EQ(a.fingertip.size(), b.fingertip.size());
+  for (std::size_t i = 0; i < a.fingertip.size(); ++i) {
+    EXPECT_EQ(a.fingertip[i].t, b.fingertip[i].t);
+    EXPECT_EQ(a.fingertip[i].p_WF, b.fingertip[i].p_WF);
+  }
+  ASSERT_EQ(a.object_poses.size(), b.object_poses.size());
+  for (std::size_t i = 0; i < a.object_poses.size(); ++i) {
+    EXPECT_EQ(a.object_poses[i].t, b.object_poses[i].t);
+    EXPECT_EQ(a.object_poses[i].p_WO, b.object_poses[i].p_WO);
+    EXPECT_EQ(a.object_poses[i].q_WO.coeffs(), b.object_poses[i].q_WO.coeffs());
+  }
+  EXPECT_EQ(a.contact_true_W, b.contact_true_W);
+  EXPECT_EQ(a.X_WO_settled.matrix(), b.X_WO_settled.matrix());
+  EXPECT_EQ(a.X_WO_final.matrix(), b.X_WO_final.matrix());
+  EXPECT_EQ(a.yaw_change_deg, b.yaw_change_deg);
+  EXPECT_EQ(a.tilt_deg, b.tilt_deg);
+  EXPECT_EQ(a.travel_m, b.travel_m);
+}
+
+TEST(PushCategory, NamesRoundTrip) {
+  for (PushCategory c : AllPushCategories()) EXPECT_EQ(PushCategoryFromString(ToString(c)), c);
+  EXPECT_EQ(ToString(PushCategory::kCentre), "centre");
+  try {
+    PushCategoryFromString("middle");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "unknown push category 'middle' (known: top, bottom, left, right, centre)");
+  }
+}
+
+// The tall boxes of Table I, upright: pushed high they topple, low in the
+// centre they slide, off-centre they turn away from the pushed side.
+TEST(PushSimulation, TallUprightBoxesToppleTranslateAndRotate) {
+  const SimOptions options;
+  for (const char* name : {"marshmallow_box", "biscuit_box"}) {
+    const ObjectModel& m = Model(name);
+    const PushOutcome top = SimulatePush(m, MakeSetup("upright", PushCategory::kTop), options);
+    EXPECT_EQ(top.label, Label::kTopple) << name << ": " << Describe(top);
+    EXPECT_NEAR(top.tilt_deg, 90, 5) << name;  // lies on its back
+    const PushOutcome bottom = SimulatePush(m, MakeSetup("upright", PushCategory::kBottom), options);
+    EXPECT_EQ(bottom.label, Label::kTranslate) << name << ": " << Describe(bottom);
+    EXPECT_GT(bottom.forward_m, 0.10) << name;  // about the 0.12 m pushed past contact
+    EXPECT_LT(bottom.forward_m, 0.13) << name;
+    EXPECT_LT(bottom.tilt_deg, 1) << name;
+    const PushOutcome right = SimulatePush(m, MakeSetup("upright", PushCategory::kRight), options);
+    EXPECT_EQ(right.label, Label::kRotateLeft) << name << ": " << Describe(right);
+    EXPECT_GT(right.yaw_change_deg, 15) << name;
+    const PushOutcome left = SimulatePush(m, MakeSetup("upright", PushCategory::kLeft), options);
+    EXPECT_EQ(left.label, Label::kRotateRight) << name << ": " << Describe(left);
+    EXPECT_LT(left.yaw_change_deg, -15) << name;
+    for (const PushOutcome* o : {&top, &bottom, &right, &left}) {
+      EXPECT_EQ(o->status, SampleStatus::kValid);
+      EXPECT_EQ(o->reason, "");
+    }
+  }
+}
+
+TEST(PushSimulation, FlatBookNeverTopples) {
+  const SimOptions options;
+  const ObjectModel& book = Model("book");
+  for (PushCategory c : AllPushCategories()) {
+    for (double yaw : {0.0, 35.0, -60.0}) {
+      for (double jitter : {-10.0, 0.0, 10.0}) {
+        PushSetup s = MakeSetup("flat", c, yaw);
+        s.direction_jitter_deg = jitter;
+        s.vertical_offset = c == PushCategory::kTop ? 0.005 : 0.0;
+        const PushOutcome o = SimulatePush(book, s, options);
+        EXPECT_NE(o.label, Label::kTopple) << ToString(c) << " yaw " << yaw << ": " << Describe(o);
+        EXPECT_LT(o.max_tilt_deg, 10) << ToString(c) << " yaw " << yaw;
+        EXPECT_TRUE(o.has_contact);
+      }
+    }
+  }
+}
+
+TEST(PushSimulation, ConcaveCupRestsUprightAndStable) {
+  const ObjectModel& cup = Model("coffee_cup");
+  SimOptions options;
+  // A long approach: the cup stands alone for a second before the fingertip arrives.
+  PushSetup s = MakeSetup("upright", PushCategory::kBottom, 70);
+  s.approach_distance = 0.15;
+  const PushOutcome o = SimulatePush(cup, s, options);
+  ASSERT_EQ(o.status, SampleStatus::kValid) << Describe(o);
+  // Upright: on its base, centre of mass at its computed height, untilted.
+  EXPECT_LT(TiltDeg(Eigen::Quaterniond::Identity(), Eigen::Quaterniond(o.X_WO_settled.linear())), 0.5);
+  EXPECT_NEAR(o.X_WO_settled.translation().z(), -cup.FindPose("upright").box_min.z(), 5e-4);
+  // Stable: it did not move while the fingertip approached (contact came after 1 s).
+  ASSERT_GT(o.contact_time, 1.0);
+  for (const auto& p : o.object_poses) {
+    if (p.t >= o.contact_time - 0.05) break;
+    EXPECT_LT((p.p_WO - o.X_WO_settled.translation()).norm(), 1e-4) << "t " << p.t;
+  }
+  // Pushed low, it slides and turns but ends upright on its base again.
+  EXPECT_NE(o.label, Label::kTopple) << Describe(o);
+  EXPECT_LT(o.tilt_deg, 1);
+  EXPECT_NEAR(o.X_WO_final.translation().z(), o.X_WO_settled.translation().z(), 5e-4);
+}
+
+TEST(PushSimulation, YcbMustardBottleLoadsAndCanBePushed) {
+  const ObjectModel& mustard = Model("ycb_mustard_bottle");
+  const PushOutcome o = SimulatePush(mustard, MakeSetup("upright", PushCategory::kBottom), SimOptions{});
+  EXPECT_EQ(o.status, SampleStatus::kValid) << Describe(o);
+  EXPECT_TRUE(o.has_contact);
+  EXPECT_EQ(o.label, Label::kTranslate) << Describe(o);
+  EXPECT_GT(o.forward_m, 0.08);
+}
+
+TEST(PushSimulation, TrajectoriesAre60HzAlongTheLineAndContactIsOnTheVisibleFace) {
+  const ObjectModel& box = Model("biscuit_box");
+  const PushSetup s = MakeSetup("upright", PushCategory::kCentre);
+  const PushOutcome o = SimulatePush(box, s, SimOptions{});
+  ASSERT_TRUE(o.has_contact);
+  ASSERT_GT(o.fingertip.size(), 10u);
+  // Settled box: 0.16 wide, 0.07 deep, 0.19 tall, centred at (0, 0.7).
+  EXPECT_NEAR(o.X_WO_settled.translation().x(), 0, 1e-3);
+  EXPECT_NEAR(o.X_WO_settled.translation().y(), 0.7, 1e-3);
+  const double face_y = o.X_WO_settled.translation().y() - 0.035;
+  EXPECT_NEAR(o.target_W.y(), face_y, 1e-3);
+  EXPECT_NEAR(o.target_W.z(), 0.5 * 0.19, 1e-3);
+  // The fingertip starts 3 cm (plus its radius) in front of the face and
+  // moves at 0.15 m/s: 2.5 mm per 1/60 s sample.
+  EXPECT_NEAR(o.fingertip[0].p_WF.y(), face_y - 0.03 - 0.01, 1e-3);
+  for (std::size_t i = 0; i < o.fingertip.size(); ++i) {
+    EXPECT_NEAR(o.fingertip[i].t, static_cast<double>(i) / 60.0, 1e-12);
+    EXPECT_NEAR(o.fingertip[i].p_WF.y() - o.fingertip[0].p_WF.y(), 0.15 * o.fingertip[i].t, 1e-12);
+    EXPECT_EQ(o.fingertip[i].p_WF.x(), o.fingertip[0].p_WF.x());
+    EXPECT_EQ(o.fingertip[i].p_WF, o.fingertip_true[i].p_WF);  // no tracker noise by default
+  }
+  // First contact when the sphere reaches the face, 0.03 m / 0.15 m/s = 0.2 s in.
+  EXPECT_NEAR(o.contact_time, 0.2, 2.0 / 240);
+  EXPECT_NEAR(o.contact_true_W.y(), face_y, 1e-3);
+  EXPECT_NEAR(o.contact_true_W.x(), o.target_W.x(), 1e-3);
+  EXPECT_NEAR(o.contact_true_W.z(), o.target_W.z(), 1e-3);
+  // The push ends 0.12 m past the contact, 0.03 m after the start.
+  EXPECT_NEAR(o.fingertip_true.back().p_WF.y() - o.fingertip_true.front().p_WF.y(), 0.03 + 0.12, 1.0 / 60 * 0.15);
+  // Object poses share the clock and run until it settled again.
+  EXPECT_EQ(o.object_poses.front().t, 0);
+  EXPECT_GT(o.object_poses.back().t, o.fingertip.back().t);
+  EXPECT_EQ(o.object_poses.front().p_WO, o.X_WO_settled.translation());
+  EXPECT_NEAR((o.object_poses.back().p_WO - o.X_WO_final.translation()).norm(), 0, 1e-3);
+  EXPECT_TRUE(o.displacement_W.isApprox(o.X_WO_final.translation() - o.X_WO_settled.translation()));
+  EXPECT_NEAR(o.travel_m, o.displacement_W.head<2>().norm(), 0.01);
+}
+
+TEST(PushSimulation, JitteredDirectionAndOffsetsMoveTheLine) {
+  const ObjectModel& box = Model("biscuit_box");
+  PushSetup s = MakeSetup("upright", PushCategory::kBottom);
+  s.direction_jitter_deg = 10;
+  s.lateral_offset = 0.01;
+  s.vertical_offset = 0.005;
+  const PushOutcome o = SimulatePush(box, s, SimOptions{});
+  const double a = 10 * 3.14159265358979323846 / 180;
+  EXPECT_TRUE(o.push_direction_W.isApprox(Eigen::Vector3d(-std::sin(a), std::cos(a), 0), 1e-12));
+  EXPECT_NEAR(o.target_W.x(), 0.01, 1e-3);
+  EXPECT_NEAR(o.target_W.z(), 0.15 * 0.19 + 0.005, 1e-3);
+  const Eigen::Vector3d step = o.fingertip.back().p_WF - o.fingertip.front().p_WF;
+  EXPECT_TRUE(step.normalized().isApprox(o.push_direction_W, 1e-9));
+}
+
+TEST(PushSimulation, TrackerNoiseIsSeededAndOffset) {
+  const ObjectModel& box = Model("biscuit_box");
+  PushSetup s = MakeSetup("upright", PushCategory::kBottom);
+  s.tracker.position_stddev = 0.002;
+  s.tracker.sensor_offset_W = Eigen::Vector3d(0.0, -0.01, 0.02);
+  s.noise_seed = 7;
+  const PushOutcome a = SimulatePush(box, s, SimOptions{});
+  const PushOutcome b = SimulatePush(box, s, SimOptions{});
+  ExpectIdentical(a, b);
+  s.noise_seed = 8;
+  const PushOutcome c = SimulatePush(box, s, SimOptions{});
+  // The noise does not touch the physics, only what is recorded.
+  EXPECT_EQ(a.X_WO_final.matrix(), c.X_WO_final.matrix());
+  ASSERT_EQ(a.fingertip.size(), c.fingertip.size());
+  EXPECT_NE(a.fingertip[5].p_WF, c.fingertip[5].p_WF);
+  // Residuals: mean ≈ the offset, spread ≈ the jitter.
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < a.fingertip.size(); ++i) mean += a.fingertip[i].p_WF - a.fingertip_true[i].p_WF;
+  mean /= static_cast<double>(a.fingertip.size());
+  const double n = static_cast<double>(a.fingertip.size());
+  EXPECT_TRUE((mean - s.tracker.sensor_offset_W).cwiseAbs().maxCoeff() < 4 * 0.002 / std::sqrt(n)) << mean.transpose();
+  double var = 0;
+  for (std::size_t i = 0; i < a.fingertip.size(); ++i)
+    var += (a.fingertip[i].p_WF - a.fingertip_true[i].p_WF - s.tracker.sensor_offset_W).squaredNorm();
+  var /= 3 * n;
+  EXPECT_NEAR(std::sqrt(var), 0.002, 0.0005);
+}
+
+TEST(PushSimulation, SameSetupGivesBitIdenticalOutcomesInAnyOrderAndThread) {
+  const ObjectModel& cup = Model("coffee_cup");
+  const ObjectModel& box = Model("marshmallow_box");
+  PushSetup s1 = MakeSetup("upright", PushCategory::kRight, 20);
+  s1.direction_jitter_deg = 3;
+  s1.tracker.position_stddev = 0.001;
+  s1.noise_seed = 42;
+  const PushSetup s2 = MakeSetup("upright", PushCategory::kTop, -15);
+  const SimOptions options;
+  const PushOutcome first = SimulatePush(cup, s1, options);
+  const PushOutcome other = SimulatePush(box, s2, options);
+  const PushOutcome again = SimulatePush(cup, s1, options);
+  ExpectIdentical(first, again);
+  // Two threads on the same model at once, then the other order.
+  PushOutcome t1, t2;
+  std::thread a([&] { t1 = SimulatePush(cup, s1, options); });
+  std::thread b([&] { t2 = SimulatePush(box, s2, options); });
+  a.join();
+  b.join();
+  ExpectIdentical(first, t1);
+  ExpectIdentical(other, t2);
+  std::vector<PushOutcome> parallel(4);
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < parallel.size(); ++i)
+    threads.emplace_back([&, i] { parallel[i] = SimulatePush(cup, s1, options); });
+  for (auto& t : threads) t.join();
+  for (const auto& p : parallel) ExpectIdentical(first, p);
+}
+
+TEST(PushSimulation, InvalidOutcomesCarryTheirReason) {
+  const ObjectModel& box = Model("biscuit_box");
+  SimOptions options;
+  // Aimed beside the object.
+  PushSetup miss = MakeSetup("upright", PushCategory::kCentre);
+  miss.lateral_offset = 0.2;
+  PushOutcome o = SimulatePush(box, miss, options);
+  EXPECT_EQ(o.reason, "no_contact");
+  EXPECT_EQ(o.status, SampleStatus::kInvalid);
+  EXPECT_EQ(o.label, Label::kUnknown);
+  EXPECT_FALSE(o.has_contact);
+  // A touch too short to move it 2 cm.
+  PushSetup nudge = MakeSetup("upright", PushCategory::kBottom);
+  nudge.distance_past_contact = 0.005;
+  o = SimulatePush(box, nudge, options);
+  EXPECT_EQ(o.reason, "no_effect") << Describe(o);
+  EXPECT_TRUE(o.has_contact);
+  // Pushed over the far edge of the table.
+  PushSetup edge = MakeSetup("upright", PushCategory::kBottom);
+  edge.start_xy = Eigen::Vector2d(0, options.table_max_xy.y() - 0.05);
+  o = SimulatePush(box, edge, options);
+  EXPECT_EQ(o.reason, "left_table") << Describe(o);
+  // No time to settle.
+  SimOptions hurried;
+  hurried.max_settle_time = 0.05;
+  o = SimulatePush(box, MakeSetup("upright", PushCategory::kBottom), hurried);
+  EXPECT_EQ(o.reason, "not_settled");
+  // Less time after the push than the 0.1 s stillness window.
+  hurried = SimOptions{};
+  hurried.max_post_push_time = 0.05;
+  o = SimulatePush(box, MakeSetup("upright", PushCategory::kTop), hurried);
+  EXPECT_EQ(o.reason, "not_settled");
+  // Anything faster than a slow push counts as impossibly fast.
+  SimOptions strict;
+  strict.blow_up_speed = 0.05;
+  o = SimulatePush(box, MakeSetup("upright", PushCategory::kBottom), strict);
+  EXPECT_EQ(o.reason, "blow_up");
+}
+
+TEST(PushSimulation, BadSetupAndOptionsAreErrors) {
+  const ObjectModel& box = Model("biscuit_box");
+  PushSetup s = MakeSetup("lying", PushCategory::kCentre);
+  try {
+    SimulatePush(box, s, SimOptions{});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "object 'biscuit_box': unknown pose 'lying' (known: upright, side, flat)");
+  }
+  s = MakeSetup("upright", PushCategory::kCentre);
+  s.speed = 0;
+  try {
+    SimulatePush(box, s, SimOptions{});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "push setup: speed must be in (0, 2] m/s, got 0");
+  }
+  s = MakeSetup("upright", PushCategory::kCentre);
+  s.start_xy = Eigen::Vector2d(2, 0.7);
+  EXPECT_THROW(SimulatePush(box, s, SimOptions{}), std::invalid_argument);
+  s = MakeSetup("upright", PushCategory::kCentre);
+  s.friction = -0.1;
+  EXPECT_THROW(SimulatePush(box, s, SimOptions{}), std::invalid_argument);
+  SimOptions o;
+  o.record_rate_hz = 70;  // 240 / 70 is not whole
+  try {
+    SimulatePush(box, MakeSetup("upright", PushCategory::kCentre), o);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "sim options: record_rate_hz must divide the step rate 1/time_step, got 70");
+  }
+  o = SimOptions{};
+  o.labels.topple_tilt_deg = 200;
+  EXPECT_THROW(SimulatePush(box, MakeSetup("upright", PushCategory::kCentre), o), std::invalid_argument);
+}
+
+TEST(PushSimulation, FrictionOverrideChangesTheOutcome) {
+  const ObjectModel& box = Model("biscuit_box");
+  // Low friction: the box slides instead of toppling when pushed at its top.
+  PushSetup s = MakeSetup("upright", PushCategory::kTop);
+  s.friction = 0.05;
+  const PushOutcome o = SimulatePush(box, s, SimOptions{});
+  EXPECT_EQ(o.label, Label::kTranslate) << Describe(o);
+}
+
+}  // namespace
+}  // namespace agpush::sim
