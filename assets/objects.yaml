@@ -43,6 +43,7 @@ objects:
 
   - name: yoghurt_bottle
     visual_mesh: meshes/yoghurt_bottle.obj
+    collision_mesh: meshes/yoghurt_bottle_collision.obj
     mass: 0.5
     friction: 0.3
     restitution: 0.2

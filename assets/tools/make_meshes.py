@@ -192,6 +192,16 @@ def yoghurt_bottle():
     return [revolve("bottle", profile, 32)]
 
 
+def yoghurt_bottle_collision():
+    """The bottle's convex outline with 16 sides (the simulator takes the
+    hull anyway; a hull's cost per step grows with its vertex count)."""
+    n = 16
+    k = equal_area_radius(1.0, n)
+    outline = [(0, 0), (0.031, 0), (0.034, 0.003), (0.034, 0.110), (0.03293, 0.1215), (0.0299, 0.1312),
+               (0.02536, 0.1377), (0.022, 0.152), (0.022, 0.170), (0, 0.170)]
+    return [revolve("bottle_hull", [(k * r, z) for r, z in outline], n)]
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
     write_obj("book.obj", [box("book", 0.24, 0.17, 0.03)], "Hardback book, 0.24 x 0.17 x 0.03 m, lying flat.")
@@ -202,6 +212,8 @@ def main():
     write_obj("biscuit_box.obj", [box("biscuit_box", 0.16, 0.07, 0.19)],
               "Biscuit box, 0.16 x 0.07 x 0.19 m, standing upright.")
     write_obj("yoghurt_bottle.obj", yoghurt_bottle(), "Drinking-yoghurt bottle, diameter 0.068 m, height 0.17 m.")
+    write_obj("yoghurt_bottle_collision.obj", yoghurt_bottle_collision(),
+              "Collision outline of the yoghurt bottle: its convex hull with 16 sides.")
     write_obj("coffee_cup.obj", cup_visual(),
               "Coffee mug, outer diameter 0.082 m, height 0.095 m, hollow, handle on +x.")
     write_obj("coffee_cup_collision.obj", cup_collision(),

@@ -145,26 +145,37 @@ class Monitor {
     p_last_ = X_WO.translation();
   }
 
-  // True once every pose of the last settle_steps steps lies within
-  // (speed threshold × window duration) of the current one, and the object
-  // rests stably. The largest deviation rather than instantaneous speed:
-  // Bullet's contacts make a resting compound jitter in single steps, while
-  // a rocking object slows to zero speed at each turning point. The
-  // stability test rejects an object balanced on an edge, which can be
-  // nearly motionless for longer than the window.
+  // True once the object is still: every pose of the last settle_steps steps
+  // lies within (speed threshold × settle_steps × time_step) of the current
+  // one and it rests stably, or, when it does not rest on a support polygon
+  // around its centre of mass (Bullet's rolling friction can hold a round
+  // hull on an edge), every pose of the last unsupported_settle_steps does.
+  // The largest deviation rather than instantaneous speed: Bullet's contacts
+  // make a resting compound jitter in single steps, while a rocking object
+  // slows to zero speed at each turning point and one nearly balanced on an
+  // edge creeps for a while.
   bool Still(const ObjectModel& model, const Eigen::Isometry3d& X_WO) {
     const std::size_t n = static_cast<std::size_t>(options_.settle_steps);
+    const std::size_t n_long = std::max(n, static_cast<std::size_t>(options_.unsupported_settle_steps));
     window_.push_back(X_WO);
-    if (window_.size() > n + 1) window_.pop_front();
+    if (window_.size() > n_long + 1) window_.pop_front();
     if (window_.size() < n + 1) return false;
     const double duration = static_cast<double>(n) * options_.world.time_step;
-    for (const auto& X_old : window_) {
-      if ((X_WO.translation() - X_old.translation()).norm() >= options_.settle_linear_speed * duration) return false;
-      if (Eigen::AngleAxisd(X_WO.linear() * X_old.linear().transpose()).angle() >=
-          options_.settle_angular_speed * duration)
-        return false;
-    }
-    return RestsStably(model, X_WO, options_);
+    const double max_move = options_.settle_linear_speed * duration;
+    const double max_turn = options_.settle_angular_speed * duration;
+    auto near = [&](const Eigen::Isometry3d& X) {
+      return (X_WO.translation() - X.translation()).norm() < max_move &&
+             Eigen::AngleAxisd(X_WO.linear() * X.linear().transpose()).angle() < max_turn;
+    };
+    // The latest poses first; the long window only when the short one is not enough.
+    auto it = window_.rbegin();
+    for (std::size_t i = 0; i <= n; ++i, ++it)
+      if (!near(*it)) return false;
+    if (RestsStably(model, X_WO, options_)) return true;
+    if (window_.size() < n_long + 1) return false;
+    for (; it != window_.rend(); ++it)
+      if (!near(*it)) return false;
+    return true;
   }
 
   double yaw_deg() const { return yaw_deg_; }
@@ -259,6 +270,8 @@ void SimOptions::Validate() const {
   Require(settle_linear_speed > 0, w, "settle_linear_speed must be > 0", settle_linear_speed);
   Require(settle_angular_speed > 0, w, "settle_angular_speed must be > 0", settle_angular_speed);
   Require(settle_steps >= 1, w, "settle_steps must be >= 1", settle_steps);
+  Require(unsupported_settle_steps >= settle_steps, w, "unsupported_settle_steps must be >= settle_steps",
+          unsupported_settle_steps);
   Require(max_settle_time > 0, w, "max_settle_time must be > 0", max_settle_time);
   Require(max_post_push_time > 0, w, "max_post_push_time must be > 0", max_post_push_time);
   Require(blow_up_speed > settle_linear_speed, w, "blow_up_speed must be > settle_linear_speed", blow_up_speed);

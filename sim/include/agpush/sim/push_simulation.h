@@ -98,17 +98,20 @@ struct SimOptions {
   double fingertip_radius = 0.01;   ///< [m], > 0
   double fingertip_friction = 0.5;  ///< Bullet multiplies it by the object's friction
   PushTargets targets;
-  /// Settled = still and stable. Still: over the last settle_steps steps no
-  /// pose strayed from the current one by more than the speed thresholds
-  /// times the window's duration (single-step contact jitter does not count,
-  /// a slow rock through a turning point does). Stable: the centre of mass
-  /// lies over the support polygon, the hull vertices within
-  /// support_tolerance of the lowest, by at least support_margin (an object
-  /// balanced on an edge is not at rest).
+  /// Settled: over the last settle_steps steps no pose strayed from the
+  /// current one by more than the speed thresholds times settle_steps ×
+  /// time_step (single-step contact jitter does not count, a slow rock
+  /// through a turning point does), and the object rests stably: its centre
+  /// of mass lies over the support polygon (the hull vertices within
+  /// support_tolerance of the lowest) by at least support_margin. An object
+  /// that is still but not so supported (nearly balanced on an edge, or held
+  /// on one by rolling friction) must stay within the same limits for
+  /// unsupported_settle_steps.
   double settle_linear_speed = 0.005;  ///< [m/s], > 0
   double settle_angular_speed = 0.05;  ///< [rad/s], > 0
   int settle_steps = 24;               ///< >= 1 (0.1 s at 240 Hz)
-  double support_tolerance = 0.002;    ///< [m], in (0, 0.01); round hulls rest on a facet edge with neighbours ~0.6 mm up
+  int unsupported_settle_steps = 240;  ///< >= settle_steps (1 s at 240 Hz)
+  double support_tolerance = 0.002;    ///< [m], in (0, 0.01)
   double support_margin = 0.001;       ///< [m], >= 0
   double max_settle_time = 2.0;        ///< before the push; longer is `not_settled` [s]
   double max_post_push_time = 3.0;     ///< after the fingertip withdraws; longer is `not_settled` [s]
