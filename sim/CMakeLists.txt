@@ -6,10 +6,12 @@ agpush_add_library(sim SOURCES
   src/object_model.cc
   src/physics_world.cc
   src/push_simulation.cc
+  src/yaml_reader.cc
 )
-# Bullet stays PRIVATE: no public header names a Bullet type, and
+# yaml-cpp is PUBLIC because yaml_reader.h (used by the pipeline's scenario
+# loader) exposes YAML::Node. Bullet stays PRIVATE: no public header names a Bullet type, and
 # BT_USE_DOUBLE_PRECISION (from bullet-float64's pkg-config) must reach only
 # the files that include Bullet.
 target_link_libraries(agpush_sim
-  PUBLIC agpush::features Eigen3::Eigen
-  PRIVATE assimp::assimp yaml-cpp PkgConfig::BULLET)
+  PUBLIC agpush::features Eigen3::Eigen yaml-cpp
+  PRIVATE assimp::assimp PkgConfig::BULLET)

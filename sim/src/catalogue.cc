@@ -2,7 +2,7 @@
 
 #include "agpush/features/csv.h"
 
-#include <yaml-cpp/yaml.h>
+#include "agpush/sim/yaml_reader.h"
 
 #include <cmath>
 #include <filesystem>
@@ -17,78 +17,7 @@ namespace fs = std::filesystem;
 
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
-std::string Join(const std::vector<std::string>& items) {
-  std::string s;
-  for (const auto& i : items) s += (s.empty() ? "" : ", ") + i;
-  return s;
-}
-
-// Errors name the file and, where yaml-cpp knows it, the 1-based line.
-class Reader {
- public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
-
-  [[noreturn]] void Fail(const YAML::Node& at, const std::string& message) const {
-    const YAML::Mark mark = at.Mark();
-    const std::string where = mark.line >= 0 ? source_ + ":" + std::to_string(mark.line + 1) : source_;
-    throw std::invalid_argument(where + ": " + message);
-  }
-  [[noreturn]] void FailValue(const std::string& object, const std::string& message) const {
-    throw std::invalid_argument(source_ + ": object '" + object + "': " + message);
-  }
-
-  // Every key must be one of `allowed`, once.
-  void CheckKeys(const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& context) const {
-    if (!map.IsMap()) Fail(map, context + " must be a mapping");
-    std::set<std::string> seen;
-    for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
-      bool known = false;
-      for (const auto& a : allowed) known = known || a == key;
-      if (!known) Fail(kv.first, "unknown key '" + key + "' in " + context + " (allowed: " + Join(allowed) + ")");
-      if (!seen.insert(key).second) Fail(kv.first, "duplicate key '" + key + "' in " + context);
-    }
-  }
-
-  const YAML::Node Required(const YAML::Node& map, const std::string& key, const std::string& context) const {
-    const YAML::Node n = map[key];
-    if (!n) Fail(map, context + ": missing key '" + key + "'");
-    return n;
-  }
-
-  template <typename T>
-  T Scalar(const YAML::Node& n, const std::string& context, const std::string& what) const {
-    if (!n.IsScalar()) Fail(n, context + ": " + what + " must be a scalar");
-    try {
-      return n.as<T>();
-    } catch (const YAML::Exception&) {
-      Fail(n, context + ": " + what + ": '" + n.Scalar() + "' is not " + Kind<T>());
-    }
-  }
-
-  double Number(const YAML::Node& n, const std::string& context, const std::string& what) const {
-    const double v = Scalar<double>(n, context, what);
-    if (!std::isfinite(v)) Fail(n, context + ": " + what + " must be finite, got " + n.Scalar());
-    return v;
-  }
-
-  Eigen::Vector3d Vector3(const YAML::Node& n, const std::string& context, const std::string& what) const {
-    if (!n.IsSequence() || n.size() != 3) Fail(n, context + ": " + what + " must be a list of 3 numbers");
-    return {Number(n[0], context, what), Number(n[1], context, what), Number(n[2], context, what)};
-  }
-
- private:
-  template <typename T>
-  static const char* Kind() {
-    if constexpr (std::is_same_v<T, bool>) return "true or false";
-    else if constexpr (std::is_same_v<T, double>) return "a number";
-    else return "a string";
-  }
-
-  std::string source_;
-};
-
-Eigen::Isometry3d ReadOrigin(const Reader& r, const YAML::Node& n, const std::string& context) {
+Eigen::Isometry3d ReadOrigin(const YamlReader& r, const YAML::Node& n, const std::string& context) {
   r.CheckKeys(n, {"xyz", "rpy"}, context);
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   if (n["rpy"]) X.linear() = QuaternionFromRpy(r.Vector3(n["rpy"], context, "rpy")).toRotationMatrix();
@@ -105,7 +34,7 @@ bool ValidName(const std::string& name) {
   return true;
 }
 
-std::string ResolveMesh(const Reader& r, const fs::path& base, const std::string& object, const std::string& field,
+std::string ResolveMesh(const YamlReader& r, const fs::path& base, const std::string& object, const std::string& field,
                         const std::string& relative) {
   if (relative.empty()) r.FailValue(object, field + " must not be empty");
   const std::string path = fs::absolute(base / relative).lexically_normal().string();
@@ -114,7 +43,7 @@ std::string ResolveMesh(const Reader& r, const fs::path& base, const std::string
   return path;
 }
 
-ObjectSpec ReadObject(const Reader& r, const YAML::Node& n, const fs::path& base, std::size_t index) {
+ObjectSpec ReadObject(const YamlReader& r, const YAML::Node& n, const fs::path& base, std::size_t index) {
   const std::string where = "object #" + std::to_string(index + 1);
   if (!n.IsMap()) r.Fail(n, where + " must be a mapping");
   ObjectSpec spec;
@@ -191,7 +120,7 @@ const RestingPose& ObjectSpec::FindPose(const std::string& pose_name) const {
     if (p.name == pose_name) return p;
     known.push_back(p.name);
   }
-  throw std::invalid_argument("object '" + name + "': unknown pose '" + pose_name + "' (known: " + Join(known) + ")");
+  throw std::invalid_argument("object '" + name + "': unknown pose '" + pose_name + "' (known: " + JoinNames(known) + ")");
 }
 
 const ObjectSpec& Catalogue::Find(const std::string& name) const {
@@ -200,18 +129,13 @@ const ObjectSpec& Catalogue::Find(const std::string& name) const {
     if (o.name == name) return o;
     known.push_back(o.name);
   }
-  throw std::invalid_argument("unknown object '" + name + "' (known: " + Join(known) + ")");
+  throw std::invalid_argument("unknown object '" + name + "' (known: " + JoinNames(known) + ")");
 }
 
 Catalogue LoadCatalogue(const std::string& yaml_path) {
   const std::string text = features::ReadTextFile(yaml_path, "catalogue");
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw std::invalid_argument(yaml_path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
-  }
-  const Reader r(yaml_path);
+  const YAML::Node root = ParseYaml(text, yaml_path);
+  const YamlReader r(yaml_path);
   if (!root.IsMap()) throw std::invalid_argument(yaml_path + ": the catalogue must be a mapping with key 'objects'");
   r.CheckKeys(root, {"objects"}, "the catalogue");
   const YAML::Node objects = r.Required(root, "objects", "the catalogue");

@@ -1,0 +1,42 @@
+#include "agpush/sim/yaml_reader.h"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+
+namespace agpush::sim {
+namespace {
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(YamlReader, ErrorsNameFileAndLine) {
+  const YAML::Node n = ParseYaml("a: 1\nb:\n  c: x\n  d: [1, 2]\n", "s.yaml");
+  const YamlReader r("s.yaml");
+  EXPECT_EQ(ErrorOf([&] { r.CheckKeys(n, {"a"}, "the scenario"); }),
+            "s.yaml:2: unknown key 'b' in the scenario (allowed: a)");
+  EXPECT_EQ(ErrorOf([&] { r.Number(n["b"]["c"], "b", "c"); }), "s.yaml:3: b: c: 'x' is not a number");
+  EXPECT_EQ(ErrorOf([&] { r.Vector3(n["b"]["d"], "b", "d"); }), "s.yaml:4: b: d must be a list of 3 numbers");
+  EXPECT_EQ(ErrorOf([&] { r.Required(n["b"], "e", "b"); }), "s.yaml:3: b: missing key 'e'");
+  EXPECT_EQ(ErrorOf([&] { r.Scalar<int>(ParseYaml("1.5", "s.yaml"), "n", "count"); }),
+            "s.yaml:1: n: count: '1.5' is not an integer");
+  EXPECT_EQ(ErrorOf([&] { r.CheckKeys(ParseYaml("a: 1\na: 2\n", "s.yaml"), {"a"}, "m"); }),
+            "s.yaml:2: duplicate key 'a' in m");
+  EXPECT_EQ(r.Number(n["a"], "", "a"), 1.0);
+}
+
+TEST(YamlReader, SyntaxErrorsNameTheLine) {
+  EXPECT_EQ(ErrorOf([] { ParseYaml("a: [1, 2\nb: 3\n", "bad.yaml"); }).rfind("bad.yaml:", 0), 0u);
+  EXPECT_NE(ErrorOf([] { ParseYaml("a: [1, 2\nb: 3\n", "bad.yaml"); }).find("YAML syntax error"), std::string::npos);
+}
+
+TEST(YamlReader, JoinNames) { EXPECT_EQ(JoinNames({"a", "b"}), "a, b"); }
+
+}  // namespace
+}  // namespace agpush::sim
