@@ -51,16 +51,30 @@ const PoseGeometry& ObjectModel::FindPose(const std::string& pose_name) const {
   throw std::invalid_argument("object '" + name + "': unknown pose '" + pose_name + "' (known: " + known + ")");
 }
 
+ObjectMeshes LoadObjectMeshes(const ObjectSpec& spec) {
+  MeshLoadOptions load;
+  load.scale = spec.mesh_scale;
+  ObjectMeshes meshes;
+  meshes.collision_parts = LoadMeshParts(spec.collision_mesh, load);
+  meshes.visual = spec.visual_mesh == spec.collision_mesh ? MergeMeshes(meshes.collision_parts)
+                                                          : LoadMesh(spec.visual_mesh, load);
+  return meshes;
+}
+
 ObjectModel BuildObjectModel(const ObjectSpec& spec, double scale, double mass, const ObjectModelOptions& options) {
+  options.Validate();
+  return BuildObjectModel(spec, LoadObjectMeshes(spec), scale, mass, options);
+}
+
+ObjectModel BuildObjectModel(const ObjectSpec& spec, const ObjectMeshes& meshes, double scale, double mass,
+                             const ObjectModelOptions& options) {
   options.Validate();
   const std::string what = "object '" + spec.name + "'";
   if (!(scale > 0 && std::isfinite(scale))) throw std::invalid_argument(what + ": scale must be > 0, got " + FormatG9(scale));
   if (!(mass > 0 && std::isfinite(mass))) throw std::invalid_argument(what + ": mass must be > 0, got " + FormatG9(mass));
   if (spec.poses.empty()) throw std::invalid_argument(what + ": no resting pose");
 
-  MeshLoadOptions load;
-  load.scale = spec.mesh_scale;
-  const std::vector<TriangleMesh> parts = LoadMeshParts(spec.collision_mesh, load);
+  const std::vector<TriangleMesh>& parts = meshes.collision_parts;
   std::vector<std::vector<Eigen::Vector3d>> piece_points;
   if (spec.convex_pieces) {
     for (const auto& part : parts) piece_points.push_back(Transformed(part.vertices, spec.X_OC, scale));
@@ -91,7 +105,7 @@ ObjectModel BuildObjectModel(const ObjectSpec& spec, double scale, double mass, 
     model.pieces.push_back(std::move(piece));
   }
 
-  model.visual = LoadMesh(spec.visual_mesh, load);
+  model.visual = meshes.visual;
   for (auto& v : model.visual.vertices) v = scale * (spec.X_OV * v) - com;
 
   for (const auto& pose : spec.poses) {

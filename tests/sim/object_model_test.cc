@@ -56,6 +56,22 @@ TEST(ObjectModel, ScaleAndMassOverrideTheCatalogue) {
   EXPECT_NEAR(-side.box_min.z(), 0.04, 1e-7);
 }
 
+// Meshes loaded once and reused give the same model as loading them again.
+TEST(ObjectModel, PreloadedMeshesGiveTheSameModel) {
+  const ObjectSpec& spec = Repo().Find("ycb_mustard_bottle");
+  const ObjectMeshes meshes = LoadObjectMeshes(spec);
+  for (double scale : {0.9, 1.15}) {
+    const ObjectModel a = BuildObjectModel(spec, scale, 0.7);
+    const ObjectModel b = BuildObjectModel(spec, meshes, scale, 0.7);
+    EXPECT_EQ(a.mass_properties.center_of_mass, b.mass_properties.center_of_mass);
+    EXPECT_EQ(a.principal_inertia, b.principal_inertia);
+    ASSERT_EQ(a.pieces.size(), b.pieces.size());
+    for (std::size_t i = 0; i < a.pieces.size(); ++i) EXPECT_EQ(a.pieces[i].core_O, b.pieces[i].core_O);
+    EXPECT_EQ(a.visual.vertices, b.visual.vertices);
+    EXPECT_EQ(a.poses[0].box_min, b.poses[0].box_min);
+  }
+}
+
 TEST(ObjectModel, ConcaveCupIsACompoundWithItsMassTowardsTheHandle) {
   const ObjectModel m = BuildObjectModel(Repo().Find("coffee_cup"));
   EXPECT_EQ(m.pieces.size(), 17u);

@@ -70,6 +70,21 @@ struct ObjectModelOptions {
   void Validate() const;            ///< throws std::invalid_argument naming the field
 };
 
+/// The meshes of a catalogue entry as loaded from disk (unscaled, in their
+/// files' frames): loaded once, then turned into models at any scale and mass
+/// without touching the disk again.
+struct ObjectMeshes {
+  std::vector<TriangleMesh> collision_parts;
+  TriangleMesh visual;
+};
+
+/// Loads both meshes of `spec` (errors name the mesh file).
+ObjectMeshes LoadObjectMeshes(const ObjectSpec& spec);
+
+/// BuildObjectModel below, from meshes already loaded by LoadObjectMeshes.
+ObjectModel BuildObjectModel(const ObjectSpec& spec, const ObjectMeshes& meshes, double scale, double mass,
+                             const ObjectModelOptions& options = {});
+
 /// Loads the meshes of `spec` (errors name the mesh file), scales the
 /// catalogue geometry by `scale` (> 0), builds the collision pieces (one hull,
 /// or one per part with spec.convex_pieces) and computes volume, centre of
