@@ -9,5 +9,8 @@ agpush_add_library(pipeline SOURCES
   src/progress.cc
   src/samples_csv.cc
   src/samples_writer.cc
+  src/scenario.cc
 )
 target_link_libraries(agpush_pipeline PUBLIC agpush::features agpush::sim Threads::Threads)
+# Scenarios default to agpush's own object catalogue.
+target_compile_definitions(agpush_pipeline PRIVATE AGPUSH_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

@@ -27,4 +27,9 @@ constexpr std::uint64_t SubSeed(std::uint64_t sample_seed, std::uint64_t purpose
   return SplitMix64(sample_seed + SplitMix64(purpose));
 }
 
+/// The purposes a sample's seed is split into.
+constexpr std::uint64_t kSetupStream = 1;       ///< object, pose, start pose, push parameters
+constexpr std::uint64_t kTrackerStream = 2;     ///< tracker position noise
+constexpr std::uint64_t kDepthNoiseStream = 3;  ///< depth noise of the rendered image
+
 }  // namespace agpush::pipeline
