@@ -14,6 +14,7 @@ target_compile_definitions(agpush_test_support PRIVATE
 include(GoogleTest)
 add_subdirectory(features)
 add_subdirectory(sim)
+add_subdirectory(learning)
 add_subdirectory(e2e)
 if(AGPUSH_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -1,0 +1,346 @@
+#include "agpush/learning/plots.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+namespace agpush::learning {
+namespace {
+
+constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+const cv::Scalar kBlack(0, 0, 0);
+const cv::Scalar kWhite(255, 255, 255);
+const cv::Scalar kGrid(225, 225, 225);
+const cv::Scalar kAxis(60, 60, 60);
+
+cv::Scalar Bgr(const std::vector<int>& rgb) { return cv::Scalar(rgb[2], rgb[1], rgb[0]); }
+
+void CheckPngPath(const std::string& path) {
+  if (path.size() < 5 || path.compare(path.size() - 4, 4, ".png") != 0) {
+    throw std::invalid_argument(path + ": a figure path must end in .png");
+  }
+}
+
+void WritePng(const std::string& path, const cv::Mat& image) {
+  std::vector<uchar> bytes;
+  if (!cv::imencode(".png", image, bytes)) throw std::runtime_error(path + ": PNG encoding failed");
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
+  int err = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() ? 0 : (errno != 0 ? errno : EIO);
+  if (std::fclose(f) != 0 && err == 0) err = errno;
+  if (err == 0 && std::rename(tmp.c_str(), path.c_str()) != 0) err = errno;
+  if (err != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(path + ": cannot write: " + std::strerror(err));
+  }
+}
+
+cv::Size TextSize(const std::string& text, double scale, int thickness) {
+  int baseline = 0;
+  return cv::getTextSize(text, kFont, scale, thickness, &baseline);
+}
+
+// Shrinks `scale` until `text` fits in `max_width` pixels.
+double FitScale(const std::string& text, double scale, int thickness, int max_width) {
+  while (scale > 0.3 && TextSize(text, scale, thickness).width > max_width) scale *= 0.9;
+  return scale;
+}
+
+enum class Align { kLeft, kCenter, kRight };
+
+// Draws text with its vertical middle at `y`.
+void PutText(cv::Mat& image, const std::string& text, int x, int y, double scale, const cv::Scalar& colour,
+             int thickness = 1, Align align = Align::kLeft) {
+  const cv::Size size = TextSize(text, scale, thickness);
+  int left = x;
+  if (align == Align::kCenter) left = x - size.width / 2;
+  if (align == Align::kRight) left = x - size.width;
+  cv::putText(image, text, cv::Point(left, y + size.height / 2), kFont, scale, colour, thickness, cv::LINE_AA);
+}
+
+void PutTitle(cv::Mat& image, const std::string& title) {
+  const double scale = FitScale(title, 0.8, 2, kPlotWidth - 40);
+  PutText(image, title, kPlotWidth / 2, 28, scale, kBlack, 2, Align::kCenter);
+}
+
+// Text turned 90° counter-clockwise, centred at (x, y): the y-axis label.
+void PutVerticalText(cv::Mat& image, const std::string& text, int x, int y, double scale) {
+  const cv::Size size = TextSize(text, scale, 1);
+  cv::Mat strip(size.height + 10, size.width + 4, CV_8UC3, kWhite);
+  PutText(strip, text, 2, strip.rows / 2, scale, kBlack);
+  cv::Mat turned;
+  cv::rotate(strip, turned, cv::ROTATE_90_COUNTERCLOCKWISE);
+  const cv::Rect target(x - turned.cols / 2, y - turned.rows / 2, turned.cols, turned.rows);
+  const cv::Rect clipped = target & cv::Rect(0, 0, image.cols, image.rows);
+  turned(cv::Rect(clipped.x - target.x, clipped.y - target.y, clipped.width, clipped.height))
+      .copyTo(image(clipped));
+}
+
+// Widens an empty range [v, v] so that it can be drawn.
+void WidenEmptyRange(double* lo, double* hi) {
+  if (*hi - *lo >= 1e-12 * std::max(1.0, std::abs(*lo))) return;
+  const double pad = std::abs(*lo) > 0 ? 0.1 * std::abs(*lo) : 1.0;
+  *lo -= pad;
+  *hi += pad;
+}
+
+// Tick positions at multiples of 1, 2 or 5 × 10^k inside [lo, hi] (lo < hi),
+// about `target` intervals apart.
+std::vector<double> NiceTicks(double lo, double hi, int target) {
+  const double raw = (hi - lo) / target;
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = magnitude;
+  for (double m : {1.0, 2.0, 5.0, 10.0}) {
+    step = m * magnitude;
+    if (step >= raw) break;
+  }
+  std::vector<double> ticks;
+  for (double i = std::ceil(lo / step - 1e-9); i * step <= hi + step * 1e-9; i += 1) {
+    ticks.push_back(std::abs(i) < 0.5 ? 0.0 : i * step);
+  }
+  return ticks;
+}
+
+std::string TickLabel(double value) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%g", value);
+  return buf;
+}
+
+std::string ValueLabel(float value) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.4f", value);
+  return buf;
+}
+
+// Confusion layout: square cells under the title and column names, row names
+// on the left.
+constexpr int kConfusionTop = 130;
+constexpr int kConfusionLeft = 230;
+constexpr int kConfusionBottom = 50;
+
+int ConfusionCellSize(int n) {
+  const int by_width = (kPlotWidth - kConfusionLeft - 40) / n;
+  const int by_height = (kPlotHeight - kConfusionTop - kConfusionBottom) / n;
+  return std::max(1, std::min(by_width, by_height));
+}
+
+}  // namespace
+
+std::vector<int> HeatmapRgb(double fraction) {
+  // A white-to-navy ramp (ColorBrewer "Blues" end points).
+  const double f = std::clamp(fraction, 0.0, 1.0);
+  const int light[3] = {247, 251, 255}, dark[3] = {8, 48, 107};
+  std::vector<int> rgb(3);
+  for (int i = 0; i < 3; ++i) rgb[i] = static_cast<int>(std::lround(light[i] + f * (dark[i] - light[i])));
+  return rgb;
+}
+
+std::vector<int> ImportanceBarRgb() { return {70, 130, 180}; }
+
+std::vector<int> SeriesRgb(int i) {
+  // Matplotlib's "tab10" palette: distinct under common colour blindness.
+  static const int kPalette[10][3] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44},  {214, 39, 40},
+                                      {148, 103, 189}, {140, 86, 75}, {227, 119, 194}, {127, 127, 127},
+                                      {188, 189, 34},  {23, 190, 207}};
+  const int k = ((i % 10) + 10) % 10;
+  return {kPalette[k][0], kPalette[k][1], kPalette[k][2]};
+}
+
+PixelRect ConfusionCellRect(int n_classes, int row, int col) {
+  if (n_classes < 1 || row < 0 || row >= n_classes || col < 0 || col >= n_classes) {
+    throw std::invalid_argument("confusion cell (" + std::to_string(row) + ", " + std::to_string(col) +
+                                ") is outside a " + std::to_string(n_classes) + "-class matrix");
+  }
+  const int cell = ConfusionCellSize(n_classes);
+  return PixelRect{kConfusionLeft + col * cell, kConfusionTop + row * cell, cell, cell};
+}
+
+void WriteConfusionPng(const std::string& path, const ConfusionMatrix& confusion,
+                       const std::vector<std::string>& class_names, const std::string& title) {
+  CheckPngPath(path);
+  const int n = static_cast<int>(confusion.rows());
+  if (n == 0 || confusion.cols() != n) {
+    throw std::invalid_argument(path + ": the confusion matrix must be square and non-empty, got " +
+                                std::to_string(confusion.rows()) + "x" + std::to_string(confusion.cols()));
+  }
+  if (static_cast<int>(class_names.size()) != n) {
+    throw std::invalid_argument(path + ": " + std::to_string(class_names.size()) + " class names for a " +
+                                std::to_string(n) + "-class matrix");
+  }
+  if (confusion.minCoeff() < 0) throw std::invalid_argument(path + ": the confusion matrix has a negative count");
+
+  cv::Mat image(kPlotHeight, kPlotWidth, CV_8UC3, kWhite);
+  PutTitle(image, title);
+  const int cell = ConfusionCellSize(n);
+  const int max_count = std::max(1, confusion.maxCoeff());
+  const PixelRect first = ConfusionCellRect(n, 0, 0);
+  const int grid_width = n * cell;
+  PutText(image, "Prediction", first.x + grid_width / 2, 64, 0.7, kBlack, 1, Align::kCenter);
+  PutVerticalText(image, "Truth", 60, first.y + grid_width / 2, 0.7);
+  for (int c = 0; c < n; ++c) {
+    const double scale = FitScale(class_names[c], 0.6, 1, cell - 6);
+    PutText(image, class_names[c], first.x + c * cell + cell / 2, kConfusionTop - 22, scale, kBlack, 1, Align::kCenter);
+  }
+  for (int r = 0; r < n; ++r) {
+    const double scale = FitScale(class_names[r], 0.6, 1, kConfusionLeft - 60);
+    PutText(image, class_names[r], kConfusionLeft - 10, first.y + r * cell + cell / 2, scale, kBlack, 1, Align::kRight);
+    for (int c = 0; c < n; ++c) {
+      const PixelRect rect = ConfusionCellRect(n, r, c);
+      const double fraction = static_cast<double>(confusion(r, c)) / max_count;
+      cv::rectangle(image, cv::Rect(rect.x, rect.y, rect.width, rect.height), Bgr(HeatmapRgb(fraction)), cv::FILLED);
+      const std::string count = std::to_string(confusion(r, c));
+      const double text_scale = FitScale(count, std::min(1.0, cell / 110.0), 2, cell - 8);
+      PutText(image, count, rect.x + rect.width / 2, rect.y + rect.height / 2, text_scale,
+              fraction > 0.5 ? kWhite : kBlack, 2, Align::kCenter);
+    }
+  }
+  for (int i = 0; i <= n; ++i) {  // cell borders
+    cv::line(image, {first.x, first.y + i * cell}, {first.x + grid_width, first.y + i * cell}, kAxis, 1);
+    cv::line(image, {first.x + i * cell, first.y}, {first.x + i * cell, first.y + grid_width}, kAxis, 1);
+  }
+  WritePng(path, image);
+}
+
+void WriteImportancePng(const std::string& path, const std::vector<std::pair<std::string, float>>& ranked,
+                        const std::string& title) {
+  CheckPngPath(path);
+  if (ranked.empty()) throw std::invalid_argument(path + ": no importances to plot");
+  float max_value = 0;
+  for (const auto& [name, value] : ranked) {
+    if (!std::isfinite(value) || value < 0) {
+      throw std::invalid_argument(path + ": importance of '" + name + "' must be finite and >= 0, got " +
+                                  std::to_string(value));
+    }
+    max_value = std::max(max_value, value);
+  }
+
+  cv::Mat image(kPlotHeight, kPlotWidth, CV_8UC3, kWhite);
+  PutTitle(image, title);
+  const int n = static_cast<int>(ranked.size());
+  const int top = 60, bottom = kPlotHeight - 70, right = kPlotWidth - 90;
+  int left = 0;
+  double name_scale = std::min(0.55, 0.9 * (bottom - top) / n / 22.0);
+  for (const auto& entry : ranked) left = std::max(left, TextSize(entry.first, name_scale, 1).width);
+  left = std::min(left + 20, kPlotWidth / 2);
+  const double lo = 0, hi = max_value > 0 ? max_value : 1.0;
+  const std::vector<double> ticks = NiceTicks(lo, hi, 5);
+  auto to_x = [&](double v) { return left + static_cast<int>(std::lround((v - lo) / (hi - lo) * (right - left))); };
+  for (double t : ticks) {
+    cv::line(image, {to_x(t), top}, {to_x(t), bottom}, kGrid, 1);
+    cv::line(image, {to_x(t), bottom}, {to_x(t), bottom + 5}, kAxis, 1);
+    PutText(image, TickLabel(t), to_x(t), bottom + 18, 0.45, kBlack, 1, Align::kCenter);
+  }
+  PutText(image, "variable importance", (left + right) / 2, bottom + 45, 0.6, kBlack, 1, Align::kCenter);
+  const double slot = static_cast<double>(bottom - top) / n;
+  const int bar_height = std::max(1, static_cast<int>(slot * 0.7));
+  for (int i = 0; i < n; ++i) {
+    const int middle = top + static_cast<int>(slot * (i + 0.5));
+    const int end = to_x(ranked[i].second);
+    if (end > left) {
+      cv::rectangle(image, cv::Rect(left + 1, middle - bar_height / 2, end - left, bar_height), Bgr(ImportanceBarRgb()),
+                    cv::FILLED);
+    }
+    const double scale = FitScale(ranked[i].first, name_scale, 1, left - 14);
+    PutText(image, ranked[i].first, left - 8, middle, scale, kBlack, 1, Align::kRight);
+    PutText(image, ValueLabel(ranked[i].second), end + 5, middle, std::min(0.45, name_scale), kAxis);
+  }
+  cv::line(image, {left, top}, {left, bottom}, kAxis, 1);
+  cv::line(image, {left, bottom}, {right, bottom}, kAxis, 1);
+  WritePng(path, image);
+}
+
+void WriteLinePlotPng(const std::string& path, const std::string& title, const std::string& x_label,
+                      const std::string& y_label, const std::vector<LineSeries>& series) {
+  CheckPngPath(path);
+  if (series.empty()) throw std::invalid_argument(path + ": no series to plot");
+  double x_lo = INFINITY, x_hi = -INFINITY, y_lo = INFINITY, y_hi = -INFINITY;
+  for (const LineSeries& s : series) {
+    if (s.x.empty() || s.x.size() != s.y.size()) {
+      throw std::invalid_argument(path + ": series '" + s.name + "' has " + std::to_string(s.x.size()) + " x and " +
+                                  std::to_string(s.y.size()) + " y values; need the same number, >= 1");
+    }
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
+        throw std::invalid_argument(path + ": series '" + s.name + "' point " + std::to_string(i) + " is not finite");
+      }
+      x_lo = std::min(x_lo, s.x[i]);
+      x_hi = std::max(x_hi, s.x[i]);
+      y_lo = std::min(y_lo, s.y[i]);
+      y_hi = std::max(y_hi, s.y[i]);
+    }
+  }
+
+  // Pad the data range so that markers clear the axes.
+  WidenEmptyRange(&x_lo, &x_hi);
+  WidenEmptyRange(&y_lo, &y_hi);
+  const double x_pad = 0.03 * (x_hi - x_lo), y_pad = 0.03 * (y_hi - y_lo);
+  x_lo -= x_pad;
+  x_hi += x_pad;
+  y_lo -= y_pad;
+  y_hi += y_pad;
+
+  cv::Mat image(kPlotHeight, kPlotWidth, CV_8UC3, kWhite);
+  PutTitle(image, title);
+  // The legend takes a column right of the plot, so it never hides a line.
+  constexpr double kLegendScale = 0.5;
+  int legend_text = 0;
+  for (const LineSeries& s : series) legend_text = std::max(legend_text, TextSize(s.name, kLegendScale, 1).width);
+  const int legend_width = std::min(legend_text, 260) + 50;
+  const int left = 100, right = kPlotWidth - legend_width - 30, top = 60, bottom = kPlotHeight - 80;
+  const std::vector<double> x_ticks = NiceTicks(x_lo, x_hi, 8);
+  const std::vector<double> y_ticks = NiceTicks(y_lo, y_hi, 6);
+  auto to_px = [&](double x, double y) {
+    return cv::Point(left + static_cast<int>(std::lround((x - x_lo) / (x_hi - x_lo) * (right - left))),
+                     bottom - static_cast<int>(std::lround((y - y_lo) / (y_hi - y_lo) * (bottom - top))));
+  };
+  for (double t : x_ticks) {
+    const cv::Point p = to_px(t, y_lo);
+    cv::line(image, {p.x, top}, {p.x, bottom}, kGrid, 1);
+    cv::line(image, {p.x, bottom}, {p.x, bottom + 5}, kAxis, 1);
+    PutText(image, TickLabel(t), p.x, bottom + 18, 0.45, kBlack, 1, Align::kCenter);
+  }
+  for (double t : y_ticks) {
+    const cv::Point p = to_px(x_lo, t);
+    cv::line(image, {left, p.y}, {right, p.y}, kGrid, 1);
+    cv::line(image, {left - 5, p.y}, {left, p.y}, kAxis, 1);
+    PutText(image, TickLabel(t), left - 9, p.y, 0.45, kBlack, 1, Align::kRight);
+  }
+  cv::rectangle(image, cv::Rect(left, top, right - left + 1, bottom - top + 1), kAxis, 1);
+  PutText(image, x_label, (left + right) / 2, bottom + 48, 0.6, kBlack, 1, Align::kCenter);
+  PutVerticalText(image, y_label, 22, (top + bottom) / 2, 0.6);
+
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const cv::Scalar colour = Bgr(SeriesRgb(static_cast<int>(k)));
+    const LineSeries& s = series[k];
+    for (std::size_t i = 1; i < s.x.size(); ++i) {
+      cv::line(image, to_px(s.x[i - 1], s.y[i - 1]), to_px(s.x[i], s.y[i]), colour, 2, cv::LINE_AA);
+    }
+    for (std::size_t i = 0; i < s.x.size(); ++i) cv::circle(image, to_px(s.x[i], s.y[i]), 4, colour, cv::FILLED, cv::LINE_AA);
+  }
+
+  const int row_height = 22;
+  const cv::Rect box(right + 15, top, legend_width, row_height * static_cast<int>(series.size()) + 8);
+  cv::rectangle(image, box, kAxis, 1);
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const int y = box.y + 4 + row_height * static_cast<int>(k) + row_height / 2;
+    const cv::Scalar colour = Bgr(SeriesRgb(static_cast<int>(k)));
+    cv::line(image, {box.x + 8, y}, {box.x + 34, y}, colour, 2, cv::LINE_AA);
+    cv::circle(image, {box.x + 21, y}, 4, colour, cv::FILLED, cv::LINE_AA);
+    const double scale = FitScale(series[k].name, kLegendScale, 1, legend_width - 48);
+    PutText(image, series[k].name, box.x + 42, y, scale, kBlack);
+  }
+  WritePng(path, image);
+}
+
+}  // namespace agpush::learning
