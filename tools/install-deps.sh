@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Installs every Debian package agpush needs to build, test and benchmark.
+# Installs every Debian package agpush needs to build, test and benchmark
+# (python3-sklearn and r-cran-ranger are the baselines of
+# tools/bench/rf_compare.sh).
 # Idempotent: packages already present are skipped, and `apt-get update` runs
 # at most once, only when something is missing.
 set -euo pipefail
@@ -15,6 +17,8 @@ PACKAGES=(
   libyaml-cpp-dev
   libgtest-dev libgmock-dev
   libbenchmark-dev
+  python3-sklearn
+  r-cran-ranger
 )
 
 missing=()

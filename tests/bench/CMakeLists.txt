@@ -10,3 +10,9 @@ add_executable(features_bench features_bench.cc)
 agpush_set_target_defaults(features_bench)
 target_link_libraries(features_bench PRIVATE agpush::features agpush_bench_support)
 target_compile_definitions(features_bench PRIVATE AGPUSH_SHARED_DIR="${AGPUSH_SHARED_DIR}")
+
+# The agpush side of tools/bench/rf_compare.sh (RTrees vs scikit-learn and
+# ranger on the same CSV matrices).
+add_executable(rf_bench rf_bench.cc)
+agpush_set_target_defaults(rf_bench)
+target_link_libraries(rf_bench PRIVATE agpush::learning)

@@ -22,8 +22,8 @@
 namespace agpush::learning {
 
 /// Where variable importance comes from. OpenCV's out-of-bag permutation
-/// importance is costly (about 4.5 s per 584-dim fit of 134 samples against
-/// 0.33 s without it), hence the default of one extra fit.
+/// importance is costly (about ten times a plain fit: 3.5 s against 0.36 s
+/// for 500 trees on 134 × 584), hence the default of one extra fit.
 enum class ImportanceMode {
   kNone,     ///< none; CvResult::importance is empty
   kFullFit,  ///< one extra fit on the whole dataset (seed FitSeed(seed, fit_key, -1, -1))

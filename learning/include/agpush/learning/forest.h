@@ -41,7 +41,7 @@ struct ForestOptions {
   int max_depth = 0;               ///< 0 = as deep as the backend allows (RTrees: 25), else 1..25
   int min_samples_per_node = 1;    ///< a node with fewer samples is not split, >= 1
   int mtry = 0;                    ///< features tried per split; 0 = floor(sqrt(d)), else 1..d
-  bool compute_importance = false; ///< out-of-bag permutation importance (RTrees: ~14x the fit time)
+  bool compute_importance = false; ///< out-of-bag permutation importance (RTrees: ~10x the fit time)
   void Validate() const;           ///< throws std::invalid_argument naming the bad field
 };
 
