@@ -27,9 +27,11 @@ find_package(yaml-cpp REQUIRED)
 # doubles, and float32 rounding at 1 m from the origin is ~0.1 um per step.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(AgpushOpenCV REQUIRED COMPONENTS core imgproc imgcodecs ml)
 
 add_subdirectory(features)
 add_subdirectory(sim)
+add_subdirectory(learning)
 add_subdirectory(tools)
 
 if(AGPUSH_BUILD_TESTS)
@@ -48,4 +50,5 @@ write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/agpushConfigVersio
   COMPATIBILITY SameMinorVersion)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/agpushConfig.cmake"
               "${CMAKE_CURRENT_BINARY_DIR}/agpushConfigVersion.cmake"
+              cmake/FindAgpushOpenCV.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/agpush)
