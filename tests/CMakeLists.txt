@@ -14,11 +14,8 @@ target_compile_definitions(agpush_test_support PRIVATE
 include(GoogleTest)
 add_subdirectory(features)
 add_subdirectory(sim)
-<<<<<<< HEAD
-add_subdirectory(pipeline)
-=======
 add_subdirectory(learning)
->>>>>>> learning
+add_subdirectory(pipeline)
 add_subdirectory(e2e)
 if(AGPUSH_BUILD_BENCHMARKS)
   add_subdirectory(bench)
