@@ -1,0 +1,35 @@
+# The paper's human push dataset (Table I of the paper, Sec. IV-A) in
+# simulation: six household objects, 134 straight pushes away from the
+# camera, arranged object by object and push category by push category so
+# that the labels the physics produces come out close to Table I.
+# Categories, as seen from the camera: top/bottom/centre aim at 85/15/50 %
+# of the object's height, left/right at its sides (right side → it turns
+# left). The flat book and cookie pack cannot topple.
+name: paper
+seed: 1
+catalogue: ../assets/objects.yaml
+samples:
+  - {object: cookie_pack, pose: flat, pushes: {centre: 6, right: 6, left: 6}}
+  - {object: marshmallow_box, pose: upright, pushes: {top: 12, bottom: 9, right: 6, left: 6}}
+  - {object: biscuit_box, pose: upright, pushes: {top: 12, bottom: 9, right: 6, left: 6}}
+  - {object: book, pose: flat, pushes: {centre: 6, right: 6, left: 6}}
+  - {object: yoghurt_bottle, pose: upright, pushes: {top: 6, bottom: 6, right: 3, left: 3}}
+  # The mug's handle turned away from the camera (yaw 90°), so that its
+  # silhouette is centred on its body. Being squat, it slides rather than tips
+  # when pushed high: Table I's three cup topples are not reproduced.
+  - {object: coffee_cup, pose: upright, pushes: {top: 3, bottom: 6, right: 5}, start: {yaw_deg: [82, 98]}}
+start:
+  x: [-0.04, 0.04]
+  y: [0.74, 0.80]
+  yaw_deg: [-8, 8]
+push:
+  speed: [0.12, 0.18]
+  distance_past_contact: [0.10, 0.14]
+  approach_distance: 0.03
+  direction_jitter_deg: 2
+  lateral_jitter: 0.004
+  vertical_jitter: 0.004
+camera:
+  height: 0.6
+  look_at_distance: 0.75
+noise: {model: kinect-v1, scale: 1.0}
