@@ -21,6 +21,11 @@ find_package(PCL 1.12 REQUIRED COMPONENTS common io features filters kdtree sear
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 find_package(assimp REQUIRED)
+find_package(PkgConfig REQUIRED)
+# OSMesa exports the gl* entry points itself; libGL is never linked, so
+# nothing needs a display (or GLX) at run time.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(AgpushOpenCV REQUIRED COMPONENTS core imgcodecs)
 
 add_subdirectory(features)
 add_subdirectory(sim)
@@ -42,4 +47,5 @@ write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/agpushConfigVersio
   COMPATIBILITY SameMinorVersion)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/agpushConfig.cmake"
               "${CMAKE_CURRENT_BINARY_DIR}/agpushConfigVersion.cmake"
+              cmake/FindAgpushOpenCV.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/agpush)

@@ -1,6 +1,9 @@
 agpush_add_library(sim SOURCES
+  src/camera.cc
+  src/depth_image.cc
   src/mesh.cc
+  src/primitive_meshes.cc
 )
 target_link_libraries(agpush_sim
   PUBLIC agpush::features Eigen3::Eigen
-  PRIVATE assimp::assimp)
+  PRIVATE assimp::assimp agpush_opencv::imgcodecs)

@@ -1,3 +1,4 @@
-foreach(name mesh)
+foreach(name mesh camera primitive_meshes)
   agpush_add_test(${name} LIBS agpush::sim)
 endforeach()
+agpush_add_test(depth_image LIBS agpush::sim agpush_opencv::imgcodecs)
