@@ -2,6 +2,7 @@ agpush_add_library(sim SOURCES
   src/back_projection.cc
   src/camera.cc
   src/depth_image.cc
+  src/depth_noise.cc
   src/depth_renderer.cc
   src/mesh.cc
   src/primitive_meshes.cc

@@ -1,0 +1,104 @@
+#pragma once
+/// @file
+/// Depth-sensor noise models applied to rendered depth images, seeded by the
+/// caller.
+///
+/// - `none`: the rendered depth unchanged.
+/// - `gaussian`: lateral jitter (each pixel takes the depth of a pixel drawn
+///   around it, σ = lateral_sigma_px) then axial noise
+///   σ_z(z) = 0.0012 + 0.0019 (z - 0.4)² m (Nguyen, Izadi & Lovell 2012,
+///   "Modeling Kinect sensor noise for improved 3D reconstruction and
+///   tracking", 3DIMPVT).
+/// - `kinect-v1` (default): a structured-light model of the Kinect v1. The IR
+///   projector sits `baseline` to the right of the IR camera (+x_C), as on the
+///   sensor bar; disparity d = fx · baseline / z.
+///   1. Projector shadows: a pixel whose surface point the projector cannot
+///      see (found by rendering the scene from the projector) is invalid.
+///   2. Edge dropout: a pixel within edge_window_px of a disparity jump larger
+///      than edge_disparity_jump_px, or of an invalid pixel, drops out with
+///      probability edge_dropout_probability (the correlation window of the
+///      sensor straddles two surfaces there).
+///   3. Disparity noise σ = disparity_sigma_px, then quantisation of the
+///      disparity to disparity_step_px (1/8 px on the Kinect), giving the
+///      depth steps z² · step / (fx · baseline) of real Kinect data.
+///   Depths that leave [near, far] become invalid.
+///   The model follows the structure described for BlenSor (Gschwandtner et
+///   al. 2011) and render_kinect (Bohg et al. 2014); the code is agpush's own.
+///
+/// `noise_scale` multiplies every random part: the σ's and the dropout
+/// probability (clamped to 1). noise_scale = 0 keeps only the deterministic
+/// parts (shadows, quantisation).
+///
+/// Determinism: the same clean inputs, options and generator state give a
+/// bit-identical image. Normal deviates come from Marsaglia's polar method on
+/// the raw mt19937_64 output (not std::normal_distribution), so they do not
+/// depend on the standard library.
+
+#include "agpush/sim/camera.h"
+#include "agpush/sim/depth_image.h"
+#include "agpush/sim/depth_renderer.h"
+
+#include <Eigen/Geometry>
+
+#include <random>
+#include <string>
+#include <vector>
+
+namespace agpush::sim {
+
+enum class NoiseModel { kNone, kGaussian, kKinectV1 };
+
+/// "none", "gaussian", "kinect-v1".
+std::string ToString(NoiseModel model);
+/// The inverse of ToString; throws std::invalid_argument naming the word and
+/// the accepted ones. (Named after the type rather than a bare FromString so
+/// that other enums' parsers in agpush::sim cannot clash with it.)
+NoiseModel NoiseModelFromString(const std::string& word);
+
+struct NoiseOptions {
+  NoiseModel model = NoiseModel::kKinectV1;
+  double noise_scale = 1.0;  ///< multiplies every random part, >= 0
+
+  // gaussian: σ_z(z) = axial_sigma_base + axial_sigma_quadratic (z - axial_sigma_z0)² [m]
+  double axial_sigma_base = 0.0012;       ///< [m], >= 0
+  double axial_sigma_quadratic = 0.0019;  ///< [1/m], >= 0
+  double axial_sigma_z0 = 0.4;            ///< [m]
+  double lateral_sigma_px = 0.8;          ///< lateral jitter σ [px], >= 0 (Nguyen et al.: ~0.8 px)
+
+  // kinect-v1
+  double baseline = 0.075;               ///< IR camera to projector along +x_C [m], > 0
+  double disparity_step_px = 0.125;      ///< disparity quantisation [px], > 0 (Kinect v1: 1/8 px)
+  /// Disparity noise σ [px], >= 0; 1/16 px gives σ_z ≈ 1.5 mm at 1 m with
+  /// the default camera, the size Nguyen et al. measured.
+  double disparity_sigma_px = 0.0625;
+  double shadow_tolerance = 0.01;        ///< a surface this much behind the projector's view is still lit [m], >= 0
+  double edge_disparity_jump_px = 1.0;   ///< disparity step between neighbours that makes an edge [px], > 0
+  int edge_window_px = 2;                ///< half-width of the dropout band around edges [px], >= 0
+  double edge_dropout_probability = 0.5; ///< in [0, 1]
+
+  void Validate() const;  ///< throws std::invalid_argument naming the bad field
+};
+
+/// The IR projector's pose: X_WC moved by `baseline` along the camera's x axis,
+/// same orientation.
+Eigen::Isometry3d ProjectorPose(const Eigen::Isometry3d& X_WC, const NoiseOptions& options);
+
+/// The projector's view: the camera's intrinsics widened on both sides by the
+/// largest disparity (at `near`), so every point the camera can measure falls
+/// inside it, with a near limit low enough to see any occluder in front.
+CameraIntrinsics ProjectorIntrinsics(const CameraIntrinsics& camera, const NoiseOptions& options);
+
+/// Applies options.model to a clean depth image rendered with `camera`.
+/// kinect-v1 needs `projector_depth`, the clean scene rendered from
+/// ProjectorPose through ProjectorIntrinsics; the other models ignore it (an
+/// empty image is fine). Throws std::invalid_argument for bad options or
+/// mismatched image sizes.
+DepthImage ApplyDepthNoise(const DepthImage& clean, const DepthImage& projector_depth, const CameraIntrinsics& camera,
+                           const NoiseOptions& options, std::mt19937_64& rng);
+
+/// Renders the scene with the renderer's intrinsics and applies the noise
+/// model (rendering the projector view too for kinect-v1).
+DepthImage RenderNoisyDepth(DepthRenderer& renderer, const std::vector<RenderItem>& items,
+                            const Eigen::Isometry3d& X_WC, const NoiseOptions& options, std::mt19937_64& rng);
+
+}  // namespace agpush::sim

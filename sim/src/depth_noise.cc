@@ -1,0 +1,328 @@
+#include "agpush/sim/depth_noise.h"
+
+#include "checks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+
+namespace agpush::sim {
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+void Require(bool ok, const char* field, const char* rule, double value) {
+  detail::Require(ok, "noise options", field, rule, value);
+}
+
+// The per-pixel deviates. One call to the caller's mt19937_64 seeds a local
+// xoshiro256+ generator (state filled by splitmix64), so that (a) the
+// caller's stream advances by one draw per image whatever the image holds,
+// and (b) the hundreds of thousands of draws per image cost ~1 ns each.
+// Both algorithms are Vigna's (public domain descriptions; xoshiro by Blackman
+// & Vigna 2018); they are written out here, not copied. Normals use
+// Marsaglia's polar method on these uniforms, not std::normal_distribution,
+// so a seed gives the same image with any standard library.
+class Deviates {
+ public:
+  explicit Deviates(std::mt19937_64& rng) {
+    std::uint64_t x = rng();
+    for (auto& word : s_) word = SplitMix64(&x);
+  }
+
+  double Uniform() { return static_cast<double>(Next() >> 11) * 0x1.0p-53; }  // [0, 1)
+
+  // Marsaglia's polar method; the second value of each pair is kept.
+  double Normal() {
+    if (has_spare_) {
+      has_spare_ = false;
+      return spare_;
+    }
+    double x, y, r2;
+    do {
+      x = 2.0 * Uniform() - 1.0;
+      y = 2.0 * Uniform() - 1.0;
+      r2 = x * x + y * y;
+    } while (r2 >= 1.0 || r2 == 0.0);
+    const double f = std::sqrt(-2.0 * std::log(r2) / r2);
+    spare_ = y * f;
+    has_spare_ = true;
+    return x * f;
+  }
+
+ private:
+  static std::uint64_t SplitMix64(std::uint64_t* x) {
+    std::uint64_t z = (*x += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  static std::uint64_t Rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+  std::uint64_t Next() {  // xoshiro256+: the top 53 bits are used, which are its strong ones
+    const std::uint64_t result = s_[0] + s_[3];
+    const std::uint64_t t = s_[1] << 17;
+    s_[2] ^= s_[0];
+    s_[3] ^= s_[1];
+    s_[1] ^= s_[2];
+    s_[0] ^= s_[3];
+    s_[2] ^= t;
+    s_[3] = Rotl(s_[3], 45);
+    return result;
+  }
+
+  std::uint64_t s_[4];
+  bool has_spare_ = false;
+  double spare_ = 0;
+};
+
+// Nearest integer of x (halves away from zero), without a libm call.
+inline long long RoundToInt(double x) { return static_cast<long long>(x < 0 ? x - 0.5 : x + 0.5); }
+
+std::size_t Index(int u, int v, int width) {
+  return static_cast<std::size_t>(v) * static_cast<std::size_t>(width) + static_cast<std::size_t>(u);
+}
+
+void ClampToRange(DepthImage* image, const CameraIntrinsics& camera) {
+  const float near = static_cast<float>(camera.near), far = static_cast<float>(camera.far);
+  for (float& z : image->z) {
+    if (!(z >= near && z <= far)) z = kNaN;
+  }
+}
+
+DepthImage Gaussian(const DepthImage& clean, const CameraIntrinsics& camera, const NoiseOptions& o, Deviates& rand) {
+  DepthImage out = clean;
+  const double lateral = o.lateral_sigma_px * o.noise_scale;
+  if (lateral > 0) {
+    for (int v = 0; v < clean.height; ++v) {
+      for (int u = 0; u < clean.width; ++u) {
+        const double du = rand.Normal() * lateral, dv = rand.Normal() * lateral;
+        const int su = static_cast<int>(std::clamp<long long>(RoundToInt(u + du), 0, clean.width - 1));
+        const int sv = static_cast<int>(std::clamp<long long>(RoundToInt(v + dv), 0, clean.height - 1));
+        out.z[Index(u, v, clean.width)] = clean.z[Index(su, sv, clean.width)];
+      }
+    }
+  }
+  if (o.noise_scale > 0) {
+    for (float& z : out.z) {
+      if (std::isnan(z)) continue;
+      const double dz = z - o.axial_sigma_z0;
+      const double sigma = (o.axial_sigma_base + o.axial_sigma_quadratic * dz * dz) * o.noise_scale;
+      z = static_cast<float>(z + rand.Normal() * sigma);
+    }
+  }
+  ClampToRange(&out, camera);
+  return out;
+}
+
+// Step 1 of kinect-v1: pixels whose surface point the projector cannot see.
+void RemoveProjectorShadows(const DepthImage& projector, const CameraIntrinsics& camera, const NoiseOptions& o,
+                            DepthImage* image) {
+  const CameraIntrinsics pk = ProjectorIntrinsics(camera, o);
+  const float tolerance = static_cast<float>(o.shadow_tolerance);
+  const double fb = pk.fx * o.baseline;
+  for (int v = 0; v < image->height; ++v) {
+    // The projector has the camera's orientation and sits on its x axis, so a
+    // point keeps its z and its image row; only the column moves, by the
+    // disparity fx · baseline / z.
+    const double vp = pk.fy * (v - camera.cy) / camera.fy + pk.cy;
+    const long long row = RoundToInt(vp);
+    float* z_row = image->z.data() + Index(0, v, image->width);
+    if (row < 0 || row >= pk.height) {
+      std::fill(z_row, z_row + image->width, kNaN);
+      continue;
+    }
+    const float* lit = projector.z.data() + Index(0, static_cast<int>(row), pk.width);
+    for (int u = 0; u < image->width; ++u) {
+      float& z = z_row[u];
+      if (std::isnan(z)) continue;
+      const double up = pk.fx * (u - camera.cx) / camera.fx + pk.cx - fb / z;
+      if (!(up >= 0 && up < pk.width - 1)) {
+        z = kNaN;  // outside the projector's view
+        continue;
+      }
+      const auto u0 = static_cast<std::size_t>(up);
+      // The farther of the two projector pixels around the point decides, so
+      // that a surface sampled between two pixels is never shadowed by itself.
+      const float a = lit[u0], b = lit[u0 + 1];
+      if (std::isnan(a) || std::isnan(b)) continue;  // nothing in front there
+      if (z > std::max(a, b) + tolerance) z = kNaN;
+    }
+  }
+}
+
+// Marks every pixel within `radius` (Chebyshev distance) of a marked pixel:
+// a square dilation done as two running-window passes.
+void Dilate(int width, int height, int radius, std::vector<std::uint8_t>* mask) {
+  if (radius <= 0) return;
+  std::vector<std::uint8_t> rows(mask->size(), 0);
+  for (int v = 0; v < height; ++v) {
+    const std::uint8_t* in = mask->data() + Index(0, v, width);
+    std::uint8_t* out = rows.data() + Index(0, v, width);
+    int last = -radius - 1;  // column of the latest mark seen so far
+    for (int u = 0; u < width + radius; ++u) {
+      if (u < width && in[u]) last = u;
+      const int target = u - radius;  // its window [target - r, target + r] ends at u
+      if (target >= 0 && last >= target - radius) out[target] = 1;
+    }
+  }
+  for (int u = 0; u < width; ++u) {
+    int last = -radius - 1;
+    for (int v = 0; v < height + radius; ++v) {
+      if (v < height && rows[Index(u, v, width)]) last = v;
+      const int target = v - radius;
+      if (target >= 0) (*mask)[Index(u, target, width)] = last >= target - radius ? 1 : 0;
+    }
+  }
+}
+
+// Steps 2 and 3 of kinect-v1: random dropout in a band around disparity
+// edges, then noisy disparity quantised to the sensor's sub-pixel step. The
+// image holds disparity [px] in between (NaN stays NaN).
+void DropOutAndQuantise(const CameraIntrinsics& camera, const NoiseOptions& o, Deviates& rand, DepthImage* image) {
+  const int w = image->width, h = image->height;
+  const double fb = camera.fx * o.baseline;
+  std::vector<float>& disparity = image->z;
+  for (float& z : disparity) z = static_cast<float>(fb / z);
+
+  const double p = std::min(1.0, o.edge_dropout_probability * o.noise_scale);
+  std::vector<std::uint8_t> band;
+  if (p > 0) {
+    band.assign(disparity.size(), 0);
+    const auto jump = static_cast<float>(o.edge_disparity_jump_px);
+    auto is_edge = [&](float a, float b) {
+      if (std::isnan(a) || std::isnan(b)) return std::isnan(a) != std::isnan(b);
+      return std::abs(a - b) > jump;
+    };
+    const auto stride = static_cast<std::size_t>(w);
+    for (int v = 0; v < h; ++v) {
+      for (int u = 0; u < w; ++u) {
+        const std::size_t i = Index(u, v, w);
+        if (u + 1 < w && is_edge(disparity[i], disparity[i + 1])) band[i] = band[i + 1] = 1;
+        if (v + 1 < h && is_edge(disparity[i], disparity[i + stride])) band[i] = band[i + stride] = 1;
+      }
+    }
+    Dilate(w, h, o.edge_window_px, &band);
+  }
+
+  const double sigma = o.disparity_sigma_px * o.noise_scale;
+  const double step = o.disparity_step_px;
+  for (std::size_t i = 0; i < disparity.size(); ++i) {
+    float& value = disparity[i];
+    if (std::isnan(value)) continue;
+    if (!band.empty() && band[i] && rand.Uniform() < p) {
+      value = kNaN;
+      continue;
+    }
+    double d = value;
+    if (sigma > 0) d += rand.Normal() * sigma;
+    const long long steps = RoundToInt(d / step);
+    value = steps > 0 ? static_cast<float>(fb / (static_cast<double>(steps) * step)) : kNaN;
+  }
+}
+
+void CheckSize(const DepthImage& image, const CameraIntrinsics& k, const char* what) {
+  if (image.width != k.width || image.height != k.height ||
+      image.z.size() != static_cast<std::size_t>(k.width) * static_cast<std::size_t>(k.height)) {
+    throw std::invalid_argument(std::string("depth noise: the ") + what + " is " + std::to_string(image.width) + "x" +
+                                std::to_string(image.height) + " (" + std::to_string(image.z.size()) +
+                                " values), expected " + std::to_string(k.width) + "x" + std::to_string(k.height));
+  }
+}
+
+}  // namespace
+
+std::string ToString(NoiseModel model) {
+  switch (model) {
+    case NoiseModel::kNone:
+      return "none";
+    case NoiseModel::kGaussian:
+      return "gaussian";
+    case NoiseModel::kKinectV1:
+      return "kinect-v1";
+  }
+  throw std::invalid_argument("noise model: unknown enum value " + std::to_string(static_cast<int>(model)));
+}
+
+NoiseModel NoiseModelFromString(const std::string& word) {
+  for (NoiseModel m : {NoiseModel::kNone, NoiseModel::kGaussian, NoiseModel::kKinectV1}) {
+    if (ToString(m) == word) return m;
+  }
+  throw std::invalid_argument("noise model: unknown name '" + word + "' (expected none, gaussian or kinect-v1)");
+}
+
+void NoiseOptions::Validate() const {
+  Require(model == NoiseModel::kNone || model == NoiseModel::kGaussian || model == NoiseModel::kKinectV1, "model",
+          "none, gaussian or kinect-v1", static_cast<int>(model));
+  Require(std::isfinite(noise_scale) && noise_scale >= 0, "noise_scale", "finite and >= 0", noise_scale);
+  Require(std::isfinite(axial_sigma_base) && axial_sigma_base >= 0, "axial_sigma_base", ">= 0", axial_sigma_base);
+  Require(std::isfinite(axial_sigma_quadratic) && axial_sigma_quadratic >= 0, "axial_sigma_quadratic", ">= 0",
+          axial_sigma_quadratic);
+  Require(std::isfinite(axial_sigma_z0), "axial_sigma_z0", "finite", axial_sigma_z0);
+  Require(std::isfinite(lateral_sigma_px) && lateral_sigma_px >= 0, "lateral_sigma_px", ">= 0", lateral_sigma_px);
+  Require(std::isfinite(baseline) && baseline > 0, "baseline", "> 0", baseline);
+  Require(std::isfinite(disparity_step_px) && disparity_step_px > 0, "disparity_step_px", "> 0", disparity_step_px);
+  Require(std::isfinite(disparity_sigma_px) && disparity_sigma_px >= 0, "disparity_sigma_px", ">= 0",
+          disparity_sigma_px);
+  Require(std::isfinite(shadow_tolerance) && shadow_tolerance >= 0, "shadow_tolerance", ">= 0", shadow_tolerance);
+  Require(std::isfinite(edge_disparity_jump_px) && edge_disparity_jump_px > 0, "edge_disparity_jump_px", "> 0",
+          edge_disparity_jump_px);
+  Require(edge_window_px >= 0 && edge_window_px <= 50, "edge_window_px", "in [0, 50]", edge_window_px);
+  Require(edge_dropout_probability >= 0 && edge_dropout_probability <= 1, "edge_dropout_probability", "in [0, 1]",
+          edge_dropout_probability);
+}
+
+Eigen::Isometry3d ProjectorPose(const Eigen::Isometry3d& X_WC, const NoiseOptions& options) {
+  Eigen::Isometry3d X_WP = X_WC;
+  X_WP.translation() += X_WC.linear().col(0) * options.baseline;
+  return X_WP;
+}
+
+CameraIntrinsics ProjectorIntrinsics(const CameraIntrinsics& camera, const NoiseOptions& options) {
+  camera.Validate();
+  // Seen from the projector (to the camera's right), a point appears
+  // fx · baseline / z pixels further left: widen the image on that side only.
+  const int margin = static_cast<int>(std::ceil(camera.fx * options.baseline / camera.near)) + 2;
+  CameraIntrinsics p = camera;
+  p.width = camera.width + margin;
+  p.cx = camera.cx + margin;
+  p.near = std::min(0.01, 0.5 * camera.near);
+  p.far = camera.far + options.shadow_tolerance + 0.01;
+  return p;
+}
+
+DepthImage ApplyDepthNoise(const DepthImage& clean, const DepthImage& projector_depth, const CameraIntrinsics& camera,
+                           const NoiseOptions& options, std::mt19937_64& rng) {
+  options.Validate();
+  camera.Validate();
+  CheckSize(clean, camera, "clean depth image");
+  Deviates rand(rng);
+  switch (options.model) {
+    case NoiseModel::kNone:
+      return clean;
+    case NoiseModel::kGaussian:
+      return Gaussian(clean, camera, options, rand);
+    case NoiseModel::kKinectV1: {
+      CheckSize(projector_depth, ProjectorIntrinsics(camera, options), "projector depth image");
+      DepthImage out = clean;
+      RemoveProjectorShadows(projector_depth, camera, options, &out);
+      DropOutAndQuantise(camera, options, rand, &out);
+      ClampToRange(&out, camera);
+      return out;
+    }
+  }
+  throw std::invalid_argument("depth noise: unknown model");
+}
+
+DepthImage RenderNoisyDepth(DepthRenderer& renderer, const std::vector<RenderItem>& items,
+                            const Eigen::Isometry3d& X_WC, const NoiseOptions& options, std::mt19937_64& rng) {
+  options.Validate();
+  const DepthImage clean = renderer.Render(items, X_WC);
+  if (options.model != NoiseModel::kKinectV1) return ApplyDepthNoise(clean, DepthImage{}, renderer.intrinsics(), options, rng);
+  const CameraIntrinsics projector = ProjectorIntrinsics(renderer.intrinsics(), options);
+  const DepthImage lit = renderer.Render(items, ProjectorPose(X_WC, options), projector);
+  return ApplyDepthNoise(clean, lit, renderer.intrinsics(), options, rng);
+}
+
+}  // namespace agpush::sim

@@ -1,0 +1,348 @@
+#include "agpush/sim/depth_noise.h"
+
+#include "agpush/sim/primitive_meshes.h"
+#include "scene_truth.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <set>
+
+namespace agpush::sim {
+namespace {
+
+DepthImage Constant(const CameraIntrinsics& k, float z) {
+  DepthImage image = MakeInvalidDepthImage(k.width, k.height);
+  std::fill(image.z.begin(), image.z.end(), z);
+  return image;
+}
+
+// The projector view of a scene with nothing in front of anything: no shadows.
+DepthImage Unlit(const CameraIntrinsics& k, const NoiseOptions& o) {
+  const CameraIntrinsics p = ProjectorIntrinsics(k, o);
+  return MakeInvalidDepthImage(p.width, p.height);
+}
+
+struct Stats {
+  double mean = 0, sd = 0;
+  int count = 0;
+};
+
+Stats Measure(const DepthImage& image) {
+  double sum = 0, sum2 = 0;
+  int n = 0;
+  for (float z : image.z) {
+    if (std::isnan(z)) continue;
+    sum += z;
+    sum2 += static_cast<double>(z) * z;
+    ++n;
+  }
+  const double mean = sum / n;
+  return {mean, std::sqrt(sum2 / n - mean * mean), n};
+}
+
+bool BitIdentical(const DepthImage& a, const DepthImage& b) {
+  return a.width == b.width && a.height == b.height && a.z.size() == b.z.size() &&
+         std::memcmp(a.z.data(), b.z.data(), a.z.size() * sizeof(float)) == 0;
+}
+
+double Phi(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
+
+TEST(NoiseModel, NamesRoundTrip) {
+  for (NoiseModel m : {NoiseModel::kNone, NoiseModel::kGaussian, NoiseModel::kKinectV1})
+    EXPECT_EQ(NoiseModelFromString(ToString(m)), m);
+  EXPECT_EQ(ToString(NoiseModel::kKinectV1), "kinect-v1");
+  EXPECT_EQ(NoiseOptions{}.model, NoiseModel::kKinectV1);  // the default
+  try {
+    NoiseModelFromString("kinect");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "noise model: unknown name 'kinect' (expected none, gaussian or kinect-v1)");
+  }
+}
+
+TEST(NoiseOptions, BadValuesNameTheField) {
+  auto error = [](const NoiseOptions& o) -> std::string {
+    try {
+      o.Validate();
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  NoiseOptions o;
+  EXPECT_EQ(error(o), "");
+  o.noise_scale = -1;
+  EXPECT_EQ(error(o), "noise options: noise_scale must be finite and >= 0, got -1");
+  o = {};
+  o.baseline = 0;
+  EXPECT_EQ(error(o), "noise options: baseline must be > 0, got 0");
+  o = {};
+  o.edge_dropout_probability = 1.5;
+  EXPECT_EQ(error(o), "noise options: edge_dropout_probability must be in [0, 1], got 1.5");
+  o = {};
+  o.disparity_step_px = 0;
+  EXPECT_EQ(error(o), "noise options: disparity_step_px must be > 0, got 0");
+}
+
+TEST(DepthNoise, NoneLeavesTheImageUnchanged) {
+  const CameraIntrinsics k;
+  DepthImage clean = Constant(k, 1.234f);
+  clean.z[17] = NAN;
+  NoiseOptions o;
+  o.model = NoiseModel::kNone;
+  std::mt19937_64 rng(1);
+  EXPECT_TRUE(BitIdentical(ApplyDepthNoise(clean, DepthImage{}, k, o, rng), clean));
+}
+
+// σ_z measured on a rendered flat wall facing the camera (z-depth constant).
+TEST(DepthNoise, GaussianAxialSigmaFollowsNguyenOnAFlatPlane) {
+  const CameraIntrinsics k;
+  DepthRendererOptions ro;
+  ro.draw_table = false;
+  DepthRenderer renderer(k, ro);
+  const Eigen::Isometry3d X_WC = LookAtCameraPose(Eigen::Vector3d(0, 0, 0.5), Eigen::Vector3d(0, 1, 0.5));
+  const TriangleMesh wall = MakeBoxMesh(Eigen::Vector3d(4, 0.1, 4));
+  NoiseOptions o;
+  o.model = NoiseModel::kGaussian;
+  std::mt19937_64 rng(42);
+  for (double z : {1.0, 2.0}) {
+    Eigen::Isometry3d X_WM = Eigen::Isometry3d::Identity();
+    X_WM.translation() = Eigen::Vector3d(0, z + 0.05, 0.5);
+    const std::vector<RenderItem> items = {{&wall, X_WM}};
+    const DepthImage clean = renderer.Render(items, X_WC);
+    ASSERT_EQ(Measure(clean).count, k.width * k.height);
+    ASSERT_NEAR(Measure(clean).sd, 0, 1e-6);
+    for (double scale : {1.0, 2.0}) {
+      o.noise_scale = scale;
+      const Stats s = Measure(RenderNoisyDepth(renderer, items, X_WC, o, rng));
+      const double sigma = scale * (0.0012 + 0.0019 * (z - 0.4) * (z - 0.4));
+      EXPECT_NEAR(s.sd, sigma, 0.2 * sigma) << "z " << z << " scale " << scale;
+      EXPECT_NEAR(s.sd, sigma, 0.02 * sigma) << "z " << z << " scale " << scale;  // 307k samples
+      EXPECT_NEAR(s.mean, z, 5 * sigma / std::sqrt(s.count));
+    }
+  }
+}
+
+TEST(DepthNoise, GaussianLateralJitterMovesEdgesBySubPixelSigma) {
+  // Vertical stripes 16 px wide alternating between 1 m and 2 m: a pixel next
+  // to a stripe boundary takes the other stripe's depth when its sampling
+  // offset rounds across, with probability P(δ >= 0.5 px), δ ~ N(0, 0.8²).
+  const CameraIntrinsics k;
+  DepthImage clean = MakeInvalidDepthImage(k.width, k.height);
+  for (int v = 0; v < k.height; ++v)
+    for (int u = 0; u < k.width; ++u) clean.z[v * k.width + u] = (u / 16) % 2 ? 2.0f : 1.0f;
+  NoiseOptions o;
+  o.model = NoiseModel::kGaussian;
+  std::mt19937_64 rng(3);
+  const DepthImage noisy = ApplyDepthNoise(clean, DepthImage{}, k, o, rng);
+  int crossed = 0, samples = 0;
+  for (int v = 2; v < k.height - 2; ++v) {
+    for (int u = 16; u < k.width - 16; ++u) {
+      if (u % 16 != 15 && u % 16 != 0) continue;  // pixels beside a boundary
+      const bool near_one = std::abs(noisy.at(u, v) - 1.0f) < 0.1f;
+      crossed += near_one != (clean.at(u, v) == 1.0f);
+      ++samples;
+    }
+  }
+  const double expected = 1 - Phi(0.5 / 0.8);  // 0.266
+  EXPECT_NEAR(static_cast<double>(crossed) / samples, expected, 0.01) << samples;
+}
+
+TEST(DepthNoise, KinectQuantisesDisparityToEighthPixels) {
+  const CameraIntrinsics k;
+  NoiseOptions o;
+  o.noise_scale = 0;  // only the deterministic parts
+  const double fb = k.fx * o.baseline;
+  // A depth ramp from 0.8 m (top row) to 1.25 m (bottom row).
+  DepthImage clean = MakeInvalidDepthImage(k.width, k.height);
+  for (int v = 0; v < k.height; ++v)
+    for (int u = 0; u < k.width; ++u) clean.z[v * k.width + u] = static_cast<float>(0.8 + 0.45 * v / (k.height - 1));
+  std::mt19937_64 rng(5);
+  const DepthImage out = ApplyDepthNoise(clean, Unlit(k, o), k, o, rng);
+  std::set<float> levels;
+  for (std::size_t i = 0; i < out.z.size(); ++i) {
+    ASSERT_FALSE(std::isnan(out.z[i])) << i;
+    const double steps = fb / out.z[i] / 0.125;
+    ASSERT_NEAR(steps, std::round(steps), 1e-3) << i;  // an exact multiple of 1/8 px
+    ASSERT_LE(std::abs(fb / out.z[i] - fb / clean.z[i]), 0.0625 + 1e-4) << i;  // the nearest level
+    levels.insert(out.z[i]);
+  }
+  // Consecutive levels near 1 m are z² · (1/8) / (fx · b) = 2.92 mm apart.
+  const std::vector<float> sorted(levels.begin(), levels.end());
+  for (std::size_t i = 1; i < sorted.size(); ++i) {
+    const double mid = 0.5 * (sorted[i] + sorted[i - 1]);
+    const double expected = mid * mid * 0.125 / fb;
+    EXPECT_NEAR(sorted[i] - sorted[i - 1], expected, 0.02 * expected) << mid;
+    if (std::abs(mid - 1.0) < 0.002) {
+      EXPECT_NEAR(sorted[i] - sorted[i - 1], 0.00292, 0.00003);
+    }
+  }
+  EXPECT_EQ(static_cast<int>(sorted.size()), static_cast<int>(std::round(fb / 0.8 / 0.125)) -
+                                                static_cast<int>(std::round(fb / 1.25 / 0.125)) + 1);
+}
+
+TEST(DepthNoise, KinectDisparityNoiseMatchesItsExactDistribution) {
+  // On a flat plane at 1 m the output is fb / (8 k) with k = round(8 (d0 + N(0, σ²)));
+  // its mean and spread follow from Φ exactly.
+  const CameraIntrinsics k;
+  NoiseOptions o;
+  const double fb = k.fx * o.baseline, d0 = fb / 1.0, s = o.disparity_step_px, sigma = o.disparity_sigma_px;
+  double mean = 0, mean2 = 0;
+  for (int steps = static_cast<int>(d0 / s) - 10; steps <= static_cast<int>(d0 / s) + 10; ++steps) {
+    const double p = Phi(((steps + 0.5) * s - d0) / sigma) - Phi(((steps - 0.5) * s - d0) / sigma);
+    const double z = fb / (steps * s);
+    mean += p * z;
+    mean2 += p * z * z;
+  }
+  const double sd = std::sqrt(mean2 - mean * mean);
+  std::mt19937_64 rng(11);
+  const Stats measured = Measure(ApplyDepthNoise(Constant(k, 1.0f), Unlit(k, o), k, o, rng));
+  EXPECT_EQ(measured.count, k.width * k.height);  // no edges, no shadows: nothing dropped
+  EXPECT_NEAR(measured.sd, sd, 0.03 * sd);
+  EXPECT_NEAR(measured.mean, mean, 1e-5);
+  EXPECT_NEAR(sd, 0.0017, 0.0002);  // the ~1.5–2 mm of a real Kinect at 1 m
+}
+
+TEST(DepthNoise, KinectDropsOutABandAroundDepthEdges) {
+  const CameraIntrinsics k;
+  DepthImage clean = MakeInvalidDepthImage(k.width, k.height);
+  for (int v = 0; v < k.height; ++v)
+    for (int u = 0; u < k.width; ++u) clean.z[v * k.width + u] = u < 320 ? 1.0f : 2.0f;
+  NoiseOptions o;
+  o.disparity_sigma_px = 0;
+  o.edge_dropout_probability = 1;
+  std::mt19937_64 rng(9);
+  const DepthImage all = ApplyDepthNoise(clean, Unlit(k, o), k, o, rng);
+  for (int v = 0; v < k.height; ++v) {
+    for (int u = 0; u < k.width; ++u) {
+      const bool in_band = u >= 317 && u <= 322;  // 319|320 is the edge, 2 px either side
+      ASSERT_EQ(std::isnan(all.at(u, v)), in_band) << u << "," << v;
+    }
+  }
+  o.edge_dropout_probability = 0.5;
+  const DepthImage half = ApplyDepthNoise(clean, Unlit(k, o), k, o, rng);
+  int dropped = 0, band = 0, outside = 0;
+  for (int v = 0; v < k.height; ++v) {
+    for (int u = 0; u < k.width; ++u) {
+      if (u >= 317 && u <= 322) {
+        ++band;
+        dropped += std::isnan(half.at(u, v));
+      } else {
+        outside += std::isnan(half.at(u, v));
+      }
+    }
+  }
+  EXPECT_NEAR(static_cast<double>(dropped) / band, 0.5, 0.04);
+  EXPECT_EQ(outside, 0);
+  // noise_scale multiplies the probability too.
+  o.noise_scale = 0;
+  EXPECT_EQ(Measure(ApplyDepthNoise(clean, Unlit(k, o), k, o, rng)).count, k.width * k.height);
+}
+
+TEST(DepthNoise, KinectProjectorShadowsFollowTheGeometry) {
+  const CameraIntrinsics k;
+  const Eigen::Isometry3d X_WC = DefaultCameraPose();
+  test_truth::Box box{Eigen::Vector3d(0.1, 0.1, 0.2), Eigen::Isometry3d::Identity()};
+  box.X_WB.translation() = Eigen::Vector3d(0, 0.75, 0.1);
+  const TriangleMesh mesh = MakeBoxMesh(box.size);
+  DepthRenderer renderer(k);
+  NoiseOptions o;
+  o.noise_scale = 0;  // shadows and quantisation only
+  std::mt19937_64 rng(1);
+  const DepthImage out = RenderNoisyDepth(renderer, {{&mesh, box.X_WB}}, X_WC, o, rng);
+  const Eigen::Vector3d p_WP = ProjectorPose(X_WC, o).translation();
+  EXPECT_TRUE(p_WP.isApprox(X_WC.translation() + 0.075 * X_WC.linear().col(0)));
+  // Truth: a visible surface point is shadowed when the segment from the
+  // projector to it passes through the box first.
+  std::vector<int> shadow(k.width * k.height, -1);  // -1 nothing seen, 0 lit, 1 shadowed
+  for (int v = 0; v < k.height; ++v) {
+    for (int u = 0; u < k.width; ++u) {
+      const auto hit = test_truth::CastPixel(k, X_WC, {box}, renderer.options().table, u, v);
+      if (hit.hit == test_truth::Hit::kNone) continue;
+      const Eigen::Vector3d p_W = X_WC.translation() + hit.z * test_truth::PixelRay_W(k, X_WC, u, v);
+      const auto t = test_truth::HitBox(box, p_WP, p_W - p_WP);
+      shadow[v * k.width + u] = t && *t < 1 - 1e-6 ? 1 : 0;
+    }
+  }
+  int shadowed = 0, mismatched = 0;
+  double shadow_u = 0;
+  for (int v = 0; v < k.height; ++v) {
+    for (int u = 1; u + 1 < k.width; ++u) {
+      const int s = shadow[v * k.width + u];
+      if (s < 0) continue;
+      shadowed += s;
+      shadow_u += s ? u : 0;
+      // Pixels next to a shadow boundary may go either way.
+      if (shadow[v * k.width + u - 1] != s || shadow[v * k.width + u + 1] != s) continue;
+      mismatched += std::isnan(out.at(u, v)) != (s == 1);
+    }
+  }
+  EXPECT_GT(shadowed, 400);
+  EXPECT_EQ(mismatched, 0);
+  // The projector is to the camera's right, so the shadow falls to the left of the box.
+  const Eigen::Vector3d c_C = X_WC.inverse() * box.X_WB.translation();
+  EXPECT_LT(shadow_u / shadowed, k.fx * c_C.x() / c_C.z() + k.cx);
+}
+
+TEST(DepthNoise, ASeedReproducesTheNoiseBitForBit) {
+  const CameraIntrinsics k;
+  const Eigen::Isometry3d X_WC = DefaultCameraPose();
+  const TriangleMesh mesh = MakeCylinderMesh(0.035, 0.16);
+  Eigen::Isometry3d X_WM = Eigen::Isometry3d::Identity();
+  X_WM.translation() = Eigen::Vector3d(0.05, 0.8, 0.08);
+  const std::vector<RenderItem> items = {{&mesh, X_WM}};
+  DepthRenderer renderer(k);
+  for (NoiseModel model : {NoiseModel::kGaussian, NoiseModel::kKinectV1}) {
+    NoiseOptions o;
+    o.model = model;
+    std::mt19937_64 a(1234), b(1234), c(1235);
+    const DepthImage first = RenderNoisyDepth(renderer, items, X_WC, o, a);
+    const DepthImage again = RenderNoisyDepth(renderer, items, X_WC, o, b);
+    const DepthImage other = RenderNoisyDepth(renderer, items, X_WC, o, c);
+    EXPECT_TRUE(BitIdentical(first, again)) << ToString(model);
+    EXPECT_FALSE(BitIdentical(first, other)) << ToString(model);
+    // The caller's engine advances by exactly one draw per image.
+    std::mt19937_64 reference(1234);
+    reference.discard(1);
+    EXPECT_EQ(a(), reference()) << ToString(model);
+    // RenderNoisyDepth is the two renders plus ApplyDepthNoise.
+    std::mt19937_64 d(1234);
+    const DepthImage clean = renderer.Render(items, X_WC);
+    const DepthImage lit = model == NoiseModel::kKinectV1
+                               ? renderer.Render(items, ProjectorPose(X_WC, o), ProjectorIntrinsics(k, o))
+                               : DepthImage{};
+    EXPECT_TRUE(BitIdentical(ApplyDepthNoise(clean, lit, k, o, d), first)) << ToString(model);
+  }
+}
+
+TEST(DepthNoise, ProjectorViewCoversEveryMeasurablePoint) {
+  const CameraIntrinsics k;
+  NoiseOptions o;
+  const CameraIntrinsics p = ProjectorIntrinsics(k, o);
+  EXPECT_EQ(p.width, 640 + 86 + 2);  // ceil(570.3 · 0.075 / 0.5) = 86
+  EXPECT_EQ(p.height, 480);
+  EXPECT_EQ(p.cx, 319.5 + 88);
+  EXPECT_EQ(p.fx, k.fx);
+  EXPECT_LT(p.near, k.near);
+  EXPECT_GT(p.far, k.far);
+}
+
+TEST(DepthNoise, MismatchedImagesAreErrors) {
+  const CameraIntrinsics k;
+  NoiseOptions o;
+  std::mt19937_64 rng(1);
+  try {
+    ApplyDepthNoise(Constant(k, 1.0f), DepthImage{}, k, o, rng);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "depth noise: the projector depth image is 0x0 (0 values), expected 728x480");
+  }
+  EXPECT_THROW(ApplyDepthNoise(MakeInvalidDepthImage(10, 10), DepthImage{}, k, o, rng), std::invalid_argument);
+  o.baseline = -1;
+  EXPECT_THROW(ApplyDepthNoise(Constant(k, 1.0f), DepthImage{}, k, o, rng), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace agpush::sim
