@@ -1,0 +1,135 @@
+#pragma once
+/// @file
+/// Table-top segmentation of the object to push, the same for rendered and
+/// real clouds: crop to the workspace, find the table plane with RANSAC,
+/// keep the points above it, cluster them, and keep the cluster nearest the
+/// push line. Nothing here uses simulator ground truth.
+///
+/// Speed: stock PCL RANSAC on a full 640×480 cloud takes 60–85 ms and
+/// Euclidean clustering 150 ms or more, so RANSAC runs on an even subsample of
+/// the workspace points (at most plane_fit_max_points; the table dominates
+/// them) and clustering runs on a voxel grid of the above-table points
+/// (cluster_leaf); every full-resolution point then joins the cluster of its
+/// voxel's centroid. The object cloud keeps every input point (unless
+/// output_leaf > 0), so its density is the sensor's.
+
+#include "agpush/features/object_cloud.h"
+
+#include <Eigen/Geometry>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace agpush::sim {
+
+/// Units: metres, degrees.
+struct SegmentationOptions {
+  /// Workspace box in W (inclusive). It must include the table surface
+  /// around the object, which the plane fit needs.
+  Eigen::Vector3d workspace_min_W{-0.5, 0.3, -0.05};
+  Eigen::Vector3d workspace_max_W{0.5, 1.5, 0.5};
+  double plane_distance_threshold = 0.01;  ///< RANSAC inlier band, > 0
+  int plane_max_iterations = 200;          ///< > 0 (PCL stops earlier once confident)
+  int plane_fit_max_points = 4000;         ///< RANSAC sample size, >= 3
+  double plane_max_tilt_deg = 25;          ///< table normal vs +z_W, in (0, 90)
+  /// Share of the workspace points within the inlier band of the fitted plane
+  /// below which the cloud is said to show no table, in (0, 1].
+  double min_table_fraction = 0.1;
+  /// Points at least this high above the fitted plane are object candidates,
+  /// >= 0. Well below the inlier band, so that an object keeps most of its
+  /// lower rim, and above the table's noise: kinect-v1 at 1.4 m puts table
+  /// points within ~3 mm of the plane (gaussian: ~4 mm).
+  double object_min_height = 0.005;
+  double cluster_leaf = 0.005;      ///< voxel leaf of the clustering pass, >= 0.001
+  double cluster_tolerance = 0.02;  ///< Euclidean tolerance between voxel centroids, >= cluster_leaf
+  /// Full-resolution points, >= 1. 500 points is ~15 cm² of surface at 1 m:
+  /// smaller clusters are sensor speckle (the stereo mug scene has some).
+  int min_cluster_points = 500;
+  int max_cluster_points = 500000;  ///< >= min_cluster_points
+  double output_leaf = 0;           ///< > 0 voxel-downsamples the clusters; 0 keeps every point
+  void Validate() const;            ///< throws std::invalid_argument naming the bad field
+};
+
+/// The line the fingertip travels (W). Only the line matters, not its length.
+struct PushLine {
+  Eigen::Vector3d point_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d direction_W = Eigen::Vector3d::UnitY();  ///< non-zero
+};
+
+/// The outcome; `ok` false with a reason is an expected per-sample failure:
+/// "empty_workspace" (fewer than 3 finite points in the workspace),
+/// "no_table_plane" (no near-horizontal plane holding min_table_fraction),
+/// "no_object_in_view" (no cluster of min_cluster_points above the table).
+struct SegmentationResult {
+  bool ok = false;
+  std::string reason = "not segmented";
+  features::ObjectCloud object;  ///< dense, W, VIEWPOINT = X_WC; equals clusters[0]
+  /// Indices into the input cloud of the object's points (ascending; before
+  /// output_leaf). For an organised cloud these are pixel indices v * width + u.
+  std::vector<int> object_indices;
+  /// Fitted table plane n·p + d = 0 in W, n a unit normal pointing up; set
+  /// whenever a plane was found (also when no object was).
+  Eigen::Vector4d table_plane_W = Eigen::Vector4d::Zero();
+  /// Every cluster kept, nearest the push line first (clusters[0] is the object).
+  std::vector<features::ObjectCloud> clusters;
+  std::vector<double> cluster_line_distance;  ///< smallest point-to-line distance of each cluster [m]
+};
+
+/// Segments the object nearest `line` from a cloud in W (organised or not;
+/// NaN points are skipped). X_WC becomes the VIEWPOINT of the outputs.
+/// Deterministic: PCL's RANSAC runs with its fixed seed. Throws
+/// std::invalid_argument for bad options or a zero line direction.
+SegmentationResult SegmentObject(const pcl::PointCloud<pcl::PointXYZ>& cloud_W, const Eigen::Isometry3d& X_WC,
+                                 const PushLine& line, const SegmentationOptions& options);
+
+/// Units: metres, degrees. Defaults reproduce the fit behind milk_world.pcd.
+struct TableFrameOptions {
+  double plane_distance_threshold = 0.015;  ///< RANSAC inlier band, > 0
+  int plane_max_iterations = 1000;          ///< > 0
+  int plane_fit_max_points = 20000;         ///< RANSAC sample size, >= 3
+  double min_depth = 0.3, max_depth = 3.0;  ///< camera-frame z of the points considered, 0 <= min < max
+  /// Roughly "up" in the camera frame (an upright camera's -y): the table
+  /// normal must lie within max_tilt_deg of it, which keeps walls out.
+  Eigen::Vector3d up_hint_C{0, -1, 0};
+  double max_tilt_deg = 60;         ///< in (0, 90)
+  double min_table_fraction = 0.1;  ///< share of the considered points on the plane, in (0, 1]
+  void Validate() const;            ///< throws std::invalid_argument naming the bad field
+};
+
+/// The table frame of a real camera-frame cloud; `ok` false with reason
+/// "no_table_plane" or "camera_looks_straight_down" (+y of W undefined).
+struct TableFrameResult {
+  bool ok = false;
+  std::string reason = "not estimated";
+  /// n·p + d = 0 in C, n the unit normal pointing up (toward the camera), so
+  /// d is the camera's height above the table.
+  Eigen::Vector4d table_plane_C = Eigen::Vector4d::Zero();
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();  ///< camera pose in the table frame W (features/object_cloud.h)
+  double camera_height = 0;                                ///< [m]
+};
+
+/// Fits the table plane of a camera-frame cloud (C: z along the optical axis,
+/// x right, y down) with RANSAC on an even subsample, refines it by least
+/// squares on every inlier, and builds W: z up along the normal, origin at
+/// the camera's foot point, +y the optical axis projected on the table,
+/// +x = y × z. The cloud's own sensor_origin_/orientation_ are ignored.
+TableFrameResult EstimateTableFrame(const pcl::PointCloud<pcl::PointXYZ>& cloud_C, const TableFrameOptions& options);
+
+struct CameraCloudOptions {
+  TableFrameOptions table_frame;
+  SegmentationOptions segmentation;
+  void Validate() const;
+};
+
+/// A real camera-frame cloud to the segmented object in W: EstimateTableFrame,
+/// carry the cloud into W, SegmentObject. Without a push line the object is the
+/// cluster nearest the optical axis (the image centre). A failed table frame
+/// gives ok = false with its reason; `object.X_WC` and the VIEWPOINTs hold the
+/// estimated camera pose.
+SegmentationResult SegmentCameraCloud(const pcl::PointCloud<pcl::PointXYZ>& cloud_C, const std::optional<PushLine>& line_W,
+                                      const CameraCloudOptions& options);
+
+}  // namespace agpush::sim
