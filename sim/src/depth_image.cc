@@ -51,14 +51,15 @@ void WriteDepthPng(const std::string& path, const DepthImage& image, const Depth
   cv::Mat mm(image.height, image.width, CV_16UC1);
   for (int v = 0; v < image.height; ++v) {
     auto* row = mm.ptr<std::uint16_t>(v);
+    const float* z_row = image.z.data() + static_cast<std::size_t>(v) * static_cast<std::size_t>(image.width);
     for (int u = 0; u < image.width; ++u) {
-      const float z = image.at(u, v);
+      const float z = z_row[u];
       if (std::isnan(z)) {
         row[u] = 0;
         continue;
       }
-      const double millimetres = std::round(static_cast<double>(z) * 1000.0);
-      if (!(millimetres >= 1 && millimetres <= 65535)) {
+      const double millimetres = static_cast<double>(z) * 1000.0 + 0.5;  // rounded by the truncation below
+      if (!(millimetres >= 1 && millimetres < 65536)) {
         throw std::invalid_argument(path + ": depth " + std::to_string(z) + " m at pixel (" + std::to_string(u) + ", " +
                                     std::to_string(v) + ") is not representable in a 16-bit millimetre PNG (1..65535 mm)");
       }

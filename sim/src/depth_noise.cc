@@ -17,42 +17,76 @@ void Require(bool ok, const char* field, const char* rule, double value) {
   detail::Require(ok, "noise options", field, rule, value);
 }
 
+// The ziggurat for standard normal deviates (Marsaglia & Tsang 2000, "The
+// Ziggurat Method for Generating Random Variables"; layer test as in Doornik
+// 2005): 128 layers of equal area v under exp(-x²/2), the base one holding
+// the tail beyond r. Written from the papers' description.
+struct Ziggurat {
+  static constexpr int kLayers = 128;
+  static constexpr double kR = 3.442619855899;          // right edge of the base layer's rectangle
+  static constexpr double kV = 9.91256303526217e-3;     // area of each layer
+  double x[kLayers + 1];  // x[0] = v / f(r) > x[1] = r > ... > x[128] = 0
+  double f[kLayers + 1];  // f[i] = exp(-x[i]² / 2); f[0] = f(r) for the base layer
+  double ratio[kLayers];  // x[i + 1] / x[i]: below it a point lies under the curve
+
+  Ziggurat() {
+    x[0] = kV / std::exp(-0.5 * kR * kR);
+    x[1] = kR;
+    for (int i = 1; i < kLayers - 1; ++i) x[i + 1] = std::sqrt(-2.0 * std::log(kV / x[i] + std::exp(-0.5 * x[i] * x[i])));
+    x[kLayers] = 0;
+    for (int i = 0; i <= kLayers; ++i) f[i] = std::exp(-0.5 * x[i] * x[i]);
+    f[0] = f[1];
+    for (int i = 0; i < kLayers; ++i) ratio[i] = x[i + 1] / x[i];
+  }
+};
+
+const Ziggurat& ZigguratTables() {
+  static const Ziggurat tables;
+  return tables;
+}
+
 // The per-pixel deviates. One call to the caller's mt19937_64 seeds a local
 // xoshiro256+ generator (state filled by splitmix64), so that (a) the
 // caller's stream advances by one draw per image whatever the image holds,
 // and (b) the hundreds of thousands of draws per image cost ~1 ns each.
-// Both algorithms are Vigna's (public domain descriptions; xoshiro by Blackman
-// & Vigna 2018); they are written out here, not copied. Normals use
-// Marsaglia's polar method on these uniforms, not std::normal_distribution,
-// so a seed gives the same image with any standard library.
+// Both generators are Vigna's (xoshiro256+: Blackman & Vigna 2018), written
+// from their published definitions. Normals come from the ziggurat above,
+// not std::normal_distribution, so a seed gives the same image with any
+// standard library.
 class Deviates {
  public:
-  explicit Deviates(std::mt19937_64& rng) {
+  explicit Deviates(std::mt19937_64& rng) : zig_(ZigguratTables()) {
     std::uint64_t x = rng();
     for (auto& word : s_) word = SplitMix64(&x);
   }
 
   double Uniform() { return static_cast<double>(Next() >> 11) * 0x1.0p-53; }  // [0, 1)
 
-  // Marsaglia's polar method; the second value of each pair is kept.
   double Normal() {
-    if (has_spare_) {
-      has_spare_ = false;
-      return spare_;
+    for (;;) {
+      // One draw: its top 53 bits place the point across the layer, bits 4–10
+      // pick the layer (xoshiro256+'s lowest bits are its weak ones).
+      const std::uint64_t bits = Next();
+      const double u = static_cast<double>(bits >> 11) * 0x1.0p-52 - 1.0;  // [-1, 1)
+      const int layer = static_cast<int>((bits >> 4) & (Ziggurat::kLayers - 1));
+      if (std::abs(u) < zig_.ratio[layer]) return u * zig_.x[layer];
+      if (layer == 0) return Tail(u < 0);
+      const double x = u * zig_.x[layer];
+      const double y = zig_.f[layer] + Uniform() * (zig_.f[layer + 1] - zig_.f[layer]);
+      if (y < std::exp(-0.5 * x * x)) return x;
     }
-    double x, y, r2;
-    do {
-      x = 2.0 * Uniform() - 1.0;
-      y = 2.0 * Uniform() - 1.0;
-      r2 = x * x + y * y;
-    } while (r2 >= 1.0 || r2 == 0.0);
-    const double f = std::sqrt(-2.0 * std::log(r2) / r2);
-    spare_ = y * f;
-    has_spare_ = true;
-    return x * f;
   }
 
  private:
+  double Tail(bool negative) {  // beyond r, by Marsaglia's exponential rejection
+    double x, y;
+    do {
+      x = -std::log(1.0 - Uniform()) / Ziggurat::kR;
+      y = -std::log(1.0 - Uniform());
+    } while (2.0 * y < x * x);
+    return negative ? -(Ziggurat::kR + x) : Ziggurat::kR + x;
+  }
+
   static std::uint64_t SplitMix64(std::uint64_t* x) {
     std::uint64_t z = (*x += 0x9e3779b97f4a7c15ULL);
     z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
@@ -60,7 +94,7 @@ class Deviates {
     return z ^ (z >> 31);
   }
   static std::uint64_t Rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-  std::uint64_t Next() {  // xoshiro256+: the top 53 bits are used, which are its strong ones
+  std::uint64_t Next() {  // xoshiro256+
     const std::uint64_t result = s_[0] + s_[3];
     const std::uint64_t t = s_[1] << 17;
     s_[2] ^= s_[0];
@@ -72,9 +106,8 @@ class Deviates {
     return result;
   }
 
+  const Ziggurat& zig_;
   std::uint64_t s_[4];
-  bool has_spare_ = false;
-  double spare_ = 0;
 };
 
 // Nearest integer of x (halves away from zero), without a libm call.
@@ -116,18 +149,18 @@ DepthImage Gaussian(const DepthImage& clean, const CameraIntrinsics& camera, con
   return out;
 }
 
-// Step 1 of kinect-v1: pixels whose surface point the projector cannot see.
-void RemoveProjectorShadows(const DepthImage& projector, const CameraIntrinsics& camera, const NoiseOptions& o,
-                            DepthImage* image) {
+// Step 1 of kinect-v1: turns the image into disparity [px] and removes the
+// pixels whose surface point the projector cannot see.
+void ToDisparityWithoutShadows(const DepthImage& projector, const CameraIntrinsics& camera, const NoiseOptions& o,
+                               DepthImage* image) {
   const CameraIntrinsics pk = ProjectorIntrinsics(camera, o);
   const float tolerance = static_cast<float>(o.shadow_tolerance);
-  const double fb = pk.fx * o.baseline;
+  const double fb = camera.fx * o.baseline;
   for (int v = 0; v < image->height; ++v) {
     // The projector has the camera's orientation and sits on its x axis, so a
     // point keeps its z and its image row; only the column moves, by the
     // disparity fx · baseline / z.
-    const double vp = pk.fy * (v - camera.cy) / camera.fy + pk.cy;
-    const long long row = RoundToInt(vp);
+    const long long row = RoundToInt(pk.fy * (v - camera.cy) / camera.fy + pk.cy);
     float* z_row = image->z.data() + Index(0, v, image->width);
     if (row < 0 || row >= pk.height) {
       std::fill(z_row, z_row + image->width, kNaN);
@@ -135,11 +168,14 @@ void RemoveProjectorShadows(const DepthImage& projector, const CameraIntrinsics&
     }
     const float* lit = projector.z.data() + Index(0, static_cast<int>(row), pk.width);
     for (int u = 0; u < image->width; ++u) {
-      float& z = z_row[u];
+      float& value = z_row[u];
+      const float z = value;
       if (std::isnan(z)) continue;
-      const double up = pk.fx * (u - camera.cx) / camera.fx + pk.cx - fb / z;
+      const double d = fb / z;
+      value = static_cast<float>(d);
+      const double up = pk.fx / camera.fx * (u - camera.cx) + pk.cx - d;
       if (!(up >= 0 && up < pk.width - 1)) {
-        z = kNaN;  // outside the projector's view
+        value = kNaN;  // outside the projector's view
         continue;
       }
       const auto u0 = static_cast<std::size_t>(up);
@@ -147,13 +183,14 @@ void RemoveProjectorShadows(const DepthImage& projector, const CameraIntrinsics&
       // that a surface sampled between two pixels is never shadowed by itself.
       const float a = lit[u0], b = lit[u0 + 1];
       if (std::isnan(a) || std::isnan(b)) continue;  // nothing in front there
-      if (z > std::max(a, b) + tolerance) z = kNaN;
+      if (z > std::max(a, b) + tolerance) value = kNaN;
     }
   }
 }
 
 // Marks every pixel within `radius` (Chebyshev distance) of a marked pixel:
-// a square dilation done as two running-window passes.
+// a square dilation done as two running-window passes, both along rows so
+// that memory is read in order.
 void Dilate(int width, int height, int radius, std::vector<std::uint8_t>* mask) {
   if (radius <= 0) return;
   std::vector<std::uint8_t> rows(mask->size(), 0);
@@ -167,24 +204,30 @@ void Dilate(int width, int height, int radius, std::vector<std::uint8_t>* mask) 
       if (target >= 0 && last >= target - radius) out[target] = 1;
     }
   }
-  for (int u = 0; u < width; ++u) {
-    int last = -radius - 1;
-    for (int v = 0; v < height + radius; ++v) {
-      if (v < height && rows[Index(u, v, width)]) last = v;
-      const int target = v - radius;
-      if (target >= 0) (*mask)[Index(u, target, width)] = last >= target - radius ? 1 : 0;
-    }
+  // Vertical pass: count the marked rows in the window [v - r, v + r] of
+  // every column as the window slides down.
+  std::vector<int> count(static_cast<std::size_t>(width), 0);
+  auto add_row = [&](int v, int sign) {
+    if (v < 0 || v >= height) return;
+    const std::uint8_t* row = rows.data() + Index(0, v, width);
+    for (int u = 0; u < width; ++u) count[static_cast<std::size_t>(u)] += sign * row[u];
+  };
+  for (int v = 0; v < radius; ++v) add_row(v, +1);
+  for (int v = 0; v < height; ++v) {
+    add_row(v + radius, +1);
+    add_row(v - radius - 1, -1);
+    std::uint8_t* out = mask->data() + Index(0, v, width);
+    for (int u = 0; u < width; ++u) out[u] = count[static_cast<std::size_t>(u)] > 0 ? 1 : 0;
   }
 }
 
-// Steps 2 and 3 of kinect-v1: random dropout in a band around disparity
-// edges, then noisy disparity quantised to the sensor's sub-pixel step. The
-// image holds disparity [px] in between (NaN stays NaN).
+// Steps 2 and 3 of kinect-v1 on the disparity image: random dropout in a
+// band around disparity edges, then noisy disparity quantised to the
+// sensor's sub-pixel step, back to z-depth and clipped to [near, far].
 void DropOutAndQuantise(const CameraIntrinsics& camera, const NoiseOptions& o, Deviates& rand, DepthImage* image) {
   const int w = image->width, h = image->height;
   const double fb = camera.fx * o.baseline;
   std::vector<float>& disparity = image->z;
-  for (float& z : disparity) z = static_cast<float>(fb / z);
 
   const double p = std::min(1.0, o.edge_dropout_probability * o.noise_scale);
   std::vector<std::uint8_t> band;
@@ -206,8 +249,19 @@ void DropOutAndQuantise(const CameraIntrinsics& camera, const NoiseOptions& o, D
     Dilate(w, h, o.edge_window_px, &band);
   }
 
+  // The depth of every quantisation level a measurable disparity can reach,
+  // so that the pixel loop needs no division.
+  const double step = o.disparity_step_px, inverse_step = 1.0 / step;
+  const auto levels = static_cast<long long>(std::ceil(fb / camera.near * inverse_step)) + 64;
+  std::vector<float> depth_of_level(static_cast<std::size_t>(levels));
+  for (long long k = 1; k < levels; ++k)
+    depth_of_level[static_cast<std::size_t>(k)] = static_cast<float>(fb / (static_cast<double>(k) * step));
+  auto level_depth = [&](long long k) {
+    return k < levels ? depth_of_level[static_cast<std::size_t>(k)] : static_cast<float>(fb / (static_cast<double>(k) * step));
+  };
+  const float near = static_cast<float>(camera.near), far = static_cast<float>(camera.far);
+
   const double sigma = o.disparity_sigma_px * o.noise_scale;
-  const double step = o.disparity_step_px;
   for (std::size_t i = 0; i < disparity.size(); ++i) {
     float& value = disparity[i];
     if (std::isnan(value)) continue;
@@ -217,8 +271,9 @@ void DropOutAndQuantise(const CameraIntrinsics& camera, const NoiseOptions& o, D
     }
     double d = value;
     if (sigma > 0) d += rand.Normal() * sigma;
-    const long long steps = RoundToInt(d / step);
-    value = steps > 0 ? static_cast<float>(fb / (static_cast<double>(steps) * step)) : kNaN;
+    const long long k = RoundToInt(d * inverse_step);
+    const float z = k > 0 ? level_depth(k) : kNaN;
+    value = z >= near && z <= far ? z : kNaN;
   }
 }
 
@@ -306,9 +361,8 @@ DepthImage ApplyDepthNoise(const DepthImage& clean, const DepthImage& projector_
     case NoiseModel::kKinectV1: {
       CheckSize(projector_depth, ProjectorIntrinsics(camera, options), "projector depth image");
       DepthImage out = clean;
-      RemoveProjectorShadows(projector_depth, camera, options, &out);
+      ToDisparityWithoutShadows(projector_depth, camera, options, &out);
       DropOutAndQuantise(camera, options, rand, &out);
-      ClampToRange(&out, camera);
       return out;
     }
   }

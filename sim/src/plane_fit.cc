@@ -28,15 +28,24 @@ std::optional<Eigen::Vector4d> Refit(const pcl::PointCloud<pcl::PointXYZ>& cloud
   return Eigen::Vector4d(n.x(), n.y(), n.z(), -n.dot(centroid.head<3>()));
 }
 
+// Every k-th index, k chosen so that at most `limit` remain (all for 0).
+std::vector<int> EvenSubsample(const std::vector<int>& indices, int limit) {
+  if (limit <= 0 || indices.size() <= static_cast<std::size_t>(limit)) return indices;
+  const std::size_t stride = (indices.size() + static_cast<std::size_t>(limit) - 1) / static_cast<std::size_t>(limit);
+  std::vector<int> out;
+  out.reserve(indices.size() / stride + 1);
+  for (std::size_t k = 0; k < indices.size(); k += stride) out.push_back(indices[k]);
+  return out;
+}
+
 }  // namespace
 
-std::optional<PlaneFit> FitPlane(const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<int>& indices,
+std::optional<PlaneFit> FitPlane(const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<int>& all_indices,
                                  const PlaneFitOptions& options) {
-  if (indices.size() < 3) return std::nullopt;
-  const std::size_t stride =
-      (indices.size() + static_cast<std::size_t>(options.max_sample_points) - 1) / static_cast<std::size_t>(options.max_sample_points);
+  if (all_indices.size() < 3) return std::nullopt;
   auto sample = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  for (std::size_t k = 0; k < indices.size(); k += stride) sample->push_back(cloud[static_cast<std::size_t>(indices[k])]);
+  for (int i : EvenSubsample(all_indices, options.max_sample_points)) sample->push_back(cloud[static_cast<std::size_t>(i)]);
+  const std::vector<int> indices = EvenSubsample(all_indices, options.max_refit_points);
   const double cos_max_tilt = std::cos(options.max_tilt_deg * M_PI / 180.0);
   const Eigen::Vector3d axis = options.axis.normalized();
 

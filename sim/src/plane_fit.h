@@ -18,7 +18,8 @@ struct PlaneFitOptions {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // the plane normal must lie within max_tilt_deg of ±axis
   double max_tilt_deg = 25;
   int max_attempts = 3;
-  int refits = 1;        // least-squares refits on the inlier band of the previous plane  // planes found but too tilted (walls) are removed and the fit repeated
+  int refits = 1;        // least-squares refits on the inlier band of the previous plane
+  int max_refit_points = 0;  // the refits and the inlier fraction use an even subsample of this size; 0 = all  // planes found but too tilted (walls) are removed and the fit repeated
 };
 
 struct PlaneFit {
@@ -27,8 +28,8 @@ struct PlaneFit {
 };
 
 // RANSAC (PCL's plane model, with its fixed seed) on an even subsample of
-// `indices`, then a least-squares refit on every point of `indices` within
-// the band. Planes whose normal is too far from the axis are set aside and
+// `indices`, then least-squares refits on the points of `indices` (or of an
+// even subsample of them) within the band. Planes whose normal is too far from the axis are set aside and
 // the next largest one is tried. nullopt when no acceptable plane is found.
 //
 // PCL's perpendicular-plane model is not used on purpose: when no plane

@@ -47,12 +47,52 @@ pcl::PointCloud<pcl::PointXYZ> Downsample(const pcl::PointCloud<pcl::PointXYZ>& 
   return out;
 }
 
+// A voxel grid of the points cloud[indices]: one centroid per occupied
+// voxel, voxels in ascending key order, and each point's voxel. Done by
+// sorting keys rather than with pcl::VoxelGrid, whose point-to-voxel map
+// (the saved leaf layout) spans the whole bounding box: a single stray
+// point across the workspace made it megabytes per call.
+struct Voxels {
+  pcl::PointCloud<pcl::PointXYZ> centroids;
+  std::vector<int> voxel_of_point;  // parallel to `indices`
+};
+
+Voxels Voxelise(const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<int>& indices, double leaf) {
+  // 21 bits per axis: ±1e6 leaves, ±1 km at 1 mm, far beyond any workspace.
+  constexpr std::int64_t kOffset = 1 << 20;
+  auto key_of = [&](const pcl::PointXYZ& p) {
+    const auto i = static_cast<std::int64_t>(std::floor(p.x / leaf)) + kOffset;
+    const auto j = static_cast<std::int64_t>(std::floor(p.y / leaf)) + kOffset;
+    const auto k = static_cast<std::int64_t>(std::floor(p.z / leaf)) + kOffset;
+    return (i << 42) | (j << 21) | k;
+  };
+  std::vector<std::pair<std::int64_t, int>> keyed(indices.size());
+  for (std::size_t n = 0; n < indices.size(); ++n) keyed[n] = {key_of(cloud[static_cast<std::size_t>(indices[n])]), static_cast<int>(n)};
+  std::sort(keyed.begin(), keyed.end());
+  Voxels out;
+  out.voxel_of_point.resize(indices.size());
+  for (std::size_t start = 0; start < keyed.size();) {
+    std::size_t end = start;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (; end < keyed.size() && keyed[end].first == keyed[start].first; ++end) {
+      sum += cloud[static_cast<std::size_t>(indices[static_cast<std::size_t>(keyed[end].second)])].getVector3fMap().cast<double>();
+      out.voxel_of_point[static_cast<std::size_t>(keyed[end].second)] = static_cast<int>(out.centroids.size());
+    }
+    const Eigen::Vector3d c = sum / static_cast<double>(end - start);
+    out.centroids.push_back(pcl::PointXYZ(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())));
+    start = end;
+  }
+  out.centroids.width = static_cast<std::uint32_t>(out.centroids.size());
+  out.centroids.height = 1;
+  return out;
+}
+
 // Smallest distance of the cluster's points to the infinite line.
-double LineDistance(const pcl::PointCloud<pcl::PointXYZ>& points, const PushLine& line) {
+double LineDistance(const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<int>& indices, const PushLine& line) {
   const Eigen::Vector3d dir = line.direction_W.normalized();
   double best = std::numeric_limits<double>::infinity();
-  for (const auto& p : points) {
-    const Eigen::Vector3d r = p.getVector3fMap().cast<double>() - line.point_W;
+  for (int i : indices) {
+    const Eigen::Vector3d r = cloud[static_cast<std::size_t>(i)].getVector3fMap().cast<double>() - line.point_W;
     best = std::min(best, (r - r.dot(dir) * dir).norm());
   }
   return best;
@@ -74,6 +114,7 @@ void SegmentationOptions::Validate() const {
           plane_distance_threshold);
   Require(plane_max_iterations > 0, what, "plane_max_iterations", "> 0", plane_max_iterations);
   Require(plane_fit_max_points >= 3, what, "plane_fit_max_points", ">= 3", plane_fit_max_points);
+  Require(plane_refit_max_points >= 3, what, "plane_refit_max_points", ">= 3", plane_refit_max_points);
   Require(plane_max_tilt_deg > 0 && plane_max_tilt_deg < 90, what, "plane_max_tilt_deg", "in (0, 90)",
           plane_max_tilt_deg);
   Require(min_table_fraction > 0 && min_table_fraction <= 1, what, "min_table_fraction", "in (0, 1]",
@@ -88,9 +129,10 @@ void SegmentationOptions::Validate() const {
           max_cluster_points);
   Require(std::isfinite(output_leaf) && (output_leaf == 0 || output_leaf >= 0.001), what, "output_leaf",
           "0 or >= 0.001", output_leaf);
-  // PCL's voxel grid indexes leaves with 32-bit integers over the bounding box.
-  const Eigen::Vector3d cells = ((workspace_max_W - workspace_min_W) / cluster_leaf).array().ceil() + 1;
-  Require(cells.prod() < 2.0e9, what, "cluster_leaf", "large enough for the workspace (< 2e9 voxels)", cluster_leaf);
+  // Voxel keys hold 21 bits per axis (segmentation.cc).
+  const double extent = std::max(workspace_min_W.cwiseAbs().maxCoeff(), workspace_max_W.cwiseAbs().maxCoeff());
+  Require(extent / cluster_leaf < 1e6, what, "cluster_leaf", "large enough for the workspace (< 1e6 leaves per axis)",
+          cluster_leaf);
 }
 
 SegmentationResult SegmentObject(const pcl::PointCloud<pcl::PointXYZ>& cloud_W, const Eigen::Isometry3d& X_WC,
@@ -106,6 +148,7 @@ SegmentationResult SegmentObject(const pcl::PointCloud<pcl::PointXYZ>& cloud_W, 
   const Eigen::Array3f lo = options.workspace_min_W.cast<float>().array();
   const Eigen::Array3f hi = options.workspace_max_W.cast<float>().array();
   std::vector<int> workspace;
+  workspace.reserve(cloud_W.size());
   for (std::size_t i = 0; i < cloud_W.size(); ++i) {
     const auto& p = cloud_W[i];
     if (!Finite(p)) continue;
@@ -121,6 +164,7 @@ SegmentationResult SegmentObject(const pcl::PointCloud<pcl::PointXYZ>& cloud_W, 
   fit.max_sample_points = options.plane_fit_max_points;
   fit.axis = Eigen::Vector3d::UnitZ();
   fit.max_tilt_deg = options.plane_max_tilt_deg;
+  fit.max_refit_points = options.plane_refit_max_points;
   const std::optional<PlaneFit> plane = FitPlane(cloud_W, workspace, fit);
   if (!plane || plane->inlier_fraction < options.min_table_fraction) return Fail(result, "no_table_plane");
   const Eigen::Vector4d n = plane->coefficients;  // normal up
@@ -128,6 +172,7 @@ SegmentationResult SegmentObject(const pcl::PointCloud<pcl::PointXYZ>& cloud_W, 
 
   // 3. Points above the table.
   std::vector<int> above;
+  above.reserve(workspace.size() / 4);
   for (int i : workspace) {
     const auto& p = cloud_W[static_cast<std::size_t>(i)];
     const double h = n[0] * p.x + n[1] * p.y + n[2] * p.z + n[3];
@@ -136,15 +181,9 @@ SegmentationResult SegmentObject(const pcl::PointCloud<pcl::PointXYZ>& cloud_W, 
   if (above.empty()) return Fail(result, "no_object_in_view");
 
   // 4. Euclidean clusters of the voxel centroids; each point follows the
-  // centroid of its voxel (PCL's saved leaf layout maps one to the other).
-  const auto candidates = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(Gather(cloud_W, above));
-  const auto centroids = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  pcl::VoxelGrid<pcl::PointXYZ> grid;
-  grid.setInputCloud(candidates);
-  const auto leaf = static_cast<float>(options.cluster_leaf);
-  grid.setLeafSize(leaf, leaf, leaf);
-  grid.setSaveLeafLayout(true);
-  grid.filter(*centroids);
+  // centroid of its voxel.
+  const Voxels voxels = Voxelise(cloud_W, above, options.cluster_leaf);
+  const auto centroids = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(voxels.centroids);
   // An octree rather than PCL's FLANN kd-tree: FLANN enters an OpenMP
   // parallel region for every single radius query, which costs more than the
   // search itself on a few thousand centroids.
@@ -162,11 +201,10 @@ SegmentationResult SegmentObject(const pcl::PointCloud<pcl::PointXYZ>& cloud_W, 
   for (std::size_t c = 0; c < centroid_clusters.size(); ++c)
     for (int i : centroid_clusters[c].indices) cluster_of_centroid[static_cast<std::size_t>(i)] = static_cast<int>(c);
   std::vector<std::vector<int>> members(centroid_clusters.size());
-  for (std::size_t k = 0; k < candidates->size(); ++k) {
-    const int centroid = grid.getCentroidIndex((*candidates)[k]);
-    assert(centroid >= 0 && static_cast<std::size_t>(centroid) < centroids->size());
-    const int c = cluster_of_centroid[static_cast<std::size_t>(centroid)];
-    if (c >= 0) members[static_cast<std::size_t>(c)].push_back(above[k]);
+  for (std::size_t k = 0; k < above.size(); ++k) {
+    const int c = cluster_of_centroid[static_cast<std::size_t>(voxels.voxel_of_point[k])];
+    assert(c >= 0);
+    members[static_cast<std::size_t>(c)].push_back(above[k]);
   }
 
   // 5. Size filter, then order by distance to the push line.
@@ -179,7 +217,7 @@ SegmentationResult SegmentObject(const pcl::PointCloud<pcl::PointXYZ>& cloud_W, 
     const auto size = static_cast<long>(m.size());
     if (size < options.min_cluster_points || size > options.max_cluster_points) continue;
     std::sort(m.begin(), m.end());
-    const double distance = LineDistance(Gather(cloud_W, m), line);
+    const double distance = LineDistance(cloud_W, m, line);
     kept.push_back({std::move(m), distance});
   }
   if (kept.empty()) return Fail(result, "no_object_in_view");

@@ -10,3 +10,8 @@ add_executable(features_bench features_bench.cc)
 agpush_set_target_defaults(features_bench)
 target_link_libraries(features_bench PRIVATE agpush::features agpush_bench_support)
 target_compile_definitions(features_bench PRIVATE AGPUSH_SHARED_DIR="${AGPUSH_SHARED_DIR}")
+
+add_executable(render_bench render_bench.cc)
+agpush_set_target_defaults(render_bench)
+target_link_libraries(render_bench PRIVATE agpush::sim agpush_bench_support)
+target_compile_definitions(render_bench PRIVATE AGPUSH_SHARED_DIR="${AGPUSH_SHARED_DIR}")

@@ -125,6 +125,32 @@ TEST(DepthNoise, GaussianAxialSigmaFollowsNguyenOnAFlatPlane) {
   }
 }
 
+TEST(DepthNoise, GaussianDeviatesHaveNormalTails) {
+  // Ten constant images at 3 m: the share of deviations beyond 1, 2, 3 and
+  // 4 σ matches the normal law (3.07M samples).
+  CameraIntrinsics k;
+  NoiseOptions o;
+  o.model = NoiseModel::kGaussian;
+  o.lateral_sigma_px = 0;
+  const double sigma = 0.0012 + 0.0019 * (3 - 0.4) * (3 - 0.4);
+  std::mt19937_64 rng(8);
+  std::vector<double> beyond(5, 0);
+  double n = 0, skew = 0;
+  for (int rep = 0; rep < 10; ++rep) {
+    for (float z : ApplyDepthNoise(Constant(k, 3.0f), DepthImage{}, k, o, rng).z) {
+      const double x = (z - 3.0) / sigma;
+      for (int m = 1; m <= 4; ++m) beyond[m] += std::abs(x) > m;
+      skew += x * x * x;
+      ++n;
+    }
+  }
+  for (int m = 1; m <= 4; ++m) {
+    const double expected = 2 * (1 - Phi(m));
+    EXPECT_NEAR(beyond[m] / n, expected, 5 * std::sqrt(expected / n)) << m << " sigma";
+  }
+  EXPECT_NEAR(skew / n, 0, 0.01);
+}
+
 TEST(DepthNoise, GaussianLateralJitterMovesEdgesBySubPixelSigma) {
   // Vertical stripes 16 px wide alternating between 1 m and 2 m: a pixel next
   // to a stripe boundary takes the other stripe's depth when its sampling

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <thread>
 
 namespace agpush::sim {
 namespace {
@@ -178,6 +179,29 @@ TEST(DepthRenderer, RendersAreRepeatableAndRenderersIndependent) {
     }
   }
   EXPECT_GT(table_only, 100000);
+}
+
+TEST(DepthRenderer, OnePerThreadRendersTheSameImages) {
+  const Box box = StandingBox();
+  const TriangleMesh mesh = MakeBoxMesh(box.size);
+  const std::vector<RenderItem> items = {{&mesh, box.X_WB}};
+  const Eigen::Isometry3d X_WC = DefaultCameraPose();
+  DepthRenderer here(CameraIntrinsics{});
+  const DepthImage reference = here.Render(items, X_WC);
+  std::vector<int> identical(2, 0);
+  std::vector<std::thread> workers;
+  for (int t = 0; t < 2; ++t) {
+    workers.emplace_back([&, t] {
+      DepthRenderer mine(CameraIntrinsics{});
+      for (int i = 0; i < 5; ++i) {
+        const DepthImage d = mine.Render(items, X_WC);
+        identical[t] += std::memcmp(d.z.data(), reference.z.data(), d.z.size() * sizeof(float)) == 0;
+      }
+    });
+  }
+  for (auto& w : workers) w.join();
+  EXPECT_EQ(identical[0], 5);
+  EXPECT_EQ(identical[1], 5);
 }
 
 TEST(DepthRenderer, OtherIntrinsicsGrowTheTarget) {

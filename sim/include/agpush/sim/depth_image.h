@@ -28,8 +28,9 @@ struct DepthImage {
 DepthImage MakeInvalidDepthImage(int width, int height);
 
 struct DepthPngOptions {
-  /// zlib level 0–9. 16-bit depth PNGs took 13–21 ms to encode at OpenCV's
-  /// default (3); level 1 is several times faster and ~10–20 % larger.
+  /// zlib level 0–9. On a 640×480 kinect-v1 image (render_bench): level 0
+  /// 6 ms and 616 kB, 1 10 ms and 113 kB, 3 (OpenCV's default) 17 ms and
+  /// 106 kB, 6 40 ms and 92 kB.
   int compression = 1;
   void Validate() const;  ///< throws std::invalid_argument naming the field
 };

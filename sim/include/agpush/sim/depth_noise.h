@@ -30,9 +30,11 @@
 /// parts (shadows, quantisation).
 ///
 /// Determinism: the same clean inputs, options and generator state give a
-/// bit-identical image. Normal deviates come from Marsaglia's polar method on
-/// the raw mt19937_64 output (not std::normal_distribution), so they do not
-/// depend on the standard library.
+/// bit-identical image. ApplyDepthNoise takes exactly one draw from the
+/// caller's mt19937_64 (it seeds a fast local generator for the pixels), so
+/// the caller's stream does not depend on the image content. Normal deviates
+/// come from a ziggurat, not std::normal_distribution, so they do not depend
+/// on the standard library either.
 
 #include "agpush/sim/camera.h"
 #include "agpush/sim/depth_image.h"

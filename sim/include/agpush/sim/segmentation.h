@@ -8,10 +8,12 @@
 /// Speed: stock PCL RANSAC on a full 640×480 cloud takes 60–85 ms and
 /// Euclidean clustering 150 ms or more, so RANSAC runs on an even subsample of
 /// the workspace points (at most plane_fit_max_points; the table dominates
-/// them) and clustering runs on a voxel grid of the above-table points
-/// (cluster_leaf); every full-resolution point then joins the cluster of its
-/// voxel's centroid. The object cloud keeps every input point (unless
-/// output_leaf > 0), so its density is the sensor's.
+/// them), its least-squares refit on another (plane_refit_max_points), and
+/// PCL's Euclidean clustering runs on the centroids of a voxel grid of the
+/// above-table points (cluster_leaf) with an octree search; every
+/// full-resolution point then joins the cluster of its voxel's centroid.
+/// The object cloud keeps every input point (unless output_leaf > 0), so its
+/// density is the sensor's.
 
 #include "agpush/features/object_cloud.h"
 
@@ -34,6 +36,7 @@ struct SegmentationOptions {
   double plane_distance_threshold = 0.01;  ///< RANSAC inlier band, > 0
   int plane_max_iterations = 200;          ///< > 0 (PCL stops earlier once confident)
   int plane_fit_max_points = 4000;         ///< RANSAC sample size, >= 3
+  int plane_refit_max_points = 20000;      ///< least-squares refit sample size, >= 3
   double plane_max_tilt_deg = 25;          ///< table normal vs +z_W, in (0, 90)
   /// Share of the workspace points within the inlier band of the fitted plane
   /// below which the cloud is said to show no table, in (0, 1].
@@ -43,7 +46,11 @@ struct SegmentationOptions {
   /// lower rim, and above the table's noise: kinect-v1 at 1.4 m puts table
   /// points within ~3 mm of the plane (gaussian: ~4 mm).
   double object_min_height = 0.005;
-  double cluster_leaf = 0.005;      ///< voxel leaf of the clustering pass, >= 0.001
+  /// Voxel leaf of the clustering pass, >= 0.001. Clustering a 1 cm grid
+  /// instead of every point keeps PCL's radius searches to a few hundred; the
+  /// centroids of neighbouring voxels on one surface stay well within the
+  /// tolerance.
+  double cluster_leaf = 0.01;
   double cluster_tolerance = 0.02;  ///< Euclidean tolerance between voxel centroids, >= cluster_leaf
   /// Full-resolution points, >= 1. 500 points is ~15 cm² of surface at 1 m:
   /// smaller clusters are sensor speckle (the stereo mug scene has some).

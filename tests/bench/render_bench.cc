@@ -1,0 +1,262 @@
+// Depth rendering, back-projection and segmentation per second per core at
+// 640×480, for the paper's object sizes (generated meshes) and a YCB mesh.
+//
+//   build/tests/bench/render_bench [--benchmark_filter=...]
+//
+// llvmpipe rasterises on the benchmark thread (LP_NUM_THREADS=0), so the
+// wall-clock rates are per core. The closing table gives the rate of each
+// step and checks the goal (>= 60/s/core render to segmented cloud);
+// the ratio table compares agpush's segmentation with PCL's stock pipeline on
+// the same full 640×480 cloud.
+
+#include "ratio_reporter.h"
+
+#include "agpush/sim/back_projection.h"
+#include "agpush/sim/depth_noise.h"
+#include "agpush/sim/depth_renderer.h"
+#include "agpush/sim/primitive_meshes.h"
+#include "agpush/sim/segmentation.h"
+
+#include <benchmark/benchmark.h>
+#include <pcl/filters/extract_indices.h>
+#include <pcl/segmentation/extract_clusters.h>
+#include <pcl/segmentation/sac_segmentation.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <unistd.h>
+
+namespace agpush::bench {
+namespace {
+
+using sim::DepthImage;
+using sim::NoiseModel;
+using sim::NoiseOptions;
+
+constexpr int kObjects = 4;
+const char* kObjectNames[kObjects] = {"book", "box", "cylinder", "mustard"};
+
+struct Scene {
+  sim::TriangleMesh mesh;
+  Eigen::Isometry3d X_WM = Eigen::Isometry3d::Identity();
+  sim::PushLine line;
+  std::vector<sim::RenderItem> Items() const { return {{&mesh, X_WM}}; }
+};
+
+const Scene& GetScene(int which) {
+  static std::unique_ptr<Scene> scenes[kObjects];
+  if (!scenes[which]) {
+    auto s = std::make_unique<Scene>();
+    switch (which) {
+      case 0: s->mesh = sim::MakeBoxMesh(Eigen::Vector3d(0.24, 0.17, 0.03)); break;  // book
+      case 1: s->mesh = sim::MakeBoxMesh(Eigen::Vector3d(0.1, 0.06, 0.2)); break;    // 0.2 m tall box
+      case 2: s->mesh = sim::MakeCylinderMesh(0.035, 0.16); break;                     // 7 cm × 16 cm
+      default:
+        s->mesh = sim::LoadMesh(std::string(AGPUSH_SHARED_DIR) + "/data/ycb/YcbMustardBottle/textured_simple_reoriented.obj");
+    }
+    s->X_WM.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    s->X_WM.translation() = Eigen::Vector3d(0.02, 0.78, -s->mesh.Min().z());
+    s->line = {Eigen::Vector3d(0.02, 0, 0.05), Eigen::Vector3d::UnitY()};
+    scenes[which] = std::move(s);
+  }
+  return *scenes[which];
+}
+
+sim::DepthRenderer& Renderer() {
+  static sim::DepthRenderer renderer{sim::CameraIntrinsics{}};
+  return renderer;
+}
+
+const Eigen::Isometry3d& CameraPose() {
+  static const Eigen::Isometry3d X_WC = sim::DefaultCameraPose();
+  return X_WC;
+}
+
+void Render(benchmark::State& state) {
+  const Scene& s = GetScene(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    DepthImage d = Renderer().Render(s.Items(), CameraPose());
+    benchmark::DoNotOptimize(d.z.data());
+  }
+}
+
+void RenderBackProject(benchmark::State& state) {
+  const Scene& s = GetScene(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    const auto cloud = sim::BackProject(Renderer().Render(s.Items(), CameraPose()), Renderer().intrinsics(), CameraPose());
+    benchmark::DoNotOptimize(cloud.data());
+  }
+}
+
+void RenderSegment(benchmark::State& state) {
+  const Scene& s = GetScene(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    const auto cloud = sim::BackProject(Renderer().Render(s.Items(), CameraPose()), Renderer().intrinsics(), CameraPose());
+    const auto r = sim::SegmentObject(cloud, CameraPose(), s.line, {});
+    if (!r.ok) state.SkipWithError(r.reason.c_str());
+    benchmark::DoNotOptimize(r.object.points.get());
+  }
+}
+
+void KinectRenderSegment(benchmark::State& state) {
+  const Scene& s = GetScene(static_cast<int>(state.range(0)));
+  const NoiseOptions noise;  // kinect-v1
+  std::mt19937_64 rng(1);
+  for (auto _ : state) {
+    const DepthImage d = sim::RenderNoisyDepth(Renderer(), s.Items(), CameraPose(), noise, rng);
+    const auto r = sim::SegmentObject(sim::BackProject(d, Renderer().intrinsics(), CameraPose()), CameraPose(), s.line, {});
+    if (!r.ok) state.SkipWithError(r.reason.c_str());
+    benchmark::DoNotOptimize(r.object.points.get());
+  }
+}
+
+// The parts on their own, on the box scene.
+void NoiseOnly(benchmark::State& state) {
+  const Scene& s = GetScene(1);
+  NoiseOptions noise;
+  noise.model = static_cast<NoiseModel>(state.range(0));
+  const DepthImage clean = Renderer().Render(s.Items(), CameraPose());
+  const DepthImage lit = Renderer().Render(s.Items(), sim::ProjectorPose(CameraPose(), noise),
+                                           sim::ProjectorIntrinsics(Renderer().intrinsics(), noise));
+  std::mt19937_64 rng(1);
+  for (auto _ : state) {
+    DepthImage d = sim::ApplyDepthNoise(clean, lit, Renderer().intrinsics(), noise, rng);
+    benchmark::DoNotOptimize(d.z.data());
+  }
+  state.SetLabel(sim::ToString(noise.model));
+}
+
+const pcl::PointCloud<pcl::PointXYZ>& BoxCloud() {
+  static const auto cloud = sim::BackProject(Renderer().Render(GetScene(1).Items(), CameraPose()),
+                                             Renderer().intrinsics(), CameraPose());
+  return cloud;
+}
+
+void SegmentOnly(benchmark::State& state) {
+  for (auto _ : state) {
+    const auto r = sim::SegmentObject(BoxCloud(), CameraPose(), GetScene(1).line, {});
+    benchmark::DoNotOptimize(r.object.points.get());
+  }
+}
+
+// PCL's stock table-top recipe on the same full cloud: SACSegmentation
+// (RANSAC + refinement) on every point, then Euclidean clustering of all
+// points off the plane.
+void StockPclSegment(benchmark::State& state) {
+  auto finite = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  for (const auto& p : BoxCloud())
+    if (std::isfinite(p.x)) finite->push_back(p);
+  for (auto _ : state) {
+    pcl::SACSegmentation<pcl::PointXYZ> sac;
+    sac.setModelType(pcl::SACMODEL_PLANE);
+    sac.setMethodType(pcl::SAC_RANSAC);
+    sac.setDistanceThreshold(0.01);
+    sac.setOptimizeCoefficients(true);
+    sac.setInputCloud(finite);
+    pcl::ModelCoefficients plane;
+    auto inliers = std::make_shared<pcl::PointIndices>();
+    sac.segment(*inliers, plane);
+    pcl::ExtractIndices<pcl::PointXYZ> extract;
+    extract.setInputCloud(finite);
+    extract.setIndices(inliers);
+    extract.setNegative(true);
+    auto rest = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+    extract.filter(*rest);
+    pcl::EuclideanClusterExtraction<pcl::PointXYZ> ece;
+    ece.setClusterTolerance(0.02);
+    ece.setMinClusterSize(500);
+    ece.setInputCloud(rest);
+    std::vector<pcl::PointIndices> clusters;
+    ece.extract(clusters);
+    benchmark::DoNotOptimize(clusters.data());
+  }
+}
+
+// Writing the kinect-v1 image of the box scene (what a generator stores).
+void WritePng(benchmark::State& state) {
+  std::mt19937_64 rng(1);
+  const DepthImage d = sim::RenderNoisyDepth(Renderer(), GetScene(1).Items(), CameraPose(), NoiseOptions{}, rng);
+  sim::DepthPngOptions options;
+  options.compression = static_cast<int>(state.range(0));
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("agpush_render_bench_" + std::to_string(::getpid()) + ".png")).string();
+  for (auto _ : state) sim::WriteDepthPng(path, d, options);
+  state.counters["bytes"] = static_cast<double>(std::filesystem::file_size(path));
+  std::filesystem::remove(path);
+}
+
+BENCHMARK(Render)->DenseRange(0, kObjects - 1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(RenderBackProject)->DenseRange(0, kObjects - 1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(RenderSegment)->DenseRange(0, kObjects - 1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(KinectRenderSegment)->DenseRange(0, kObjects - 1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(NoiseOnly)->DenseRange(1, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(SegmentOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(StockPclSegment)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(WritePng)->Arg(0)->Arg(1)->Arg(3)->Arg(6)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Prints, after the runs, one row per object with the rate of every step.
+class RateTable : public RatioReporter {
+ public:
+  using RatioReporter::RatioReporter;
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const auto& r : runs) {
+      if (!r.error_occurred && r.iterations > 0) seconds_[r.benchmark_name()] = r.real_accumulated_time / r.iterations;
+    }
+    RatioReporter::ReportRuns(runs);
+  }
+  void PrintRates() const {
+    const char* steps[] = {"Render", "RenderBackProject", "RenderSegment", "KinectRenderSegment"};
+    std::printf("\n%-10s %20s %20s %20s %22s\n", "per core", "render", "+ back-projection", "+ segmentation",
+                "kinect-v1 full step");
+    for (int o = 0; o < kObjects; ++o) {
+      std::printf("%-10s", kObjectNames[o]);
+      for (const char* step : steps) {
+        const auto it = seconds_.find(std::string(step) + "/" + std::to_string(o) + "/real_time");
+        if (it == seconds_.end()) {
+          std::printf(" %20s", "-");
+          continue;
+        }
+        char cell[64];
+        std::snprintf(cell, sizeof(cell), "%.2f ms %6.0f/s", it->second * 1e3, 1.0 / it->second);
+        std::printf(" %20s", cell);
+      }
+      std::printf("\n");
+    }
+    std::printf("goal: >= 60/s/core for render + back-projection + segmentation\n");
+    for (const char* step : {"RenderSegment", "KinectRenderSegment"}) {
+      for (int o = 0; o < kObjects; ++o) {
+        const auto it = seconds_.find(std::string(step) + "/" + std::to_string(o) + "/real_time");
+        if (it == seconds_.end()) continue;
+        const double rate = 1.0 / it->second;
+        std::printf("  %-20s %-9s %6.0f/s %s\n", step, kObjectNames[o], rate, rate >= 60 ? "met" : "MISSED");
+      }
+    }
+  }
+
+ private:
+  std::map<std::string, double> seconds_;
+};
+
+}  // namespace
+}  // namespace agpush::bench
+
+int main(int argc, char** argv) {
+  // Before any context exists: llvmpipe then rasterises on the calling thread.
+  agpush::sim::ConfigureRasterizerThreads(0);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  agpush::bench::RateTable reporter({
+      {"agpush SegmentObject / PCL stock pipeline (box scene)", "SegmentOnly/real_time", "StockPclSegment/real_time", 0},
+      {"kinect-v1 full step / noise-free full step (box)", "KinectRenderSegment/1/real_time", "RenderSegment/1/real_time", 0},
+      {"PNG write level 1 / level 3 (default)", "WritePng/1/real_time", "WritePng/3/real_time", 0},
+  });
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  reporter.PrintRatios();
+  reporter.PrintRates();
+  benchmark::Shutdown();
+  return 0;
+}
