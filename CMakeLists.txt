@@ -22,11 +22,14 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 find_package(assimp REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(PkgConfig REQUIRED)
 # Debian's BulletConfig.cmake has broken relative include paths; pkg-config's
 # file is right. Double precision: poses and contact points are stored as
 # doubles, and float32 rounding at 1 m from the origin is ~0.1 um per step.
-find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+# OSMesa exports the gl* entry points itself; libGL is never linked, so
+# nothing needs a display (or GLX) at run time.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(AgpushOpenCV REQUIRED COMPONENTS core imgproc imgcodecs ml)
 
 add_subdirectory(features)

@@ -21,3 +21,8 @@ target_compile_definitions(physics_bench PRIVATE AGPUSH_SOURCE_DIR="${PROJECT_SO
 add_executable(rf_bench rf_bench.cc)
 agpush_set_target_defaults(rf_bench)
 target_link_libraries(rf_bench PRIVATE agpush::learning)
+
+add_executable(render_bench render_bench.cc)
+agpush_set_target_defaults(render_bench)
+target_link_libraries(render_bench PRIVATE agpush::sim agpush_bench_support)
+target_compile_definitions(render_bench PRIVATE AGPUSH_SHARED_DIR="${AGPUSH_SHARED_DIR}")
