@@ -1,5 +1,6 @@
 #include "agpush/args.h"
 
+#include <cerrno>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -35,6 +36,24 @@ double ParsedArgs::GetDouble(const std::string& flag, double fallback) const {
   const double x = std::strtod(v->c_str(), &end);
   if (v->empty() || *end != '\0') throw std::invalid_argument(flag + ": '" + *v + "' is not a number");
   return x;
+}
+
+std::int64_t ParseInt64(const std::string& text, const std::string& flag) {
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno == ERANGE) throw std::invalid_argument(flag + ": '" + text + "' is not an integer");
+  return v;
+}
+
+std::uint64_t ParseUint64(const std::string& text, const std::string& flag) {
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
+  if (text.empty() || text[0] == '-' || *end != '\0' || errno == ERANGE) {
+    throw std::invalid_argument(flag + ": '" + text + "' is not a non-negative integer");
+  }
+  return v;
 }
 
 ParsedArgs ParseArgs(const std::string& command, const std::vector<std::string>& args, const ArgSpec& spec) {

@@ -3,6 +3,7 @@
 /// A strict command-line parser for the subcommands: `--flag value`,
 /// `--flag=value` and bare `--switch`; anything unknown is an error naming it.
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <set>
@@ -28,6 +29,10 @@ struct ParsedArgs {
   int GetInt(const std::string& flag, int fallback) const;
   double GetDouble(const std::string& flag, double fallback) const;
 };
+
+/// Whole numbers, with the flag named in the error.
+std::int64_t ParseInt64(const std::string& text, const std::string& flag);
+std::uint64_t ParseUint64(const std::string& text, const std::string& flag);
 
 /// Throws std::invalid_argument "<command>: ..." for unknown flags, missing
 /// values and surplus positional arguments.

@@ -11,6 +11,9 @@ const char* kUsage =
     "usage: agpush <subcommand> [options]\n"
     "\n"
     "subcommands:\n"
+    "  generate   simulate a scenario into a dataset folder\n"
+    "  merge      join the shards of a dataset\n"
+    "  inspect    validate a dataset and print its object x label matrix\n"
     "  describe   compute descriptors of an object cloud and a push\n"
     "\n"
     "Run `agpush <subcommand> --help` for its options.\n";
@@ -20,6 +23,9 @@ const char* kUsage =
 int main(int argc, char** argv) {
   const std::map<std::string, std::function<int(const std::vector<std::string>&)>> commands = {
       {"describe", agpush::cli::RunDescribe},
+      {"generate", agpush::cli::RunGenerate},
+      {"inspect", agpush::cli::RunInspect},
+      {"merge", agpush::cli::RunMerge},
   };
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
     std::cout << kUsage;

@@ -9,5 +9,8 @@
 namespace agpush::cli {
 
 int RunDescribe(const std::vector<std::string>& args);
+int RunGenerate(const std::vector<std::string>& args);
+int RunInspect(const std::vector<std::string>& args);
+int RunMerge(const std::vector<std::string>& args);
 
 }  // namespace agpush::cli

@@ -2,15 +2,31 @@
 # (the dataset format, generation, feature tables with their cache, evaluation
 # and reports). It links all three modules; the modules never link it.
 agpush_add_library(pipeline SOURCES
+  src/dataset_inspect.cc
   src/dataset_layout.cc
+  src/dataset_merge.cc
+  src/dataset_meta.cc
   src/dataset_reader.cc
   src/feature_table.cc
+  src/generator.cc
   src/paper_reference.cc
+  src/poses_csv.cc
   src/progress.cc
   src/samples_csv.cc
   src/samples_writer.cc
   src/scenario.cc
+  src/shard_environment.cc
+  src/version.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/git_describe.cc
 )
-target_link_libraries(agpush_pipeline PUBLIC agpush::features agpush::sim Threads::Threads)
+target_link_libraries(agpush_pipeline PUBLIC agpush::features agpush::sim agpush::learning Threads::Threads)
 # Scenarios default to agpush's own object catalogue.
 target_compile_definitions(agpush_pipeline PRIVATE AGPUSH_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+
+add_custom_target(agpush_git_describe
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/git_describe.cc
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/git_describe.cc
+          -P ${PROJECT_SOURCE_DIR}/cmake/AgpushGitDescribe.cmake
+  COMMENT "Recording git describe")
+add_dependencies(agpush_pipeline agpush_git_describe)
+target_compile_definitions(agpush_pipeline PRIVATE AGPUSH_VERSION="${PROJECT_VERSION}")

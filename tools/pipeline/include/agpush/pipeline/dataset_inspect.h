@@ -1,0 +1,38 @@
+#pragma once
+/// @file
+/// `agpush inspect DIR`: validates a dataset folder and summarises it as the
+/// paper's Table I (object × label), then the invalid samples' reasons.
+///
+/// Validation: dataset.yaml and samples.csv parse; ids are unique, increasing
+/// and belong to the folder's shard; every row has its trajectory and pose
+/// files and they parse; every row with points > 0 has its cloud, which loads
+/// with exactly that many points; with depth on, every rendered sample's
+/// depth PNG decodes.
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace agpush::pipeline {
+
+struct InspectReport {
+  std::int64_t rows = 0, valid = 0, invalid = 0;
+  std::vector<std::string> objects;  ///< in order of first appearance
+  std::map<std::string, std::array<std::int64_t, 4>> matrix;  ///< object → counts, the paper's class order
+  std::map<std::string, std::int64_t> invalid_reasons;
+  std::vector<std::string> problems;  ///< empty for a valid dataset
+
+  bool ok() const { return problems.empty(); }
+};
+
+/// Throws std::runtime_error only when DIR is not a dataset at all (no
+/// samples.csv); everything else is reported in `problems`.
+InspectReport InspectDataset(const std::string& dir);
+
+/// The object × label matrix in Table I's layout (Topple, Trans., Left Rot.,
+/// Right Rot., Total; a Total row), then the invalid reasons with counts.
+std::string FormatInspectReport(const InspectReport& report);
+
+}  // namespace agpush::pipeline

@@ -1,0 +1,53 @@
+#pragma once
+/// @file
+/// DIR/dataset.yaml: what a dataset is (resolved scenario, seed, count,
+/// shard) and where it came from (agpush version, git describe, creation
+/// time: the only timestamp in a dataset). Rerunning `agpush generate` into a
+/// folder resumes it only when the identity fields match.
+///
+/// ```yaml
+/// format: agpush-dataset 1
+/// agpush_version: 0.1.0
+/// git_describe: 3df8ced
+/// created: 2026-12-13T22:30:00Z
+/// scenario_file: /abs/scenarios/paper.yaml
+/// scenario_hash: 0123456789abcdef   # of the resolved scenario below
+/// seed: 1
+/// count: 134                        # samples of the whole dataset
+/// shard: {index: 0, count: 1}       # this folder holds ids i with i mod count == index
+/// depth: true
+/// source: generated                 # or: imported (agpush import-real)
+/// scenario: {...}                   # the resolved scenario (pipeline/scenario.h)
+/// ```
+
+#include <cstdint>
+#include <string>
+
+namespace agpush::pipeline {
+
+struct DatasetMeta {
+  std::string agpush_version, git_describe, created;
+  std::string scenario_file, scenario_hash;
+  std::uint64_t seed = 0;
+  std::int64_t count = 0;
+  int shard_index = 0, shard_count = 1;
+  bool depth = true;
+  std::string source = "generated";
+  std::string scenario_yaml;  ///< the resolved scenario, as YAML text
+
+  /// Equal datasets: everything but the provenance (version, git, time, file).
+  bool SameDatasetAs(const DatasetMeta& other) const;
+  /// The first differing identity field, e.g. "seed 1 vs 2"; "" when the same.
+  std::string DifferenceFrom(const DatasetMeta& other) const;
+};
+
+/// "2026-12-13T22:30:00Z" for now, UTC.
+std::string UtcTimestamp();
+
+/// Writes DIR/dataset.yaml atomically.
+void WriteDatasetMeta(const std::string& path, const DatasetMeta& meta);
+
+/// Reads it back; errors name the file and field.
+DatasetMeta ReadDatasetMeta(const std::string& path);
+
+}  // namespace agpush::pipeline

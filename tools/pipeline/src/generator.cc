@@ -1,0 +1,385 @@
+#include "agpush/pipeline/generator.h"
+
+#include "agpush/features/atomic_file.h"
+#include "agpush/features/csv.h"
+#include "agpush/pipeline/dataset_layout.h"
+#include "agpush/pipeline/dataset_meta.h"
+#include "agpush/pipeline/poses_csv.h"
+#include "agpush/pipeline/samples_writer.h"
+#include "agpush/pipeline/version.h"
+#include "agpush/sim/back_projection.h"
+#include "agpush/sim/camera.h"
+#include "agpush/sim/depth_noise.h"
+#include "agpush/sim/depth_renderer.h"
+#include "agpush/sim/object_model.h"
+#include "agpush/sim/segmentation.h"
+
+#include <pcl/io/pcd_io.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+namespace agpush::pipeline {
+namespace fs = std::filesystem;
+using features::FormatG9;
+
+namespace {
+
+// Loaded meshes per object and built models per (object, scale, mass),
+// shared read-only by the workers; entries are handed out as shared_ptr
+// because a worker may still simulate a model the cache has dropped.
+class ModelCache {
+ public:
+  explicit ModelCache(const sim::Catalogue& catalogue) : catalogue_(catalogue) {}
+
+  std::shared_ptr<const sim::ObjectModel> Get(const std::string& object, double scale, double mass) {
+    const std::string key = object + "|" + FormatG9(scale) + "|" + FormatG9(mass);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const auto it = models_.find(key);
+      if (it != models_.end()) return it->second;
+    }
+    const sim::ObjectSpec& spec = catalogue_.Find(object);
+    std::shared_ptr<const sim::ObjectMeshes> meshes = Meshes(spec);
+    auto model = std::make_shared<const sim::ObjectModel>(sim::BuildObjectModel(spec, *meshes, scale, mass));
+    std::lock_guard<std::mutex> lock(mutex_);
+    // Randomised scale or mass makes nearly every key new: keep memory bounded.
+    if (models_.size() >= kMaxModels) models_.clear();
+    models_.emplace(key, model);
+    return model;
+  }
+
+ private:
+  static constexpr std::size_t kMaxModels = 64;
+
+  std::shared_ptr<const sim::ObjectMeshes> Meshes(const sim::ObjectSpec& spec) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto& slot = meshes_[spec.name];
+    if (!slot) slot = std::make_shared<const sim::ObjectMeshes>(sim::LoadObjectMeshes(spec));
+    return slot;
+  }
+
+  const sim::Catalogue& catalogue_;
+  std::mutex mutex_;
+  std::map<std::string, std::shared_ptr<const sim::ObjectMeshes>> meshes_;
+  std::map<std::string, std::shared_ptr<const sim::ObjectModel>> models_;
+};
+
+struct Context {
+  const Scenario* scenario = nullptr;
+  const sim::Catalogue* catalogue = nullptr;
+  DatasetLayout layout;
+  GenerateOptions options;
+  sim::SimOptions sim;
+  sim::CameraIntrinsics intrinsics;
+  Eigen::Isometry3d X_WC;
+  sim::NoiseOptions noise;
+  sim::SegmentationOptions segmentation;
+  sim::DepthPngOptions png;
+};
+
+std::string TempPath(const fs::path& path) {
+  std::ostringstream s;
+  s << path.string() << ".tmp." << ::getpid() << "." << std::this_thread::get_id();
+  return s.str();
+}
+
+void EnsureParent(const fs::path& path) {
+  std::error_code ec;
+  fs::create_directories(path.parent_path(), ec);
+  if (ec) throw std::runtime_error(path.parent_path().string() + ": cannot create: " + ec.message());
+}
+
+void WritePcd(const fs::path& path, const pcl::PointCloud<pcl::PointXYZ>& cloud) {
+  EnsureParent(path);
+  const std::string tmp = TempPath(path);
+  if (pcl::io::savePCDFileBinaryCompressed(tmp, cloud) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(path.string() + ": cannot write PCD");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(path.string() + ": cannot write: " + std::strerror(errno));
+  }
+}
+
+void WriteText(const fs::path& path, const std::string& text) {
+  EnsureParent(path);
+  features::WriteFileAtomically(path.string(), text);
+}
+
+// The line a tabletop pipeline would keep the nearest cluster to: the tracked
+// fingertip's, from its first sample along its net motion.
+sim::PushLine FingertipLine(const sim::PushOutcome& outcome) {
+  sim::PushLine line;
+  line.direction_W = outcome.push_direction_W;
+  if (outcome.fingertip.empty()) return line;
+  line.point_W = outcome.fingertip.front().p_WF;
+  const Eigen::Vector3d net = outcome.fingertip.back().p_WF - outcome.fingertip.front().p_WF;
+  if (net.norm() > 1e-6) line.direction_W = net.normalized();
+  return line;
+}
+
+bool Rendered(const sim::PushOutcome& outcome) {
+  // Without a settled pose there is no scene to photograph before the push.
+  return !(outcome.reason == "not_settled" && outcome.object_poses.empty()) && outcome.reason != "blow_up";
+}
+
+SampleRow MakeSample(const Context& c, std::int64_t index, ModelCache* models, sim::DepthRenderer* renderer) {
+  const SampleSetup setup = SampleSetupFor(*c.scenario, *c.catalogue, index);
+  const auto model = models->Get(setup.object, setup.scale, setup.mass);
+  const sim::PushOutcome outcome = sim::SimulatePush(*model, setup.push, c.sim);
+
+  SampleRow row;
+  row.index = index;
+  row.object = setup.object;
+  row.pose = setup.pose;
+  row.push_category = sim::ToString(setup.push.category);
+  row.seed = setup.seed;
+  row.start_x = setup.push.start_xy.x();
+  row.start_y = setup.push.start_xy.y();
+  row.start_yaw_deg = setup.push.start_yaw_deg;
+  row.scale = setup.scale;
+  row.mass = setup.mass;
+  row.friction = setup.friction;
+  if (outcome.has_contact) {
+    row.contact_true_x = outcome.contact_true_W.x();
+    row.contact_true_y = outcome.contact_true_W.y();
+    row.contact_true_z = outcome.contact_true_W.z();
+  }
+  row.push_dx = outcome.push_direction_W.x();
+  row.push_dy = outcome.push_direction_W.y();
+  row.push_dz = outcome.push_direction_W.z();
+  row.disp_x = outcome.displacement_W.x();
+  row.disp_y = outcome.displacement_W.y();
+  row.disp_z = outcome.displacement_W.z();
+  row.yaw_change_deg = outcome.yaw_change_deg;
+  row.tilt_deg = outcome.tilt_deg;
+  row.travel_m = outcome.travel_m;
+  std::string reason = outcome.status == sim::SampleStatus::kValid ? "" : outcome.reason;
+
+  if (Rendered(outcome)) {
+    std::mt19937_64 rng(setup.depth_noise_seed);
+    const sim::DepthImage depth =
+        sim::RenderNoisyDepth(*renderer, {{&model->visual, outcome.X_WO_settled}}, c.X_WC, c.noise, rng);
+    if (c.options.write_depth) {
+      EnsureParent(c.layout.Depth(index));
+      sim::WriteDepthPng(c.layout.Depth(index).string(), depth, c.png);
+    }
+    const auto cloud_W = sim::BackProject(depth, c.intrinsics, c.X_WC);
+    const sim::SegmentationResult seg = sim::SegmentObject(cloud_W, c.X_WC, FingertipLine(outcome), c.segmentation);
+    if (seg.ok) {
+      WritePcd(c.layout.Cloud(index), *seg.object.points);
+      row.points = static_cast<std::int64_t>(seg.object.points->size());
+    } else if (reason.empty()) {
+      reason = seg.reason;
+    }
+  } else if (reason.empty()) {
+    reason = "not_rendered";
+  }
+  WriteText(c.layout.Trajectory(index), features::FormatTrajectoryCsv(outcome.fingertip));
+  WriteText(c.layout.Poses(index), FormatPosesCsv(outcome.object_poses));
+  if (reason.empty()) {
+    row.status = "valid";
+    row.label = sim::ToString(outcome.label);
+  } else {
+    row.status = "invalid";
+    row.label = "unknown";
+    row.reason = reason;
+  }
+  return row;
+}
+
+DatasetMeta MetaFor(const Scenario& s, const GenerateOptions& o, std::int64_t total) {
+  DatasetMeta m;
+  m.agpush_version = AgpushVersion();
+  m.git_describe = AgpushGitDescribe();
+  m.created = UtcTimestamp();
+  m.scenario_file = s.source.empty() ? "" : fs::absolute(s.source).lexically_normal().string();
+  m.scenario_yaml = ResolvedScenarioYaml(s);
+  m.scenario_hash = ScenarioHash(s);
+  m.seed = s.seed;
+  m.count = total;
+  m.shard_index = o.shard_index;
+  m.shard_count = o.shard_count;
+  m.depth = o.write_depth;
+  return m;
+}
+
+void CountRow(const SampleRow& row, GenerateProgress* p) {
+  ++p->done;
+  const int c = row.valid() ? (row.label == "topple" ? 0 : row.label == "translate" ? 1 : row.label == "rotate_left" ? 2 : 3) : -1;
+  if (c >= 0) ++p->labels[static_cast<std::size_t>(c)];
+  else ++p->invalid;
+}
+
+}  // namespace
+
+void GenerateOptions::Validate() const {
+  if (out_dir.empty()) throw std::invalid_argument("generate: --out is required");
+  if (jobs < 0) throw std::invalid_argument("generate: --jobs must be >= 0, got " + std::to_string(jobs));
+  if (shard_count < 1) throw std::invalid_argument("generate: shard count must be >= 1, got " + std::to_string(shard_count));
+  if (shard_index < 0 || shard_index >= shard_count) {
+    throw std::invalid_argument("generate: shard " + std::to_string(shard_index) + "/" + std::to_string(shard_count) +
+                                " is out of range: the index must be in [0, " + std::to_string(shard_count) + ")");
+  }
+  if (count && *count <= 0) throw std::invalid_argument("generate: --count must be > 0, got " + std::to_string(*count));
+  if (png_compression < 0 || png_compression > 9)
+    throw std::invalid_argument("generate: png_compression must be in [0, 9], got " + std::to_string(png_compression));
+}
+
+std::pair<int, int> ParseShard(const std::string& text) {
+  const auto slash = text.find('/');
+  int index = -1, count = -1;
+  try {
+    std::size_t a = 0, b = 0;
+    if (slash == std::string::npos) throw std::invalid_argument("");
+    index = std::stoi(text.substr(0, slash), &a);
+    count = std::stoi(text.substr(slash + 1), &b);
+    if (a != slash || b != text.size() - slash - 1) throw std::invalid_argument("");
+  } catch (const std::exception&) {
+    throw std::invalid_argument("--shard: expected I/N (zero-based index I of N shards), got '" + text + "'");
+  }
+  if (count < 1 || index < 0 || index >= count) {
+    throw std::invalid_argument("--shard " + text + " is out of range: I must be in [0, N) with N >= 1");
+  }
+  return {index, count};
+}
+
+GenerateSummary GenerateDataset(const Scenario& scenario_in, const GenerateOptions& options,
+                                const GenerateCallback& progress) {
+  options.Validate();
+  const auto start = std::chrono::steady_clock::now();
+  Scenario scenario = scenario_in;
+  if (options.seed) scenario.seed = *options.seed;
+  std::int64_t total = scenario.count();
+  if (options.count) {
+    if (!scenario.mixture && *options.count > total) {
+      throw std::invalid_argument("generate: --count " + std::to_string(*options.count) + " exceeds the " +
+                                  std::to_string(total) + " samples scenario '" + scenario.name + "' arranges");
+    }
+    total = *options.count;
+  }
+
+  Context c;
+  c.scenario = &scenario;
+  const sim::Catalogue catalogue = sim::LoadCatalogue(scenario.catalogue);
+  c.catalogue = &catalogue;
+  c.layout.root = options.out_dir;
+  c.options = options;
+  c.sim.world.time_step = scenario.time_step;
+  c.sim.labels = scenario.labels;
+  c.sim.Validate();
+  c.intrinsics.width = scenario.camera.width;
+  c.intrinsics.height = scenario.camera.image_height;
+  c.intrinsics.fx = scenario.camera.fx;
+  c.intrinsics.fy = scenario.camera.fy;
+  c.intrinsics.cx = scenario.camera.cx;
+  c.intrinsics.cy = scenario.camera.cy;
+  c.intrinsics.near = scenario.camera.near;
+  c.intrinsics.far = scenario.camera.far;
+  c.intrinsics.Validate();
+  c.X_WC = sim::DefaultCameraPose(scenario.camera.height, scenario.camera.look_at_distance);
+  c.noise.model = sim::NoiseModelFromString(scenario.noise.model);
+  c.noise.noise_scale = scenario.noise.scale;
+  c.noise.Validate();
+  c.png.compression = options.png_compression;
+
+  std::error_code ec;
+  fs::create_directories(options.out_dir, ec);
+  if (ec || !fs::is_directory(options.out_dir)) {
+    throw std::runtime_error(options.out_dir + ": cannot create the output directory" +
+                             (ec ? ": " + ec.message() : std::string()));
+  }
+  const DatasetMeta meta = MetaFor(scenario, options, total);
+  if (fs::exists(c.layout.DatasetYaml())) {
+    const DatasetMeta existing = ReadDatasetMeta(c.layout.DatasetYaml().string());
+    const std::string diff = existing.DifferenceFrom(meta);
+    if (!diff.empty()) {
+      throw std::runtime_error(options.out_dir + " holds another dataset (" + diff +
+                               "); use an empty folder, or the same scenario, seed, count and shard to resume");
+    }
+  } else {
+    WriteDatasetMeta(c.layout.DatasetYaml().string(), meta);
+  }
+
+  IndexSequence sequence;
+  sequence.first = options.shard_index;
+  sequence.stride = options.shard_count;
+  sequence.count = total > options.shard_index ? (total - options.shard_index + options.shard_count - 1) / options.shard_count : 0;
+  SamplesWriter writer(c.layout, sequence);
+
+  GenerateSummary summary;
+  summary.progress.total = sequence.count;
+  for (const auto& row : ReadSamplesCsv(c.layout.SamplesCsv().string())) CountRow(row, &summary.progress);
+  summary.resumed = summary.progress.done;
+
+  // One rasteriser thread per worker renders fastest on a loaded machine;
+  // Mesa reads this once, before the first context.
+  static std::once_flag rasterizer_once;
+  std::call_once(rasterizer_once, [] {
+    try {
+      sim::ConfigureRasterizerThreads(0);
+    } catch (const std::logic_error&) {
+      // A renderer already exists in this process (e.g. a test): keep its setting.
+    }
+  });
+
+  ModelCache models(catalogue);
+  std::mutex summary_mutex;
+  std::atomic<std::int64_t> next{0};
+  std::atomic<bool> stop{false};
+  std::exception_ptr failure;
+  const int jobs = options.jobs > 0 ? options.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  auto work = [&] {
+    try {
+      sim::DepthRenderer renderer(c.intrinsics);
+      for (std::int64_t k; !stop && (k = next.fetch_add(1)) < sequence.count;) {
+        if (writer.IsCommitted(k)) continue;
+        const SampleRow row = MakeSample(c, sequence.at(k), &models, &renderer);
+        writer.Complete(row);
+        std::lock_guard<std::mutex> lock(summary_mutex);
+        CountRow(row, &summary.progress);
+        if (!row.valid()) ++summary.invalid_reasons[row.reason];
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(summary_mutex);
+      if (!failure) failure = std::current_exception();
+      stop = true;
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int t = 0; t < jobs; ++t) threads.emplace_back(work);
+  auto snapshot = [&] {
+    std::lock_guard<std::mutex> lock(summary_mutex);
+    return summary.progress;
+  };
+  while (progress) {
+    const GenerateProgress p = snapshot();
+    progress(p);
+    if (p.done >= p.total || stop) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  for (auto& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+  if (writer.next_position() != sequence.count) {
+    throw std::runtime_error(c.layout.SamplesCsv().string() + ": only " + std::to_string(writer.next_position()) + " of " +
+                             std::to_string(sequence.count) + " rows were written");
+  }
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (progress) progress(summary.progress);
+  return summary;
+}
+
+}  // namespace agpush::pipeline
