@@ -1,3 +1,10 @@
+add_library(agpush_e2e_support STATIC dataset_compare.cc)
+agpush_set_target_defaults(agpush_e2e_support)
+target_include_directories(agpush_e2e_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(agpush_e2e_support PUBLIC agpush::features)
+
 agpush_add_test(describe_cli LIBS agpush::features)
+agpush_add_test(generate_cli LIBS agpush::pipeline agpush_e2e_support TIMEOUT 600)
 # The CLI must be built before its end-to-end tests run.
 add_dependencies(describe_cli_test agpush)
+add_dependencies(generate_cli_test agpush)

@@ -2,8 +2,13 @@
 
 #include "support/test_data.h"
 
+#include <fcntl.h>
+#include <spawn.h>
 #include <stdlib.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
+
+extern char** environ;
 
 #include <cstdio>
 #include <filesystem>
@@ -35,6 +40,31 @@ CommandResult RunCommand(const std::string& command, const std::string& cwd) {
   r.err = Slurp(err);
   std::filesystem::remove_all(dir);
   return r;
+}
+
+int SpawnCommand(const std::vector<std::string>& argv) {
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return rc == 0 ? pid : -1;
+}
+
+ProcessEnd WaitForProcess(int pid) {
+  int status = 0;
+  rusage usage{};
+  ProcessEnd end;
+  if (wait4(pid, &status, 0, &usage) != pid) return end;
+  if (WIFEXITED(status)) end.exit_code = WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) end.signal = WTERMSIG(status);
+  end.max_rss_kb = usage.ru_maxrss;
+  return end;
 }
 
 }  // namespace agpush::test

@@ -18,6 +18,10 @@ std::string AgpushExecutable();
 /// A fresh empty directory under the build tree, unique to the running test.
 std::string MakeScratchDir();
 
+/// A fresh empty directory under the build tree with the given name (for
+/// fixtures shared by several tests of one binary).
+std::string MakeNamedScratchDir(const std::string& name);
+
 /// Marks the running test as one that expects output on stderr (for example
 /// from a child process it does not capture); otherwise any stderr output
 /// fails the test as a logged warning.

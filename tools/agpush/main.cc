@@ -1,5 +1,6 @@
 #include "agpush/subcommands.h"
 
+#include <csignal>
 #include <exception>
 #include <functional>
 #include <iostream>
@@ -36,6 +37,9 @@ int main(int argc, char** argv) {
     std::cerr << "agpush: error: unknown subcommand '" << argv[1] << "'\n" << kUsage;
     return 1;
   }
+  // A file-size limit (ulimit -f, a full quota) must surface as a write error
+  // naming the file, not kill the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
     return it->second(std::vector<std::string>(argv + 2, argv + argc));
   } catch (const std::exception& e) {

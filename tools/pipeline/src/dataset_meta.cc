@@ -12,7 +12,7 @@ namespace agpush::pipeline {
 bool DatasetMeta::SameDatasetAs(const DatasetMeta& o) const { return DifferenceFrom(o).empty(); }
 
 std::string DatasetMeta::DifferenceFrom(const DatasetMeta& o) const {
-  if (scenario_hash != o.scenario_hash) return "scenario (hash " + scenario_hash + " vs " + o.scenario_hash + ")";
+  // The resolved scenario includes the seed: name the simpler difference first.
   if (seed != o.seed) return "seed " + std::to_string(seed) + " vs " + std::to_string(o.seed);
   if (count != o.count) return "count " + std::to_string(count) + " vs " + std::to_string(o.count);
   if (shard_count != o.shard_count || shard_index != o.shard_index) {
@@ -21,6 +21,7 @@ std::string DatasetMeta::DifferenceFrom(const DatasetMeta& o) const {
   }
   if (depth != o.depth) return std::string("depth ") + (depth ? "on" : "off") + " vs " + (o.depth ? "on" : "off");
   if (source != o.source) return "source " + source + " vs " + o.source;
+  if (scenario_hash != o.scenario_hash) return "scenario (hash " + scenario_hash + " vs " + o.scenario_hash + ")";
   return "";
 }
 

@@ -217,6 +217,23 @@ DatasetMeta MetaFor(const Scenario& s, const GenerateOptions& o, std::int64_t to
   return m;
 }
 
+// A killed run leaves the temporary files of the samples it had in flight:
+// all of them lie in the buckets from the first sample not yet committed on.
+void RemoveStaleTemporaries(const DatasetLayout& layout, std::int64_t first_index) {
+  std::error_code ec;
+  const std::string first_bucket = SampleBucket(first_index);
+  for (const char* kind : {"clouds", "trajectories", "poses", "depth"}) {
+    const fs::path dir = layout.root / kind;
+    if (!fs::is_directory(dir, ec)) continue;
+    for (const auto& bucket : fs::directory_iterator(dir, ec)) {
+      if (bucket.path().filename().string() < first_bucket) continue;
+      for (const auto& f : fs::directory_iterator(bucket.path(), ec)) {
+        if (f.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(f.path(), ec);
+      }
+    }
+  }
+}
+
 void CountRow(const SampleRow& row, GenerateProgress* p) {
   ++p->done;
   const int c = row.valid() ? (row.label == "topple" ? 0 : row.label == "translate" ? 1 : row.label == "rotate_left" ? 2 : 3) : -1;
@@ -319,6 +336,7 @@ GenerateSummary GenerateDataset(const Scenario& scenario_in, const GenerateOptio
   sequence.stride = options.shard_count;
   sequence.count = total > options.shard_index ? (total - options.shard_index + options.shard_count - 1) / options.shard_count : 0;
   SamplesWriter writer(c.layout, sequence);
+  if (writer.next_position() < sequence.count) RemoveStaleTemporaries(c.layout, sequence.at(writer.next_position()));
 
   GenerateSummary summary;
   summary.progress.total = sequence.count;

@@ -5,6 +5,8 @@
 #include "agpush/sim/yaml_reader.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <random>
 #include <set>
@@ -197,11 +199,22 @@ const T& Choose(std::mt19937_64& rng, const std::vector<std::pair<T, double>>& w
   return weighted.back().first;
 }
 
+// The shortest text that reads back as the same double, so that resolved
+// scenarios say 0.03, not 0.029999999999999999, and still round-trip exactly.
+YAML::Node Num(double v) {
+  char buf[32];
+  for (int precision = 15; precision <= 17; ++precision) {
+    std::snprintf(buf, sizeof(buf), "%.*g", precision, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return YAML::Node(std::string(buf));
+}
+
 YAML::Node RangeNode(const Range& r) {
   YAML::Node n(YAML::NodeType::Sequence);
   n.SetStyle(YAML::EmitterStyle::Flow);
-  n.push_back(r.lo);
-  n.push_back(r.hi);
+  n.push_back(Num(r.lo));
+  n.push_back(Num(r.hi));
   return n;
 }
 
@@ -212,14 +225,14 @@ YAML::Node RangesNode(const SampleRanges& s) {
   n["start"]["yaw_deg"] = RangeNode(s.start.yaw_deg);
   n["push"]["speed"] = RangeNode(s.push.speed);
   n["push"]["distance_past_contact"] = RangeNode(s.push.distance_past_contact);
-  n["push"]["approach_distance"] = s.push.approach_distance;
-  n["push"]["direction_jitter_deg"] = s.push.direction_jitter_deg;
-  n["push"]["lateral_jitter"] = s.push.lateral_jitter;
-  n["push"]["vertical_jitter"] = s.push.vertical_jitter;
-  n["push"]["tracker_jitter"] = s.push.tracker_jitter;
+  n["push"]["approach_distance"] = Num(s.push.approach_distance);
+  n["push"]["direction_jitter_deg"] = Num(s.push.direction_jitter_deg);
+  n["push"]["lateral_jitter"] = Num(s.push.lateral_jitter);
+  n["push"]["vertical_jitter"] = Num(s.push.vertical_jitter);
+  n["push"]["tracker_jitter"] = Num(s.push.tracker_jitter);
   YAML::Node offset(YAML::NodeType::Sequence);
   offset.SetStyle(YAML::EmitterStyle::Flow);
-  for (int i = 0; i < 3; ++i) offset.push_back(s.push.tracker_offset[i]);
+  for (int i = 0; i < 3; ++i) offset.push_back(Num(s.push.tracker_offset[i]));
   n["push"]["tracker_offset"] = offset;
   n["randomisation"]["friction"] = RangeNode(s.randomisation.friction);
   n["randomisation"]["mass"] = RangeNode(s.randomisation.mass);
@@ -348,11 +361,11 @@ std::string ResolvedScenarioYaml(const Scenario& s) {
     for (const auto& o : s.mixture->objects) {
       YAML::Node on = RangesNode(o.ranges);
       on["object"] = o.object;
-      on["weight"] = o.weight;
-      for (const auto& [pose, w] : o.poses) on["poses"][pose] = w;
+      on["weight"] = Num(o.weight);
+      for (const auto& [pose, w] : o.poses) on["poses"][pose] = Num(w);
       m["objects"].push_back(on);
     }
-    for (const auto& [c, w] : s.mixture->categories) m["categories"][sim::ToString(c)] = w;
+    for (const auto& [c, w] : s.mixture->categories) m["categories"][sim::ToString(c)] = Num(w);
     root["mixture"] = m;
   } else {
     for (const auto& g : s.samples) {
@@ -363,25 +376,25 @@ std::string ResolvedScenarioYaml(const Scenario& s) {
       root["samples"].push_back(gn);
     }
   }
-  root["physics"]["time_step"] = s.time_step;
-  root["labels"]["topple_tilt_deg"] = s.labels.topple_tilt_deg;
-  root["labels"]["rest_face_tilt_deg"] = s.labels.rest_face_tilt_deg;
-  root["labels"]["rotate_yaw_deg"] = s.labels.rotate_yaw_deg;
-  root["labels"]["min_translation"] = s.labels.min_translation;
-  root["camera"]["height"] = s.camera.height;
-  root["camera"]["look_at_distance"] = s.camera.look_at_distance;
+  root["physics"]["time_step"] = Num(s.time_step);
+  root["labels"]["topple_tilt_deg"] = Num(s.labels.topple_tilt_deg);
+  root["labels"]["rest_face_tilt_deg"] = Num(s.labels.rest_face_tilt_deg);
+  root["labels"]["rotate_yaw_deg"] = Num(s.labels.rotate_yaw_deg);
+  root["labels"]["min_translation"] = Num(s.labels.min_translation);
+  root["camera"]["height"] = Num(s.camera.height);
+  root["camera"]["look_at_distance"] = Num(s.camera.look_at_distance);
   YAML::Node k;
   k["width"] = s.camera.width;
   k["height"] = s.camera.image_height;
-  k["fx"] = s.camera.fx;
-  k["fy"] = s.camera.fy;
-  k["cx"] = s.camera.cx;
-  k["cy"] = s.camera.cy;
-  k["near"] = s.camera.near;
-  k["far"] = s.camera.far;
+  k["fx"] = Num(s.camera.fx);
+  k["fy"] = Num(s.camera.fy);
+  k["cx"] = Num(s.camera.cx);
+  k["cy"] = Num(s.camera.cy);
+  k["near"] = Num(s.camera.near);
+  k["far"] = Num(s.camera.far);
   root["camera"]["intrinsics"] = k;
   root["noise"]["model"] = s.noise.model;
-  root["noise"]["scale"] = s.noise.scale;
+  root["noise"]["scale"] = Num(s.noise.scale);
   YAML::Emitter out;
   out.SetDoublePrecision(17);
   out << root;
