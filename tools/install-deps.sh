@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Installs every Debian package agpush needs to build, test and benchmark
-# (python3-sklearn and r-cran-ranger are the baselines of
-# tools/bench/rf_compare.sh).
+# Installs every Debian package agpush needs to build, test and benchmark:
+# python3-pandas and python3-open3d read datasets without agpush in the tests,
+# python3-sklearn and r-cran-ranger are the baselines of
+# tools/bench/rf_compare.sh, slurm-wlm and munge run the one-node cluster test.
 # Idempotent: packages already present are skipped, and `apt-get update` runs
 # at most once, only when something is missing.
 set -euo pipefail
@@ -17,6 +18,7 @@ PACKAGES=(
   libyaml-cpp-dev
   libgtest-dev libgmock-dev
   libbenchmark-dev
+  python3-pandas python3-open3d
   python3-sklearn
   r-cran-ranger
 )

@@ -8,3 +8,5 @@ agpush_add_test(generate_cli LIBS agpush::pipeline agpush_e2e_support TIMEOUT 60
 # The CLI must be built before its end-to-end tests run.
 add_dependencies(describe_cli_test agpush)
 add_dependencies(generate_cli_test agpush)
+agpush_add_test(python_readers LIBS agpush::pipeline)
+add_dependencies(python_readers_test agpush)

@@ -125,6 +125,23 @@ TEST(GenerateCli, KilledRunsResumeToTheSameBytes) {
   }
 }
 
+// Ten times the samples must not grow the peak memory beyond a small
+// constant: rows stream through a bounded reorder buffer.
+TEST(GenerateCli, PeakMemoryDoesNotGrowWithTheSampleCount) {
+  const std::string dir = test::MakeScratchDir();
+  auto peak_kb = [&](int count) {
+    const int pid = test::SpawnCommand({test::AgpushExecutable(), "generate", test::SourcePath("scenarios/random.yaml"),
+                                        "--out", dir + "/n" + std::to_string(count), "--count", std::to_string(count),
+                                        "--jobs", "2", "--no-depth"});
+    const auto end = test::WaitForProcess(pid);
+    EXPECT_EQ(end.exit_code, 0);
+    return end.max_rss_kb;
+  };
+  const long small = peak_kb(12), large = peak_kb(120);
+  EXPECT_EQ(Rows(dir + "/n120"), 120u);
+  EXPECT_LT(large - small, 30 * 1024) << small << " kB vs " << large << " kB";
+}
+
 TEST(GenerateCli, NoDepthSkipsTheImagesOnly) {
   const std::string out = test::MakeScratchDir() + "/nodepth";
   Generate(out, "--no-depth --jobs 2");
