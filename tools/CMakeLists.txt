@@ -4,9 +4,12 @@ add_subdirectory(pipeline)
 add_library(agpush_cli STATIC
   agpush/args.cc
   agpush/describe.cc
+  agpush/evaluate.cc
+  agpush/evaluation_args.cc
   agpush/generate.cc
   agpush/inspect.cc
   agpush/merge.cc
+  agpush/paper.cc
 )
 agpush_set_target_defaults(agpush_cli)
 target_include_directories(agpush_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -12,10 +12,12 @@ const char* kUsage =
     "usage: agpush <subcommand> [options]\n"
     "\n"
     "subcommands:\n"
+    "  paper      the main job: the paper's Table II in simulation, side by side\n"
     "  generate   simulate a scenario into a dataset folder\n"
     "  merge      join the shards of a dataset\n"
     "  inspect    validate a dataset and print its object x label matrix\n"
     "  describe   compute descriptors of an object cloud and a push\n"
+    "  evaluate   random-forest evaluation of descriptors on a dataset\n"
     "\n"
     "Run `agpush <subcommand> --help` for its options.\n";
 
@@ -24,6 +26,8 @@ const char* kUsage =
 int main(int argc, char** argv) {
   const std::map<std::string, std::function<int(const std::vector<std::string>&)>> commands = {
       {"describe", agpush::cli::RunDescribe},
+      {"evaluate", agpush::cli::RunEvaluate},
+      {"paper", agpush::cli::RunPaper},
       {"generate", agpush::cli::RunGenerate},
       {"inspect", agpush::cli::RunInspect},
       {"merge", agpush::cli::RunMerge},

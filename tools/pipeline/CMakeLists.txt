@@ -1,12 +1,22 @@
 # agpush::pipeline: what the CLI subcommands share above the three modules
 # (the dataset format, generation, feature tables with their cache, evaluation
 # and reports). It links all three modules; the modules never link it.
+# The paper scenario is compiled in; editing it reconfigures.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/paper.yaml)
+file(READ ${PROJECT_SOURCE_DIR}/scenarios/paper.yaml AGPUSH_PAPER_SCENARIO_TEXT)
+set(AGPUSH_SCENARIOS_DIR ${PROJECT_SOURCE_DIR}/scenarios)
+configure_file(src/embedded_scenarios.cc.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cc @ONLY)
+
 agpush_add_library(pipeline SOURCES
   src/dataset_inspect.cc
   src/dataset_layout.cc
   src/dataset_merge.cc
   src/dataset_meta.cc
   src/dataset_reader.cc
+  src/embedded_paper.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cc
+  src/evaluation.cc
+  src/evaluation_report.cc
   src/feature_table.cc
   src/generator.cc
   src/paper_reference.cc

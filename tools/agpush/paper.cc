@@ -1,0 +1,73 @@
+#include "agpush/args.h"
+#include "agpush/evaluation_args.h"
+#include "agpush/subcommands.h"
+
+#include "agpush/features/atomic_file.h"
+#include "agpush/pipeline/embedded_scenarios.h"
+#include "agpush/pipeline/evaluation_report.h"
+#include "agpush/pipeline/generator.h"
+
+#include <chrono>
+#include <iostream>
+
+namespace agpush::cli {
+namespace {
+
+const char* kHelp =
+    "usage: agpush paper [--out OUT] [--trials 10] [--folds 10] [--jobs N] [--seeds N]\n"
+    "                    [--scenario FILE] [--descriptors paper|NAME,...] [--importance full|all|none]\n"
+    "\n"
+    "The main job: generates the paper's scenario (built in; scenarios/paper.yaml), evaluates\n"
+    "the 17 descriptors of Table II with 10 x 10 CV and prints them next to the paper's F1.\n"
+    "--seeds N repeats the generation with N seeds and reports mean +/- sd. Writes OUT\n"
+    "(default agpush-paper): dataset*/ and, per seed, results; OUT/report.md compares all.\n";
+
+}  // namespace
+
+int RunPaper(const std::vector<std::string>& argv) {
+  ArgSpec spec;
+  spec.valued = {"--out", "--trials", "--folds", "--jobs", "--seeds", "--scenario", "--descriptors", "--importance",
+                 "--trees", "--seed", "--cache"};
+  spec.switches = {"--no-cache", "--no-figures", "--help"};
+  const ParsedArgs args = ParseArgs("paper", argv, spec);
+  if (args.Has("--help")) {
+    std::cout << kHelp;
+    return 0;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const std::string out = args.Get("--out").value_or("agpush-paper");
+  const int seeds = args.GetInt("--seeds", 1);
+  if (seeds < 1) throw std::invalid_argument("paper: --seeds must be >= 1, got " + std::to_string(seeds));
+  const pipeline::Scenario scenario =
+      args.Get("--scenario") ? pipeline::LoadScenario(*args.Get("--scenario")) : pipeline::EmbeddedPaperScenario();
+  pipeline::EvaluateOptions options = EvaluateOptionsFromArgs(args);
+  // The paper run keeps its own cache beside its datasets unless told otherwise.
+  if (!args.Has("--cache") && !args.Has("--no-cache")) options.features.cache_dir = out + "/.feature-cache";
+
+  std::vector<pipeline::EvaluationReport> reports;
+  for (int k = 0; k < seeds; ++k) {
+    const std::uint64_t seed = scenario.seed + static_cast<std::uint64_t>(k);
+    const std::string suffix = seeds > 1 ? "-seed" + std::to_string(seed) : "";
+    pipeline::GenerateOptions g;
+    g.out_dir = out + "/dataset" + suffix;
+    g.seed = seed;
+    g.jobs = options.cv.jobs;
+    std::cerr << "agpush paper: generating " << scenario.name << " (seed " << seed << ") into " << g.out_dir << "\n";
+    std::unique_ptr<pipeline::Progress> bar;
+    pipeline::GenerateDataset(scenario, g, [&](const pipeline::GenerateProgress& p) {
+      if (!bar) bar = std::make_unique<pipeline::Progress>("paper generate", "samples", static_cast<std::size_t>(p.total));
+      bar->Update(static_cast<std::size_t>(p.done));
+    });
+    if (bar) bar->Finish();
+    ProgressReporters progress("paper");
+    reports.push_back(pipeline::EvaluateDataset(g.out_dir, options, progress.features(), progress.descriptors()));
+    pipeline::WriteEvaluationOutputs(reports.back(), out + "/results" + suffix, !args.Has("--no-figures"));
+  }
+  features::WriteFileAtomically(out + "/report.md", pipeline::FormatReportMarkdown(reports));
+  std::cout << pipeline::FormatResultsTable(reports);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cerr << "agpush paper: " << out << "/report.md (" << static_cast<int>(seconds) << " s)\n";
+  return 0;
+}
+
+}  // namespace agpush::cli
