@@ -7,6 +7,7 @@ add_library(agpush_cli STATIC
   agpush/evaluate.cc
   agpush/evaluation_args.cc
   agpush/generate.cc
+  agpush/import_real.cc
   agpush/inspect.cc
   agpush/merge.cc
   agpush/paper.cc

@@ -16,6 +16,7 @@ const char* kUsage =
     "  generate   simulate a scenario into a dataset folder\n"
     "  merge      join the shards of a dataset\n"
     "  inspect    validate a dataset and print its object x label matrix\n"
+    "  import-real  bring recorded Kinect pushes into the dataset layout\n"
     "  describe   compute descriptors of an object cloud and a push\n"
     "  evaluate   random-forest evaluation of descriptors on a dataset\n"
     "\n"
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
       {"evaluate", agpush::cli::RunEvaluate},
       {"paper", agpush::cli::RunPaper},
       {"generate", agpush::cli::RunGenerate},
+      {"import-real", agpush::cli::RunImportReal},
       {"inspect", agpush::cli::RunInspect},
       {"merge", agpush::cli::RunMerge},
   };

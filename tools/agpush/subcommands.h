@@ -12,6 +12,7 @@ int RunDescribe(const std::vector<std::string>& args);
 int RunEvaluate(const std::vector<std::string>& args);
 int RunPaper(const std::vector<std::string>& args);
 int RunGenerate(const std::vector<std::string>& args);
+int RunImportReal(const std::vector<std::string>& args);
 int RunInspect(const std::vector<std::string>& args);
 int RunMerge(const std::vector<std::string>& args);
 

@@ -19,6 +19,7 @@ agpush_add_library(pipeline SOURCES
   src/evaluation_report.cc
   src/feature_table.cc
   src/generator.cc
+  src/import_real.cc
   src/paper_reference.cc
   src/poses_csv.cc
   src/progress.cc

@@ -1,0 +1,22 @@
+# Real-format fixture: the two real Kinect/stereo scenes of PCL's test data
+# (../shared/data/kinect, BSD licence), pushed by hand-chosen straight
+# fingertip trajectories (make_pushes.py) with hand labels: what a human
+# would expect of each push, not an observed outcome. It exercises the
+# reader, the segmentation and the reports on real sensor data; it is not
+# the paper's human dataset, which is not public.
+name: pcl-kinect-fixture
+camera: fit_table
+tracker: camera
+samples:
+  - {cloud: ../../../../shared/data/kinect/milk_cartoon_all_small_clorox.pcd, trajectory: pushes/milk_centre.csv, object: milk, pose: upright, push_category: centre, label: translate}
+  - {cloud: ../../../../shared/data/kinect/milk_cartoon_all_small_clorox.pcd, trajectory: pushes/milk_top.csv, object: milk, pose: upright, push_category: top, label: topple}
+  - {cloud: ../../../../shared/data/kinect/milk_cartoon_all_small_clorox.pcd, trajectory: pushes/milk_right.csv, object: milk, pose: upright, push_category: right, label: rotate_left}
+  - {cloud: ../../../../shared/data/kinect/milk_cartoon_all_small_clorox.pcd, trajectory: pushes/milk_left.csv, object: milk, pose: upright, push_category: left, label: rotate_right}
+  - {cloud: ../../../../shared/data/kinect/milk_cartoon_all_small_clorox.pcd, trajectory: pushes/clorox_centre.csv, object: clorox, pose: upright, push_category: bottom, label: translate}
+  - {cloud: ../../../../shared/data/kinect/milk_cartoon_all_small_clorox.pcd, trajectory: pushes/clorox_top.csv, object: clorox, pose: upright, push_category: top, label: topple}
+  - {cloud: ../../../../shared/data/kinect/milk_cartoon_all_small_clorox.pcd, trajectory: pushes/detergent_right.csv, object: detergent, pose: upright, push_category: right, label: rotate_left}
+  - {cloud: ../../../../shared/data/kinect/milk_cartoon_all_small_clorox.pcd, trajectory: pushes/detergent_left.csv, object: detergent, pose: upright, push_category: left, label: rotate_right}
+  - {cloud: ../../../../shared/data/kinect/table_scene_mug_stereo_textured.pcd, trajectory: pushes/mug_centre.csv, object: mug, pose: upright, push_category: bottom, label: translate}
+  - {cloud: ../../../../shared/data/kinect/table_scene_mug_stereo_textured.pcd, trajectory: pushes/mug_top.csv, object: mug, pose: upright, push_category: top, label: translate}
+  - {cloud: ../../../../shared/data/kinect/table_scene_mug_stereo_textured.pcd, trajectory: pushes/mug_right.csv, object: mug, pose: upright, push_category: right, label: rotate_left}
+  - {cloud: ../../../../shared/data/kinect/table_scene_mug_stereo_textured.pcd, trajectory: pushes/mug_left.csv, object: mug, pose: upright, push_category: left, label: rotate_right}

@@ -1,0 +1,271 @@
+#include "agpush/pipeline/import_real.h"
+
+#include "agpush/features/atomic_file.h"
+#include "agpush/features/csv.h"
+#include "agpush/features/object_cloud.h"
+#include "agpush/features/trajectory.h"
+#include "agpush/pipeline/dataset_meta.h"
+#include "agpush/pipeline/samples_csv.h"
+#include "agpush/pipeline/version.h"
+#include "agpush/sim/catalogue.h"
+#include "agpush/sim/depth_image.h"
+#include "agpush/sim/segmentation.h"
+#include "agpush/sim/yaml_reader.h"
+
+#include <pcl/io/pcd_io.h>
+
+#include <cmath>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+
+namespace agpush::pipeline {
+namespace fs = std::filesystem;
+using sim::YamlReader;
+
+namespace {
+
+// A frame given in the manifest: fit_table, camera, table, or a transform.
+struct FrameSpec {
+  enum Kind { kFitTable, kCamera, kTable, kGiven } kind = kFitTable;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+};
+
+FrameSpec ReadCamera(const YamlReader& r, const YAML::Node& n, const std::string& context) {
+  FrameSpec f;
+  if (n.IsScalar()) {
+    if (n.Scalar() != "fit_table") r.Fail(n, context + ": camera must be fit_table or {xyz, quaternion_wxyz}");
+    return f;
+  }
+  r.CheckKeys(n, {"xyz", "quaternion_wxyz"}, context + ": camera");
+  f.kind = FrameSpec::kGiven;
+  f.X.translation() = r.Vector3(r.Required(n, "xyz", context + ": camera"), context, "camera xyz");
+  const YAML::Node q = r.Required(n, "quaternion_wxyz", context + ": camera");
+  if (!q.IsSequence() || q.size() != 4) r.Fail(q, context + ": camera: quaternion_wxyz must be 4 numbers");
+  const Eigen::Quaterniond quat(r.Number(q[0], context, "w"), r.Number(q[1], context, "x"), r.Number(q[2], context, "y"),
+                                r.Number(q[3], context, "z"));
+  if (std::abs(quat.norm() - 1) > 1e-3) r.Fail(q, context + ": camera: quaternion_wxyz must have unit length");
+  f.X.linear() = quat.normalized().toRotationMatrix();
+  return f;
+}
+
+FrameSpec ReadTracker(const YamlReader& r, const YAML::Node& n) {
+  FrameSpec f;
+  if (n.IsScalar()) {
+    if (n.Scalar() == "camera") f.kind = FrameSpec::kCamera;
+    else if (n.Scalar() == "table") f.kind = FrameSpec::kTable;
+    else r.Fail(n, "tracker must be camera, table or {xyz, rpy} (the tracker-to-table transform)");
+    return f;
+  }
+  r.CheckKeys(n, {"xyz", "rpy"}, "tracker");
+  f.kind = FrameSpec::kGiven;
+  if (n["xyz"]) f.X.translation() = r.Vector3(n["xyz"], "tracker", "xyz");
+  if (n["rpy"]) f.X.linear() = sim::QuaternionFromRpy(r.Vector3(n["rpy"], "tracker", "rpy")).toRotationMatrix();
+  return f;
+}
+
+struct ManifestSample {
+  std::string cloud, trajectory, label, object, pose, push_category;
+  bool segmented = false;
+  FrameSpec camera;
+};
+
+pcl::PointCloud<pcl::PointXYZ> LoadCameraCloud(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw std::runtime_error(path + ": no such PCD file");
+  pcl::PCLPointCloud2 blob;
+  Eigen::Vector4f origin;
+  Eigen::Quaternionf orientation;
+  int version = 0;
+  pcl::PCDReader reader;
+  if (reader.read(path, blob, origin, orientation, version) < 0) throw std::runtime_error(path + ": not a readable PCD file");
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  pcl::fromPCLPointCloud2(blob, cloud);
+  if (cloud.empty()) throw std::runtime_error(path + ": the cloud is empty");
+  return cloud;
+}
+
+pcl::PointCloud<pcl::PointXYZ> ToTable(const pcl::PointCloud<pcl::PointXYZ>& cloud_C, const Eigen::Isometry3d& X_WC) {
+  pcl::PointCloud<pcl::PointXYZ> out = cloud_C;
+  const Eigen::Isometry3f X = X_WC.cast<float>();
+  for (auto& p : out) {
+    if (!std::isfinite(p.x)) continue;
+    p.getVector3fMap() = X * p.getVector3fMap();
+  }
+  out.sensor_origin_ = Eigen::Vector4f(X.translation().x(), X.translation().y(), X.translation().z(), 0);
+  out.sensor_orientation_ = Eigen::Quaternionf(X.linear());
+  return out;
+}
+
+// The depth image an organised camera-frame cloud stands for (z of each pixel).
+std::optional<sim::DepthImage> DepthOf(const pcl::PointCloud<pcl::PointXYZ>& cloud_C) {
+  if (cloud_C.height <= 1) return std::nullopt;
+  sim::DepthImage d;
+  d.width = static_cast<int>(cloud_C.width);
+  d.height = static_cast<int>(cloud_C.height);
+  d.z.resize(cloud_C.size());
+  for (std::size_t i = 0; i < cloud_C.size(); ++i) {
+    const float z = cloud_C[i].z;
+    d.z[i] = std::isfinite(z) && z > 0 ? z : std::numeric_limits<float>::quiet_NaN();
+  }
+  return d;
+}
+
+void WriteCloud(const fs::path& path, const pcl::PointCloud<pcl::PointXYZ>& cloud) {
+  fs::create_directories(path.parent_path());
+  const std::string tmp = path.string() + ".tmp";
+  if (pcl::io::savePCDFileBinaryCompressed(tmp, cloud) != 0) throw std::runtime_error(path.string() + ": cannot write PCD");
+  fs::rename(tmp, path);
+}
+
+}  // namespace
+
+void ImportOptions::Validate() const {
+  if (out_dir.empty()) throw std::invalid_argument("import-real: --out is required");
+}
+
+ImportSummary ImportReal(const std::string& manifest_path, const ImportOptions& options) {
+  options.Validate();
+  std::error_code ec;
+  if (!fs::is_regular_file(manifest_path, ec)) throw std::runtime_error(manifest_path + ": no such manifest file");
+  const std::string text = features::ReadTextFile(manifest_path, "manifest");
+  const YAML::Node root = sim::ParseYaml(text, manifest_path);
+  const YamlReader r(manifest_path);
+  r.CheckKeys(root, {"name", "description", "camera", "tracker", "samples"}, "the manifest");
+  const std::string name = r.Scalar<std::string>(r.Required(root, "name", "the manifest"), "the manifest", "name");
+  if (name.empty() || name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") != std::string::npos) {
+    r.Fail(root["name"], "name must match [A-Za-z0-9_-]+, got '" + name + "'");
+  }
+  const fs::path base = fs::absolute(manifest_path).parent_path();
+  const FrameSpec default_camera = root["camera"] ? ReadCamera(r, root["camera"], "the manifest") : FrameSpec{};
+  const FrameSpec tracker = root["tracker"] ? ReadTracker(r, root["tracker"]) : FrameSpec{FrameSpec::kCamera, {}};
+  const YAML::Node list = r.Required(root, "samples", "the manifest");
+  if (!list.IsSequence() || list.size() == 0) r.Fail(list, "samples must be a non-empty list");
+  std::vector<ManifestSample> samples;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node n = list[i];
+    const std::string c = "samples[" + std::to_string(i) + "]";
+    r.CheckKeys(n, {"cloud", "segmented", "trajectory", "label", "object", "pose", "push_category", "camera"}, c);
+    ManifestSample s;
+    s.cloud = (base / r.Scalar<std::string>(r.Required(n, "cloud", c), c, "cloud")).lexically_normal().string();
+    s.trajectory = (base / r.Scalar<std::string>(r.Required(n, "trajectory", c), c, "trajectory")).lexically_normal().string();
+    s.label = r.Scalar<std::string>(r.Required(n, "label", c), c, "label");
+    if (s.label != "topple" && s.label != "translate" && s.label != "rotate_left" && s.label != "rotate_right") {
+      r.Fail(n["label"], c + ": label must be topple, translate, rotate_left or rotate_right, got '" + s.label + "'");
+    }
+    s.object = r.Scalar<std::string>(r.Required(n, "object", c), c, "object");
+    if (n["pose"]) s.pose = r.Scalar<std::string>(n["pose"], c, "pose");
+    if (n["push_category"]) s.push_category = r.Scalar<std::string>(n["push_category"], c, "push_category");
+    if (n["segmented"]) s.segmented = r.Scalar<bool>(n["segmented"], c, "segmented");
+    s.camera = n["camera"] ? ReadCamera(r, n["camera"], c) : default_camera;
+    if (s.segmented && s.camera.kind == FrameSpec::kFitTable) {
+      r.Fail(n, c + ": a segmented cloud shows no table to fit: give the camera pose");
+    }
+    samples.push_back(s);
+  }
+
+  if (fs::exists(options.out_dir, ec) && !fs::is_empty(options.out_dir, ec)) {
+    throw std::runtime_error(options.out_dir + ": exists and is not empty");
+  }
+  fs::create_directories(options.out_dir, ec);
+  if (ec) throw std::runtime_error(options.out_dir + ": cannot create: " + ec.message());
+  const DatasetLayout layout{options.out_dir};
+  ImportSummary summary;
+  std::string csv = SamplesCsvHeader() + "\n";
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const ManifestSample& s = samples[i];
+    const auto index = static_cast<std::int64_t>(i);
+    const auto cloud_C = LoadCameraCloud(s.cloud);
+    SampleRow row;
+    row.index = index;
+    row.object = s.object;
+    row.pose = s.pose;
+    row.push_category = s.push_category;
+
+    Eigen::Isometry3d X_WC = s.camera.X;
+    std::string reason;
+    if (s.camera.kind == FrameSpec::kFitTable) {
+      const sim::TableFrameResult frame = sim::EstimateTableFrame(cloud_C, {});
+      if (frame.ok) X_WC = frame.X_WC;
+      else reason = frame.reason;
+    }
+    features::Trajectory trajectory = features::LoadTrajectoryCsv(s.trajectory);
+    const Eigen::Isometry3d X_WT = tracker.kind == FrameSpec::kCamera ? X_WC
+                                   : tracker.kind == FrameSpec::kTable ? Eigen::Isometry3d::Identity()
+                                                                       : tracker.X;
+    for (auto& sample : trajectory) sample.p_WF = X_WT * sample.p_WF;
+    fs::create_directories(layout.Trajectory(index).parent_path());
+    features::WriteFileAtomically(layout.Trajectory(index).string(), features::FormatTrajectoryCsv(trajectory));
+    fs::create_directories(layout.Poses(index).parent_path());
+    features::WriteFileAtomically(layout.Poses(index).string(), "t,x,y,z,qw,qx,qy,qz\n");
+    const Eigen::Vector3d net = trajectory.back().p_WF - trajectory.front().p_WF;
+    if (net.norm() > 0) {
+      row.push_dx = net.normalized().x();
+      row.push_dy = net.normalized().y();
+      row.push_dz = net.normalized().z();
+    }
+
+    if (reason.empty()) {
+      const auto cloud_W = ToTable(cloud_C, X_WC);
+      features::ObjectCloud object;
+      if (s.segmented) {
+        pcl::PointCloud<pcl::PointXYZ> dense;
+        for (const auto& p : cloud_W)
+          if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) dense.push_back(p);
+        object = features::MakeObjectCloud(dense, X_WC);
+      } else {
+        sim::PushLine line;
+        line.point_W = trajectory.front().p_WF;
+        if (net.norm() > 0) line.direction_W = net.normalized();
+        const sim::SegmentationResult seg = sim::SegmentObject(cloud_W, X_WC, line, {});
+        if (seg.ok) object = seg.object;
+        else reason = seg.reason;
+      }
+      if (reason.empty()) {
+        WriteCloud(layout.Cloud(index), *object.points);
+        row.points = static_cast<std::int64_t>(object.points->size());
+        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+        for (const auto& p : *object.points) mean += p.getVector3fMap().cast<double>();
+        mean /= static_cast<double>(object.points->size());
+        row.start_x = mean.x();
+        row.start_y = mean.y();
+      }
+      if (options.write_depth) {
+        if (const auto depth = DepthOf(cloud_C)) {
+          fs::create_directories(layout.Depth(index).parent_path());
+          sim::WriteDepthPng(layout.Depth(index).string(), *depth);
+        }
+      }
+    }
+    if (reason.empty()) {
+      row.status = "valid";
+      row.label = s.label;
+      ++summary.valid;
+    } else {
+      row.reason = reason;
+    }
+    csv += FormatSampleRow(row) + "\n";
+    ++summary.samples;
+  }
+  features::WriteFileAtomically(layout.SamplesCsv().string(), csv);
+
+  DatasetMeta meta;
+  meta.agpush_version = AgpushVersion();
+  meta.git_describe = AgpushGitDescribe();
+  meta.created = UtcTimestamp();
+  meta.scenario_file = fs::absolute(manifest_path).lexically_normal().string();
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ull;
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(h));
+  meta.scenario_hash = hex;
+  meta.seed = 0;
+  meta.count = summary.samples;
+  meta.depth = options.write_depth;
+  meta.source = "imported";
+  meta.scenario_yaml = text;
+  WriteDatasetMeta(layout.DatasetYaml().string(), meta);
+  return summary;
+}
+
+}  // namespace agpush::pipeline
