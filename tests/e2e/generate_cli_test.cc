@@ -15,6 +15,8 @@
 #include <fstream>
 #include <thread>
 
+#include <unistd.h>
+
 namespace agpush {
 namespace {
 
@@ -31,10 +33,11 @@ std::string Generate(const std::string& out, const std::string& extra = "") {
   return r.err;
 }
 
-// One reference dataset per test binary: jobs 1, generated once.
+// One reference dataset per test process (ctest runs tests of this binary in
+// parallel processes, so the folder is named by pid): jobs 1, generated once.
 const std::string& Reference() {
   static const std::string dir = [] {
-    const std::string d = test::MakeNamedScratchDir("generate-reference") + "/smoke";
+    const std::string d = test::MakeNamedScratchDir("generate-reference-" + std::to_string(::getpid())) + "/smoke";
     Generate(d, "--jobs 1");
     return d;
   }();
