@@ -3,6 +3,7 @@ add_subdirectory(pipeline)
 # The CLI: main.cc dispatches to one thin file per subcommand.
 add_library(agpush_cli STATIC
   agpush/args.cc
+  agpush/compare.cc
   agpush/describe.cc
   agpush/evaluate.cc
   agpush/evaluation_args.cc
@@ -11,6 +12,7 @@ add_library(agpush_cli STATIC
   agpush/inspect.cc
   agpush/merge.cc
   agpush/paper.cc
+  agpush/sweep.cc
 )
 agpush_set_target_defaults(agpush_cli)
 target_include_directories(agpush_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

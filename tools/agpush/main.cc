@@ -19,6 +19,8 @@ const char* kUsage =
     "  import-real  bring recorded Kinect pushes into the dataset layout\n"
     "  describe   compute descriptors of an object cloud and a push\n"
     "  evaluate   random-forest evaluation of descriptors on a dataset\n"
+    "  sweep      a grid of evaluations (octree depth, noise, dataset size, ...)\n"
+    "  compare    simulated against real data: distributions, cloud statistics, sim<->real F1\n"
     "\n"
     "Run `agpush <subcommand> --help` for its options.\n";
 
@@ -26,9 +28,11 @@ const char* kUsage =
 
 int main(int argc, char** argv) {
   const std::map<std::string, std::function<int(const std::vector<std::string>&)>> commands = {
+      {"compare", agpush::cli::RunCompare},
       {"describe", agpush::cli::RunDescribe},
       {"evaluate", agpush::cli::RunEvaluate},
       {"paper", agpush::cli::RunPaper},
+      {"sweep", agpush::cli::RunSweep},
       {"generate", agpush::cli::RunGenerate},
       {"import-real", agpush::cli::RunImportReal},
       {"inspect", agpush::cli::RunInspect},

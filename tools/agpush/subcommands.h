@@ -8,9 +8,11 @@
 
 namespace agpush::cli {
 
+int RunCompare(const std::vector<std::string>& args);
 int RunDescribe(const std::vector<std::string>& args);
 int RunEvaluate(const std::vector<std::string>& args);
 int RunPaper(const std::vector<std::string>& args);
+int RunSweep(const std::vector<std::string>& args);
 int RunGenerate(const std::vector<std::string>& args);
 int RunImportReal(const std::vector<std::string>& args);
 int RunInspect(const std::vector<std::string>& args);

@@ -8,6 +8,8 @@ set(AGPUSH_SCENARIOS_DIR ${PROJECT_SOURCE_DIR}/scenarios)
 configure_file(src/embedded_scenarios.cc.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cc @ONLY)
 
 agpush_add_library(pipeline SOURCES
+  src/cloud_statistics.cc
+  src/compare.cc
   src/dataset_inspect.cc
   src/dataset_layout.cc
   src/dataset_merge.cc
@@ -27,6 +29,7 @@ agpush_add_library(pipeline SOURCES
   src/samples_writer.cc
   src/scenario.cc
   src/shard_environment.cc
+  src/sweep.cc
   src/version.cc
   ${CMAKE_CURRENT_BINARY_DIR}/git_describe.cc
 )

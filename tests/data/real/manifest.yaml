@@ -5,6 +5,7 @@
 # reader, the segmentation and the reports on real sensor data; it is not
 # the paper's human dataset, which is not public.
 name: pcl-kinect-fixture
+description: PCL's two real tabletop scenes (Kinect milk/Clorox/detergent, stereo mug) with 12 hand-chosen straight pushes and hand labels, not an observed human push dataset
 camera: fit_table
 tracker: camera
 samples:

@@ -49,6 +49,17 @@ void WriteDatasetMeta(const std::string& path, const DatasetMeta& m) {
   root["shard"].SetStyle(YAML::EmitterStyle::Flow);
   root["depth"] = m.depth;
   root["source"] = m.source;
+  if (m.camera) {
+    YAML::Node c;
+    c.SetStyle(YAML::EmitterStyle::Flow);
+    c["width"] = m.camera->width;
+    c["height"] = m.camera->height;
+    c["fx"] = m.camera->fx;
+    c["fy"] = m.camera->fy;
+    c["cx"] = m.camera->cx;
+    c["cy"] = m.camera->cy;
+    root["camera"] = c;
+  }
   root["scenario"] = m.scenario_yaml.empty() ? YAML::Node() : YAML::Load(m.scenario_yaml);
   YAML::Emitter out;
   out.SetDoublePrecision(17);
@@ -60,7 +71,7 @@ DatasetMeta ReadDatasetMeta(const std::string& path) {
   const YAML::Node root = sim::ParseYaml(features::ReadTextFile(path, "dataset"), path);
   const sim::YamlReader r(path);
   r.CheckKeys(root, {"format", "agpush_version", "git_describe", "created", "scenario_file", "scenario_hash", "seed",
-                     "count", "shard", "depth", "source", "scenario"},
+                     "count", "shard", "depth", "source", "camera", "scenario"},
               "dataset.yaml");
   const std::string c = "dataset.yaml";
   if (r.Scalar<std::string>(r.Required(root, "format", c), c, "format") != "agpush-dataset 1") {
@@ -80,6 +91,17 @@ DatasetMeta ReadDatasetMeta(const std::string& path) {
   m.shard_count = r.Scalar<int>(r.Required(shard, "count", "shard"), "shard", "count");
   m.depth = r.Scalar<bool>(r.Required(root, "depth", c), c, "depth");
   if (root["source"]) m.source = r.Scalar<std::string>(root["source"], c, "source");
+  if (const YAML::Node cam = root["camera"]) {
+    r.CheckKeys(cam, {"width", "height", "fx", "fy", "cx", "cy"}, "camera");
+    DatasetMeta::Pinhole p;
+    p.width = r.Scalar<int>(r.Required(cam, "width", "camera"), "camera", "width");
+    p.height = r.Scalar<int>(r.Required(cam, "height", "camera"), "camera", "height");
+    p.fx = r.Number(r.Required(cam, "fx", "camera"), "camera", "fx");
+    p.fy = r.Number(r.Required(cam, "fy", "camera"), "camera", "fy");
+    p.cx = r.Number(r.Required(cam, "cx", "camera"), "camera", "cx");
+    p.cy = r.Number(r.Required(cam, "cy", "camera"), "camera", "cy");
+    m.camera = p;
+  }
   if (root["scenario"] && !root["scenario"].IsNull()) {
     YAML::Emitter out;
     out.SetDoublePrecision(17);

@@ -210,6 +210,13 @@ std::string FormatReportMarkdown(const std::vector<EvaluationReport>& reports) {
     }
   }
 
+  if (first.protocol == Protocol::kGroupedCv && !f1.empty()) {
+    const auto best = std::max_element(means.begin(), means.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+    md << "\n## Generalisation to unseen " << first.options.group_by << "s\n\nWith each " << first.options.group_by
+       << " held out in turn, `" << best->first << "` generalises best (F1 " << F4(best->second)
+       << "); the paper measured no such thing.\n";
+  }
+
   md << "\n## All descriptors\n\n| descriptor | dims | F1 | per-fold mean F1 | accuracy | classes left out | seconds |\n|---|---|---|---|---|---|---|\n";
   for (const auto& r : first.results) {
     std::string excluded;

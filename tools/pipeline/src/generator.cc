@@ -214,6 +214,7 @@ DatasetMeta MetaFor(const Scenario& s, const GenerateOptions& o, std::int64_t to
   m.shard_index = o.shard_index;
   m.shard_count = o.shard_count;
   m.depth = o.write_depth;
+  m.camera = DatasetMeta::Pinhole{s.camera.width, s.camera.image_height, s.camera.fx, s.camera.fy, s.camera.cx, s.camera.cy};
   return m;
 }
 

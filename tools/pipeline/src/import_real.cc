@@ -111,6 +111,30 @@ std::optional<sim::DepthImage> DepthOf(const pcl::PointCloud<pcl::PointXYZ>& clo
   return d;
 }
 
+// The pinhole an organised camera-frame cloud was taken with: least squares
+// of u = fx·x/z + cx and v = fy·y/z + cy over its valid pixels.
+std::optional<DatasetMeta::Pinhole> FitPinhole(const pcl::PointCloud<pcl::PointXYZ>& cloud_C) {
+  if (cloud_C.height <= 1) return std::nullopt;
+  Eigen::Matrix2d Au = Eigen::Matrix2d::Zero(), Av = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d bu = Eigen::Vector2d::Zero(), bv = Eigen::Vector2d::Zero();
+  std::size_t n = 0;
+  for (int v = 0; v < static_cast<int>(cloud_C.height); ++v) {
+    for (int u = 0; u < static_cast<int>(cloud_C.width); ++u) {
+      const auto& p = cloud_C.at(u, v);
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !(p.z > 0)) continue;
+      const Eigen::Vector2d a(p.x / p.z, 1.0), b(p.y / p.z, 1.0);
+      Au += a * a.transpose();
+      bu += a * u;
+      Av += b * b.transpose();
+      bv += b * v;
+      ++n;
+    }
+  }
+  if (n < 100) return std::nullopt;
+  const Eigen::Vector2d ku = Au.ldlt().solve(bu), kv = Av.ldlt().solve(bv);
+  return DatasetMeta::Pinhole{static_cast<int>(cloud_C.width), static_cast<int>(cloud_C.height), ku[0], kv[0], ku[1], kv[1]};
+}
+
 void WriteCloud(const fs::path& path, const pcl::PointCloud<pcl::PointXYZ>& cloud) {
   fs::create_directories(path.parent_path());
   const std::string tmp = path.string() + ".tmp";
@@ -172,6 +196,7 @@ ImportSummary ImportReal(const std::string& manifest_path, const ImportOptions& 
   const DatasetLayout layout{options.out_dir};
   ImportSummary summary;
   std::string csv = SamplesCsvHeader() + "\n";
+  std::string cameras = "id,width,height,fx,fy,cx,cy\n";
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const ManifestSample& s = samples[i];
     const auto index = static_cast<std::int64_t>(i);
@@ -230,6 +255,13 @@ ImportSummary ImportReal(const std::string& manifest_path, const ImportOptions& 
         row.start_x = mean.x();
         row.start_y = mean.y();
       }
+      if (const auto pinhole = FitPinhole(cloud_C)) {
+        char line[160];
+        std::snprintf(line, sizeof(line), "%s,%d,%d,%s,%s,%s,%s\n", SampleId(index).c_str(), pinhole->width, pinhole->height,
+                      features::FormatG9(pinhole->fx).c_str(), features::FormatG9(pinhole->fy).c_str(),
+                      features::FormatG9(pinhole->cx).c_str(), features::FormatG9(pinhole->cy).c_str());
+        cameras += line;
+      }
       if (options.write_depth) {
         if (const auto depth = DepthOf(cloud_C)) {
           fs::create_directories(layout.Depth(index).parent_path());
@@ -248,6 +280,7 @@ ImportSummary ImportReal(const std::string& manifest_path, const ImportOptions& 
     ++summary.samples;
   }
   features::WriteFileAtomically(layout.SamplesCsv().string(), csv);
+  features::WriteFileAtomically((layout.root / "cameras.csv").string(), cameras);
 
   DatasetMeta meta;
   meta.agpush_version = AgpushVersion();

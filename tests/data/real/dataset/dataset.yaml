@@ -1,9 +1,9 @@
 format: agpush-dataset 1
 agpush_version: 0.1.0
-git_describe: ab8fe8f-dirty
-created: 2026-12-13T23:02:24Z
+git_describe: 8d3e369-dirty
+created: 2026-12-13T23:19:07Z
 scenario_file: /work/main/tests/data/real/manifest.yaml
-scenario_hash: cd20ca1d0e721d14
+scenario_hash: f066ec69b0cd0e66
 seed: 0
 count: 12
 shard: {index: 0, count: 1}
@@ -11,6 +11,7 @@ depth: true
 source: imported
 scenario:
   name: pcl-kinect-fixture
+  description: PCL's two real tabletop scenes (Kinect milk/Clorox/detergent, stereo mug) with 12 hand-chosen straight pushes and hand labels, not an observed human push dataset
   camera: fit_table
   tracker: camera
   samples:

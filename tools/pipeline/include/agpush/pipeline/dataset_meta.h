@@ -17,10 +17,13 @@
 /// shard: {index: 0, count: 1}       # this folder holds ids i with i mod count == index
 /// depth: true
 /// source: generated                 # or: imported (agpush import-real)
+/// camera: {width: 640, height: 480, fx: 570.3, fy: 570.3, cx: 319.5, cy: 239.5}
+///                                   # the depth images' pinhole (imported: fitted to the organised cloud)
 /// scenario: {...}                   # the resolved scenario (pipeline/scenario.h)
 /// ```
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace agpush::pipeline {
@@ -34,6 +37,12 @@ struct DatasetMeta {
   bool depth = true;
   std::string source = "generated";
   std::string scenario_yaml;  ///< the resolved scenario, as YAML text
+
+  struct Pinhole {
+    int width = 0, height = 0;
+    double fx = 0, fy = 0, cx = 0, cy = 0;
+  };
+  std::optional<Pinhole> camera;  ///< of the depth images; absent when unknown
 
   /// Equal datasets: everything but the provenance (version, git, time, file).
   bool SameDatasetAs(const DatasetMeta& other) const;

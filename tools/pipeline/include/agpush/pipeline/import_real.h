@@ -29,7 +29,9 @@
 ///
 /// Each sample's cloud is segmented with sim::SegmentObject (the cluster
 /// nearest the fingertip line, as for simulated data) unless marked
-/// segmented; an organised cloud also gives the depth image. There is no
+/// segmented; an organised cloud also gives the depth image, and the pinhole
+/// fitted to it goes to DIR/cameras.csv (id,width,height,fx,fy,cx,cy), since
+/// recordings may come from several cameras. There is no
 /// object pose trajectory for real data: poses/<id>.csv holds the header only,
 /// and the continuous outcome columns of samples.csv are empty. A sample whose
 /// table or object cannot be found is an invalid row with its reason.

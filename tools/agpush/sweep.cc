@@ -1,0 +1,37 @@
+#include "agpush/args.h"
+#include "agpush/subcommands.h"
+
+#include "agpush/pipeline/progress.h"
+#include "agpush/pipeline/sweep.h"
+
+#include <iostream>
+
+namespace agpush::cli {
+
+int RunSweep(const std::vector<std::string>& argv) {
+  ArgSpec spec;
+  spec.valued = {"--out", "--jobs"};
+  spec.switches = {"--help"};
+  spec.max_positional = 1;
+  const ParsedArgs args = ParseArgs("sweep", argv, spec);
+  if (args.Has("--help") || args.positional.empty()) {
+    std::cout << "usage: agpush sweep SWEEP.yaml --out OUT [--jobs N]\n"
+                 "Evaluates every cell of the sweep's grid (README, \"Sweeps\"); a rerun skips the cells\n"
+                 "already in OUT/sweep.csv. Writes OUT/sweep.csv and line plots (PNG).\n";
+    return args.Has("--help") ? 0 : 1;
+  }
+  pipeline::Sweep sweep = pipeline::LoadSweep(args.positional[0]);
+  if (args.Has("--jobs")) sweep.evaluate.cv.jobs = sweep.evaluate.features.jobs = args.GetInt("--jobs", 0);
+  const std::string out = args.Require("--out");
+  std::unique_ptr<pipeline::Progress> bar;
+  const auto summary = pipeline::RunSweep(sweep, out, [&](const pipeline::SweepProgress& p) {
+    if (!bar) bar = std::make_unique<pipeline::Progress>("sweep " + sweep.name, "cells", p.total);
+    bar->Update(p.done, p.cell);
+  });
+  if (bar) bar->Finish();
+  std::cerr << "agpush sweep: " << summary.cells << " cells (" << summary.computed << " computed, " << summary.reused
+            << " already in " << out << "/sweep.csv)\n";
+  return 0;
+}
+
+}  // namespace agpush::cli

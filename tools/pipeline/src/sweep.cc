@@ -1,0 +1,451 @@
+#include "agpush/pipeline/sweep.h"
+
+#include "agpush/features/atomic_file.h"
+#include "agpush/features/csv.h"
+#include "agpush/learning/plots.h"
+#include "agpush/learning/seeding.h"
+#include "agpush/pipeline/generator.h"
+#include "agpush/pipeline/seeds.h"
+#include "agpush/sim/yaml_reader.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <numeric>
+#include <random>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace agpush::pipeline {
+namespace fs = std::filesystem;
+using sim::YamlReader;
+
+namespace {
+
+const std::vector<std::string> kAxes = {
+    "descriptors",       "seed",          "noise.model",           "noise.scale",
+    "samples_per_class", "objects",       "randomisation.friction", "randomisation.mass",
+    "randomisation.scale", "labels.topple_tilt_deg", "labels.rest_face_tilt_deg", "labels.rotate_yaw_deg",
+    "labels.min_translation", "trees"};
+
+std::string Shortest(double v) {
+  char buf[32];
+  for (int precision = 1; precision <= 17; ++precision) {
+    std::snprintf(buf, sizeof(buf), "%.*g", precision, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
+double Number(const std::string& text) { return std::strtod(text.c_str(), nullptr); }
+
+bool IsNumericAxis(const std::string& axis) {
+  return axis == "seed" || axis == "noise.scale" || axis == "trees" || axis.rfind("labels.", 0) == 0 ||
+         axis == "samples_per_class";
+}
+
+// One cell: the value of every axis, in Sweep::axes order.
+using Cell = std::vector<std::string>;
+
+std::string CellKey(const Cell& cell) {
+  std::string key;
+  for (const auto& v : cell) key += v + "|";
+  return key;
+}
+
+// Every combination, the later axes varying faster and the descriptors (axis
+// 0) fastest, so that the cells of one dataset run one after another.
+std::vector<Cell> Cells(const Sweep& s) {
+  std::vector<Cell> cells(1, Cell(s.axes.size()));
+  auto expand = [&](std::size_t a) {
+    std::vector<Cell> next;
+    for (const auto& c : cells)
+      for (const auto& v : s.axes[a].values) {
+        Cell n = c;
+        n[a] = v;
+        next.push_back(std::move(n));
+      }
+    cells = std::move(next);
+  };
+  for (std::size_t a = 1; a < s.axes.size(); ++a) expand(a);
+  expand(0);
+  return cells;
+}
+
+Range ParseRangeText(const std::string& text) {
+  const auto dots = text.find("..");
+  return {Number(text.substr(0, dots)), Number(text.substr(dots + 2))};
+}
+
+Scenario ScenarioFor(const Sweep& s, const Cell& cell) {
+  Scenario sc = s.scenario;
+  auto apply_ranges = [&](const std::function<void(SampleRanges*)>& f) {
+    f(&sc.defaults);
+    for (auto& g : sc.samples) f(&g.ranges);
+    if (sc.mixture)
+      for (auto& o : sc.mixture->objects) f(&o.ranges);
+  };
+  for (std::size_t a = 0; a < s.axes.size(); ++a) {
+    const std::string& axis = s.axes[a].name;
+    const std::string& v = cell[a];
+    if (axis == "seed") sc.seed = std::stoull(v);
+    else if (axis == "noise.model") sc.noise.model = v;
+    else if (axis == "noise.scale") sc.noise.scale = Number(v);
+    else if (axis == "labels.topple_tilt_deg") sc.labels.topple_tilt_deg = Number(v);
+    else if (axis == "labels.rest_face_tilt_deg") sc.labels.rest_face_tilt_deg = Number(v);
+    else if (axis == "labels.rotate_yaw_deg") sc.labels.rotate_yaw_deg = Number(v);
+    else if (axis == "labels.min_translation") sc.labels.min_translation = Number(v);
+    else if (axis.rfind("randomisation.", 0) == 0) {
+      const Range r = ParseRangeText(v);
+      const std::string which = axis.substr(std::string("randomisation.").size());
+      apply_ranges([&](SampleRanges* ranges) {
+        if (which == "friction") ranges->randomisation.friction = r;
+        else if (which == "mass") ranges->randomisation.mass = r;
+        else ranges->randomisation.scale = r;
+      });
+    }
+  }
+  return sc;
+}
+
+std::string CellValue(const Sweep& s, const Cell& cell, const std::string& axis, const std::string& fallback) {
+  for (std::size_t a = 0; a < s.axes.size(); ++a)
+    if (s.axes[a].name == axis) return cell[a];
+  return fallback;
+}
+
+std::vector<std::string> ReadList(const YamlReader& r, const YAML::Node& n, const std::string& axis) {
+  if (!n.IsSequence() || n.size() == 0) r.Fail(n, "grid: " + axis + " must be a non-empty list of values");
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const YAML::Node v = n[i];
+    const std::string what = axis + "[" + std::to_string(i) + "]";
+    if (axis == "descriptors") {
+      for (const auto& name : ExpandDescriptorRange(r.Scalar<std::string>(v, "grid", what))) {
+        try {
+          out.push_back(features::ParseDescriptorName(name).name);
+        } catch (const std::invalid_argument& e) {
+          r.Fail(v, "grid: " + what + ": " + e.what());
+        }
+      }
+    } else if (axis == "noise.model") {
+      const std::string m = r.Scalar<std::string>(v, "grid", what);
+      if (m != "none" && m != "gaussian" && m != "kinect-v1") r.Fail(v, "grid: " + what + ": noise model must be none, gaussian or kinect-v1");
+      out.push_back(m);
+    } else if (axis == "samples_per_class") {
+      if (v.IsScalar() && v.Scalar() == "all") out.push_back("all");
+      else {
+        const int n_per = r.Scalar<int>(v, "grid", what);
+        if (n_per < 1) r.Fail(v, "grid: " + what + " must be >= 1 or all");
+        out.push_back(std::to_string(n_per));
+      }
+    } else if (axis == "objects") {
+      if (v.IsScalar() && v.Scalar() == "all") out.push_back("all");
+      else {
+        if (!v.IsSequence() || v.size() == 0) r.Fail(v, "grid: " + what + " must be all or a list of object names");
+        std::string joined;
+        for (std::size_t k = 0; k < v.size(); ++k) joined += (k ? "+" : "") + r.Scalar<std::string>(v[k], "grid", what);
+        out.push_back(joined);
+      }
+    } else if (axis.rfind("randomisation.", 0) == 0) {
+      if (!v.IsSequence() || v.size() != 2) r.Fail(v, "grid: " + what + " must be a range [lo, hi]");
+      const double lo = r.Number(v[0], "grid", what), hi = r.Number(v[1], "grid", what);
+      if (!(lo > 0 && lo <= hi)) r.Fail(v, "grid: " + what + " must have 0 < lo <= hi");
+      out.push_back(Shortest(lo) + ".." + Shortest(hi));
+    } else if (axis == "seed" || axis == "trees") {
+      const long long x = r.Scalar<long long>(v, "grid", what);
+      if (x < (axis == "trees" ? 1 : 0)) r.Fail(v, "grid: " + what + " is out of range");
+      out.push_back(std::to_string(x));
+    } else {
+      out.push_back(Shortest(r.Number(v, "grid", what)));
+    }
+  }
+  return out;
+}
+
+double TQuantile975(int df) {
+  static const double kT[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                              2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+                              2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+  return df <= 30 ? kT[df - 1] : 1.96;
+}
+
+const std::string kMetricColumns = "f1,f1_trial_mean,f1_ci95_low,f1_ci95_high,accuracy,seconds";
+
+void WritePlots(const Sweep& s, const std::vector<std::pair<Cell, double>>& results, const std::string& out_dir) {
+  // Series named by the descriptor family and every other varying axis.
+  auto series_name = [&](const Cell& c, std::size_t skip_axis, const std::string& descriptor) {
+    std::string name = descriptor;
+    for (std::size_t a = 1; a < s.axes.size(); ++a)
+      if (a != skip_axis && s.axes[a].values.size() > 1) name += " " + s.axes[a].name + "=" + c[a];
+    return name;
+  };
+  auto write = [&](const std::string& file, const std::string& title, const std::string& x_label,
+                   std::map<std::string, std::map<double, double>>& series) {
+    std::vector<learning::LineSeries> lines;
+    for (auto& [name, points] : series) {
+      if (points.size() < 2) continue;
+      learning::LineSeries l;
+      l.name = name;
+      for (const auto& [x, y] : points) {
+        l.x.push_back(x);
+        l.y.push_back(y);
+      }
+      lines.push_back(l);
+    }
+    if (!lines.empty()) learning::WriteLinePlotPng((fs::path(out_dir) / file).string(), title, x_label, "F1", lines);
+  };
+  std::map<std::string, std::map<double, double>> depth;
+  for (const auto& [cell, f1] : results) {
+    const auto spec = features::ParseDescriptorName(cell[0]);
+    if (spec.levels == 0) continue;
+    depth[series_name(cell, 0, spec.base + (spec.with_action ? "+action" : ""))][spec.levels] = f1;
+  }
+  write("f1_vs_octree_depth.png", s.name + ": F1 against octree depth", "octree levels D", depth);
+  for (std::size_t a = 1; a < s.axes.size(); ++a) {
+    if (!IsNumericAxis(s.axes[a].name)) continue;
+    std::map<std::string, std::map<double, double>> by;
+    for (const auto& [cell, f1] : results) {
+      if (cell[a] == "all") continue;
+      by[series_name(cell, a, cell[0])][Number(cell[a])] = f1;
+    }
+    const bool curve = s.axes[a].name == "samples_per_class";
+    write(curve ? "learning_curve.png" : "f1_vs_" + s.axes[a].name + ".png",
+          s.name + (curve ? ": learning curve" : ": F1 against " + s.axes[a].name),
+          curve ? "training samples per class" : s.axes[a].name, by);
+  }
+}
+
+}  // namespace
+
+std::size_t Sweep::cells() const {
+  std::size_t n = 1;
+  for (const auto& a : axes) n *= a.values.size();
+  return n;
+}
+
+std::vector<std::string> ExpandDescriptorRange(const std::string& name) {
+  static const std::regex kRange(R"(^(.*)-(\d+)\.\.(\d+)(\+action)?$)");
+  std::smatch m;
+  if (!std::regex_match(name, m, kRange)) return {name};
+  const int lo = std::stoi(m[2]), hi = std::stoi(m[3]);
+  if (lo > hi) throw std::invalid_argument("descriptor range '" + name + "' is empty");
+  std::vector<std::string> out;
+  for (int d = lo; d <= hi; ++d) out.push_back(m[1].str() + "-" + std::to_string(d) + m[4].str());
+  return out;
+}
+
+std::pair<double, double> ConfidenceInterval95(const std::vector<double>& v) {
+  const double n = static_cast<double>(v.size());
+  const double mean = std::accumulate(v.begin(), v.end(), 0.0) / n;
+  if (v.size() < 2) return {mean, mean};
+  double ss = 0;
+  for (double x : v) ss += (x - mean) * (x - mean);
+  const double half = TQuantile975(static_cast<int>(v.size()) - 1) * std::sqrt(ss / (n - 1)) / std::sqrt(n);
+  return {mean - half, mean + half};
+}
+
+Sweep ParseSweep(const std::string& text, const std::string& source, const std::string& base_dir) {
+  const YAML::Node root = sim::ParseYaml(text, source);
+  const YamlReader r(source);
+  r.CheckKeys(root, {"name", "description", "scenario", "count", "evaluate", "grid"}, "the sweep");
+  Sweep s;
+  s.source = source;
+  s.name = r.Scalar<std::string>(r.Required(root, "name", "the sweep"), "the sweep", "name");
+  const std::string scenario = r.Scalar<std::string>(r.Required(root, "scenario", "the sweep"), "the sweep", "scenario");
+  try {
+    s.scenario = LoadScenario((fs::path(base_dir) / scenario).lexically_normal().string());
+  } catch (const std::exception& e) {
+    r.Fail(root["scenario"], std::string("scenario: ") + e.what());
+  }
+  if (root["count"]) {
+    s.count = r.Scalar<std::int64_t>(root["count"], "the sweep", "count");
+    if (*s.count < 1) r.Fail(root["count"], "count must be >= 1");
+  }
+  s.evaluate.cv.importance = learning::ImportanceMode::kNone;
+  if (const YAML::Node e = root["evaluate"]) {
+    r.CheckKeys(e, {"trials", "folds", "trees", "seed", "importance", "jobs"}, "evaluate");
+    if (e["trials"]) s.evaluate.cv.trials = r.Scalar<int>(e["trials"], "evaluate", "trials");
+    if (e["folds"]) s.evaluate.cv.folds = r.Scalar<int>(e["folds"], "evaluate", "folds");
+    if (e["trees"]) s.evaluate.forest.trees = r.Scalar<int>(e["trees"], "evaluate", "trees");
+    if (e["seed"]) s.evaluate.cv.seed = r.Scalar<std::uint64_t>(e["seed"], "evaluate", "seed");
+    if (e["jobs"]) s.evaluate.cv.jobs = s.evaluate.features.jobs = r.Scalar<int>(e["jobs"], "evaluate", "jobs");
+    if (e["importance"]) {
+      try {
+        s.evaluate.cv.importance = learning::ImportanceModeFromString(r.Scalar<std::string>(e["importance"], "evaluate", "importance"));
+      } catch (const std::invalid_argument& ex) {
+        r.Fail(e["importance"], std::string("evaluate: ") + ex.what());
+      }
+    }
+    try {
+      s.evaluate.Validate();
+    } catch (const std::invalid_argument& ex) {
+      r.Fail(e, std::string("evaluate: ") + ex.what());
+    }
+  }
+  const YAML::Node grid = r.Required(root, "grid", "the sweep");
+  r.CheckKeys(grid, kAxes, "grid");
+  if (grid.size() == 0) r.Fail(grid, "grid: no axis: the sweep has no cell");
+  SweepAxis descriptors{"descriptors", {"agosf-3"}};
+  if (grid["descriptors"]) descriptors.values = ReadList(r, grid["descriptors"], "descriptors");
+  s.axes.push_back(descriptors);
+  for (const auto& kv : grid) {
+    const std::string axis = kv.first.as<std::string>();
+    if (axis == "descriptors") continue;
+    s.axes.push_back({axis, ReadList(r, kv.second, axis)});
+  }
+  const sim::Catalogue catalogue = sim::LoadCatalogue(s.scenario.catalogue);
+  for (const auto& a : s.axes) {
+    if (a.name != "objects") continue;
+    for (const auto& v : a.values) {
+      if (v == "all") continue;
+      std::stringstream ss(v);
+      std::string o;
+      while (std::getline(ss, o, '+')) {
+        try {
+          catalogue.Find(o);
+        } catch (const std::invalid_argument& e) {
+          r.Fail(grid["objects"], std::string("grid: objects: ") + e.what());
+        }
+      }
+    }
+  }
+  return s;
+}
+
+Sweep LoadSweep(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw std::runtime_error(path + ": no such sweep file");
+  return ParseSweep(features::ReadTextFile(path, "sweep"), path, fs::absolute(path).parent_path().string());
+}
+
+SweepSummary RunSweep(const Sweep& s, const std::string& out_dir, const std::function<void(const SweepProgress&)>& progress) {
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw std::runtime_error(out_dir + ": cannot create: " + ec.message());
+  const fs::path csv_path = fs::path(out_dir) / "sweep.csv";
+  std::string header = "cell";
+  for (const auto& a : s.axes) header += "," + (a.name == "descriptors" ? std::string("descriptor") : a.name);
+  header += ",dims," + kMetricColumns;
+
+  // Cells already computed: their rows are kept as they are.
+  std::map<std::string, std::string> done;
+  if (fs::exists(csv_path)) {
+    std::istringstream in(features::ReadTextFile(csv_path.string(), "sweep"));
+    std::string line;
+    std::getline(in, line);
+    if (line != header) {
+      throw std::runtime_error(csv_path.string() + ": its columns are not this sweep's; use another --out");
+    }
+    while (std::getline(in, line)) {
+      if (line.empty()) continue;
+      const auto f = features::SplitCsvLine(line);
+      if (f.size() < s.axes.size() + 1) continue;
+      done[CellKey(Cell(f.begin() + 1, f.begin() + 1 + static_cast<long>(s.axes.size())))] = line;
+    }
+  }
+
+  const std::vector<Cell> cells = Cells(s);
+  SweepSummary summary;
+  summary.cells = cells.size();
+  std::vector<std::string> rows;
+  std::vector<std::pair<Cell, double>> results;
+  std::map<std::string, std::string> generated;  // scenario hash → dataset dir
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const Cell& cell = cells[i];
+    const std::string key = CellKey(cell);
+    if (progress) progress({i, cells.size(), summary.reused, cell[0]});
+    if (done.count(key)) {
+      rows.push_back(done[key]);
+      const auto f = features::SplitCsvLine(done[key]);
+      results.push_back({cell, Number(f[s.axes.size() + 2])});
+      ++summary.reused;
+      continue;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const Scenario scenario = ScenarioFor(s, cell);
+    const std::string hash = ScenarioHash(scenario);
+    const std::string dataset_dir =
+        (fs::path(out_dir) / "datasets" /
+         (scenario.name + "-" + hash.substr(0, 12) + (s.count ? "-n" + std::to_string(*s.count) : ""))).string();
+    if (!generated.count(hash)) {
+      GenerateOptions g;
+      g.out_dir = dataset_dir;
+      g.jobs = s.evaluate.cv.jobs;
+      g.write_depth = false;
+      g.count = s.count;
+      GenerateDataset(scenario, g);
+      generated[hash] = dataset_dir;
+    }
+    const auto spec = features::ParseDescriptorName(cell[0]);
+    FeatureTableOptions fo = s.evaluate.features;
+    fo.cache_dir = (fs::path(out_dir) / ".feature-cache").string();
+    const Dataset dataset = ReadDataset(dataset_dir);
+    const FeatureTable table = BuildFeatureTable(dataset, {spec}, fo);
+
+    // The cell's rows: the object subset, then samples_per_class per class
+    // (a seeded shuffle; the kept rows stay in dataset order).
+    const std::string objects = CellValue(s, cell, "objects", "all");
+    std::set<std::string> keep_objects;
+    if (objects != "all") {
+      std::stringstream ss(objects);
+      for (std::string o; std::getline(ss, o, '+');) keep_objects.insert(o);
+    }
+    std::vector<std::vector<std::size_t>> by_class(Dataset::ClassNames().size());
+    for (std::size_t r = 0; r < table.samples.size(); ++r) {
+      if (!keep_objects.empty() && !keep_objects.count(dataset.rows[table.samples[r]].object)) continue;
+      by_class[static_cast<std::size_t>(table.labels[r])].push_back(r);
+    }
+    const std::string per_class = CellValue(s, cell, "samples_per_class", "all");
+    std::vector<std::size_t> selected;
+    for (std::size_t c = 0; c < by_class.size(); ++c) {
+      std::vector<std::size_t> rows_c = by_class[c];
+      if (per_class != "all") {
+        std::mt19937_64 rng(SubSeed(s.evaluate.cv.seed, c));
+        for (std::size_t k = rows_c.size(); k > 1; --k) std::swap(rows_c[k - 1], rows_c[rng() % k]);
+        rows_c.resize(std::min(rows_c.size(), static_cast<std::size_t>(std::stoul(per_class))));
+      }
+      selected.insert(selected.end(), rows_c.begin(), rows_c.end());
+    }
+    std::sort(selected.begin(), selected.end());
+    Eigen::MatrixXf X(static_cast<Eigen::Index>(selected.size()), spec.dims);
+    std::vector<int> y;
+    for (std::size_t k = 0; k < selected.size(); ++k) {
+      X.row(static_cast<Eigen::Index>(k)) = table.descriptors[0].X.row(static_cast<Eigen::Index>(selected[k]));
+      y.push_back(table.labels[selected[k]]);
+    }
+    learning::ForestOptions forest = s.evaluate.forest;
+    const std::string trees = CellValue(s, cell, "trees", "");
+    if (!trees.empty()) forest.trees = std::stoi(trees);
+    const learning::CvResult cv = learning::RunRepeatedCv(X, y, static_cast<int>(Dataset::ClassNames().size()), forest,
+                                                          s.evaluate.cv, learning::FitKey(spec.name));
+    const auto [lo, hi] = ConfidenceInterval95(cv.f1_per_trial);
+    const double trial_mean = std::accumulate(cv.f1_per_trial.begin(), cv.f1_per_trial.end(), 0.0) /
+                              static_cast<double>(cv.f1_per_trial.size());
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::string row = std::to_string(i);
+    for (const auto& v : cell) row += "," + v;
+    row += "," + std::to_string(spec.dims);
+    for (double v : {cv.pooled_f1.macro_f1, trial_mean, lo, hi, cv.accuracy, seconds}) row += "," + features::FormatG9(v);
+    rows.push_back(row);
+    results.push_back({cell, cv.pooled_f1.macro_f1});
+    ++summary.computed;
+    std::string text = header + "\n";
+    for (const auto& r : rows) text += r + "\n";
+    for (const auto& [k, line] : done)  // cells of a previous run not reached yet stay in the file
+      if (std::find(rows.begin(), rows.end(), line) == rows.end()) text += line + "\n";
+    features::WriteFileAtomically(csv_path.string(), text);
+  }
+  if (progress) progress({cells.size(), cells.size(), summary.reused, ""});
+  std::string text = header + "\n";
+  for (const auto& r : rows) text += r + "\n";
+  features::WriteFileAtomically(csv_path.string(), text);
+  WritePlots(s, results, out_dir);
+  return summary;
+}
+
+}  // namespace agpush::pipeline
