@@ -21,6 +21,7 @@ PACKAGES=(
   python3-pandas python3-open3d
   python3-sklearn
   r-cran-ranger
+  slurm-wlm munge
 )
 
 missing=()

@@ -14,3 +14,9 @@ agpush_add_test(evaluate_cli LIBS agpush::pipeline agpush_pipeline_test_support)
 add_dependencies(evaluate_cli_test agpush)
 agpush_add_test(sweep_cli LIBS agpush::features)
 add_dependencies(sweep_cli_test agpush)
+
+# A real one-node Slurm cluster runs the generation array and the merge.
+add_test(NAME slurm.generate_array_merge
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:agpush>
+          ${PROJECT_BINARY_DIR}/test-scratch/slurm)
+set_tests_properties(slurm.generate_array_merge PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)

@@ -14,7 +14,9 @@
 #include "agpush/sim/object_model.h"
 #include "agpush/sim/segmentation.h"
 
+#include <fcntl.h>
 #include <pcl/io/pcd_io.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -218,6 +220,25 @@ DatasetMeta MetaFor(const Scenario& s, const GenerateOptions& o, std::int64_t to
   return m;
 }
 
+// An exclusive flock on the dataset folder itself (no lock file, so the
+// folder's contents stay exactly the dataset's), released when it goes.
+class FolderLock {
+ public:
+  FolderLock(const std::string& dir, bool wait) : fd_(::open(dir.c_str(), O_RDONLY | O_DIRECTORY)) {
+    if (fd_ < 0) throw std::runtime_error(dir + ": cannot open: " + std::strerror(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) == 0) return;
+    if (errno == EWOULDBLOCK && wait && ::flock(fd_, LOCK_EX) == 0) return;
+    ::close(fd_);
+    throw std::runtime_error(dir + ": another agpush process is generating into this folder");
+  }
+  ~FolderLock() { ::close(fd_); }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_;
+};
+
 // A killed run leaves the temporary files of the samples it had in flight:
 // all of them lie in the buckets from the first sample not yet committed on.
 void RemoveStaleTemporaries(const DatasetLayout& layout, std::int64_t first_index) {
@@ -320,6 +341,7 @@ GenerateSummary GenerateDataset(const Scenario& scenario_in, const GenerateOptio
     throw std::runtime_error(options.out_dir + ": cannot create the output directory" +
                              (ec ? ": " + ec.message() : std::string()));
   }
+  const FolderLock lock(options.out_dir, options.wait_for_lock);
   const DatasetMeta meta = MetaFor(scenario, options, total);
   if (fs::exists(c.layout.DatasetYaml())) {
     const DatasetMeta existing = ReadDatasetMeta(c.layout.DatasetYaml().string());
@@ -396,6 +418,8 @@ GenerateSummary GenerateDataset(const Scenario& scenario_in, const GenerateOptio
     throw std::runtime_error(c.layout.SamplesCsv().string() + ": only " + std::to_string(writer.next_position()) + " of " +
                              std::to_string(sequence.count) + " rows were written");
   }
+  // A complete dataset has nothing pending: leave no empty folder behind.
+  fs::remove(c.layout.PendingDir(), ec);
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (progress) progress(summary.progress);
   return summary;

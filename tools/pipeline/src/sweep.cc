@@ -323,7 +323,8 @@ Sweep LoadSweep(const std::string& path) {
   return ParseSweep(features::ReadTextFile(path, "sweep"), path, fs::absolute(path).parent_path().string());
 }
 
-SweepSummary RunSweep(const Sweep& s, const std::string& out_dir, const std::function<void(const SweepProgress&)>& progress) {
+SweepSummary RunSweep(const Sweep& s, const std::string& out_dir, const std::function<void(const SweepProgress&)>& progress,
+                      std::optional<std::size_t> only_cell) {
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw std::runtime_error(out_dir + ": cannot create: " + ec.message());
@@ -350,6 +351,20 @@ SweepSummary RunSweep(const Sweep& s, const std::string& out_dir, const std::fun
   }
 
   const std::vector<Cell> cells = Cells(s);
+  if (only_cell && *only_cell >= cells.size()) {
+    throw std::invalid_argument("sweep: --cell " + std::to_string(*only_cell) + " is out of range: the sweep has " +
+                                std::to_string(cells.size()) + " cells (0.." + std::to_string(cells.size() - 1) + ")");
+  }
+  // Cells computed one at a time (--cell) wait in OUT/cells/.
+  const fs::path cells_dir = fs::path(out_dir) / "cells";
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const fs::path f = cells_dir / (std::to_string(i) + ".csv");
+    if (done.count(CellKey(cells[i])) || !fs::exists(f)) continue;
+    std::istringstream in(features::ReadTextFile(f.string(), "sweep cell"));
+    std::string h, line;
+    std::getline(in, h);
+    if (h == header && std::getline(in, line)) done[CellKey(cells[i])] = line;
+  }
   SweepSummary summary;
   summary.cells = cells.size();
   std::vector<std::string> rows;
@@ -358,6 +373,7 @@ SweepSummary RunSweep(const Sweep& s, const std::string& out_dir, const std::fun
   for (std::size_t i = 0; i < cells.size(); ++i) {
     const Cell& cell = cells[i];
     const std::string key = CellKey(cell);
+    if (only_cell && i != *only_cell) continue;
     if (progress) progress({i, cells.size(), summary.reused, cell[0]});
     if (done.count(key)) {
       rows.push_back(done[key]);
@@ -375,6 +391,7 @@ SweepSummary RunSweep(const Sweep& s, const std::string& out_dir, const std::fun
     if (!generated.count(hash)) {
       GenerateOptions g;
       g.out_dir = dataset_dir;
+      g.wait_for_lock = true;
       g.jobs = s.evaluate.cv.jobs;
       g.write_depth = false;
       g.count = s.count;
@@ -434,11 +451,20 @@ SweepSummary RunSweep(const Sweep& s, const std::string& out_dir, const std::fun
     rows.push_back(row);
     results.push_back({cell, cv.pooled_f1.macro_f1});
     ++summary.computed;
+    if (only_cell) {
+      fs::create_directories(cells_dir, ec);
+      features::WriteFileAtomically((cells_dir / (std::to_string(i) + ".csv")).string(), header + "\n" + row + "\n");
+      return summary;
+    }
     std::string text = header + "\n";
     for (const auto& r : rows) text += r + "\n";
     for (const auto& [k, line] : done)  // cells of a previous run not reached yet stay in the file
       if (std::find(rows.begin(), rows.end(), line) == rows.end()) text += line + "\n";
     features::WriteFileAtomically(csv_path.string(), text);
+  }
+  if (only_cell) {
+    summary.reused = 1;  // it was computed before
+    return summary;
   }
   if (progress) progress({cells.size(), cells.size(), summary.reused, ""});
   std::string text = header + "\n";

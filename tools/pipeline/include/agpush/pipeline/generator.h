@@ -16,6 +16,8 @@
 /// - Resumable: rerunning into the same folder continues where a killed run
 ///   stopped (samples_writer.h); a folder of another dataset is refused.
 /// - Constant memory: samples stream through a bounded reorder buffer.
+/// - One writer: a run holds an exclusive flock on the folder, so two
+///   processes never write one dataset at once.
 /// - Per-sample failures are rows with status `invalid` and a reason: the
 ///   physics' (no_contact, no_effect, left_table, blow_up, not_settled) or the
 ///   segmentation's (e.g. no_object_in_view). Invalid rows keep their
@@ -41,6 +43,9 @@ struct GenerateOptions {
   std::optional<std::int64_t> count;   ///< generate only the first `count` ids of the scenario
   bool write_depth = true;             ///< DIR/depth/<bucket>/<id>.png
   int png_compression = 1;             ///< zlib level of the depth PNGs (0–9): 1 is ~4x faster than 6, ~15 % larger
+  /// Another process generating into the same folder holds its lock: wait
+  /// for it (sweep cells sharing a dataset) instead of failing.
+  bool wait_for_lock = false;
   void Validate() const;               ///< throws std::invalid_argument naming the field
 };
 

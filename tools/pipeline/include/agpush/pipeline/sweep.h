@@ -71,9 +71,13 @@ struct SweepSummary {
   std::size_t cells = 0, computed = 0, reused = 0;
 };
 
-/// Runs every cell not yet in OUT/sweep.csv and writes the plots.
+/// Runs every cell not yet in OUT/sweep.csv (or in OUT/cells/, where cells
+/// computed one by one land) and writes sweep.csv and the plots. With
+/// `only_cell`, computes just that cell (0-based, in sweep.csv's order) into
+/// OUT/cells/<cell>.csv: one Slurm array task per cell.
 SweepSummary RunSweep(const Sweep& sweep, const std::string& out_dir,
-                      const std::function<void(const SweepProgress&)>& progress = {});
+                      const std::function<void(const SweepProgress&)>& progress = {},
+                      std::optional<std::size_t> only_cell = std::nullopt);
 
 /// The two-sided 95 % interval of the mean of `values` (Student's t).
 std::pair<double, double> ConfidenceInterval95(const std::vector<double>& values);
