@@ -5,6 +5,8 @@
 #include "agpush/pipeline/progress.h"
 #include "agpush/pipeline/shard_environment.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <iostream>
 
 namespace agpush::cli {
@@ -12,7 +14,7 @@ namespace {
 
 const char* kHelp =
     "usage: agpush generate SCENARIO --out DIR [--seed N] [--jobs N] [--shard I/N] [--count N] [--no-depth]\n"
-    "                       [--png-compression 0-9]\n"
+    "                       [--png-compression 0-9] [--profile]\n"
     "\n"
     "Generates the dataset SCENARIO describes into DIR (see README, \"Dataset format\").\n"
     "Rerunning the same command resumes a run that was interrupted. --shard I/N (zero-based)\n"
@@ -31,7 +33,7 @@ std::string LabelCounts(const pipeline::GenerateProgress& p) {
 int RunGenerate(const std::vector<std::string>& argv) {
   ArgSpec spec;
   spec.valued = {"--out", "--seed", "--jobs", "--shard", "--count", "--png-compression"};
-  spec.switches = {"--no-depth", "--help"};
+  spec.switches = {"--no-depth", "--profile", "--help"};
   spec.max_positional = 1;
   const ParsedArgs args = ParseArgs("generate", argv, spec);
   if (args.Has("--help")) {
@@ -65,6 +67,18 @@ int RunGenerate(const std::vector<std::string>& argv) {
             << summary.resumed << " already there), " << summary.progress.invalid << " invalid";
   for (const auto& [reason, n] : summary.invalid_reasons) std::cerr << ", " << reason << " " << n;
   std::cerr << "\n";
+  if (args.Has("--profile")) {
+    const auto& p = summary.profile;
+    const double total = std::max(p.total(), 1e-12);
+    std::cerr << "profile (worker seconds, share):\n";
+    for (const auto& [name, t] : {std::pair{"setup and model", p.setup}, {"physics", p.physics}, {"render + noise", p.render},
+                                  {"depth PNG", p.depth_png}, {"back-projection", p.back_project},
+                                  {"segmentation", p.segment}, {"cloud PCD", p.cloud_pcd}, {"CSVs and row", p.csv}}) {
+      char line[128];
+      std::snprintf(line, sizeof(line), "  %-18s %9.3f s %6.1f %%\n", name, t, 100 * t / total);
+      std::cerr << line;
+    }
+  }
   return 0;
 }
 

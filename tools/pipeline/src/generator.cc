@@ -138,10 +138,27 @@ bool Rendered(const sim::PushOutcome& outcome) {
   return !(outcome.reason == "not_settled" && outcome.object_poses.empty()) && outcome.reason != "blow_up";
 }
 
-SampleRow MakeSample(const Context& c, std::int64_t index, ModelCache* models, sim::DepthRenderer* renderer) {
+// Adds the time since the last Lap() to a profile slot.
+class Stopwatch {
+ public:
+  void Lap(double* slot) {
+    const auto now = std::chrono::steady_clock::now();
+    *slot += std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+SampleRow MakeSample(const Context& c, std::int64_t index, ModelCache* models, sim::DepthRenderer* renderer,
+                     GenerateProfile* profile) {
+  Stopwatch watch;
   const SampleSetup setup = SampleSetupFor(*c.scenario, *c.catalogue, index);
   const auto model = models->Get(setup.object, setup.scale, setup.mass);
+  watch.Lap(&profile->setup);
   const sim::PushOutcome outcome = sim::SimulatePush(*model, setup.push, c.sim);
+  watch.Lap(&profile->physics);
 
   SampleRow row;
   row.index = index;
@@ -175,14 +192,19 @@ SampleRow MakeSample(const Context& c, std::int64_t index, ModelCache* models, s
     std::mt19937_64 rng(setup.depth_noise_seed);
     const sim::DepthImage depth =
         sim::RenderNoisyDepth(*renderer, {{&model->visual, outcome.X_WO_settled}}, c.X_WC, c.noise, rng);
+    watch.Lap(&profile->render);
     if (c.options.write_depth) {
       EnsureParent(c.layout.Depth(index));
       sim::WriteDepthPng(c.layout.Depth(index).string(), depth, c.png);
     }
+    watch.Lap(&profile->depth_png);
     const auto cloud_W = sim::BackProject(depth, c.intrinsics, c.X_WC);
+    watch.Lap(&profile->back_project);
     const sim::SegmentationResult seg = sim::SegmentObject(cloud_W, c.X_WC, FingertipLine(outcome), c.segmentation);
+    watch.Lap(&profile->segment);
     if (seg.ok) {
       WritePcd(c.layout.Cloud(index), *seg.object.points);
+      watch.Lap(&profile->cloud_pcd);
       row.points = static_cast<std::int64_t>(seg.object.points->size());
     } else if (reason.empty()) {
       reason = seg.reason;
@@ -192,6 +214,7 @@ SampleRow MakeSample(const Context& c, std::int64_t index, ModelCache* models, s
   }
   WriteText(c.layout.Trajectory(index), features::FormatTrajectoryCsv(outcome.fingertip));
   WriteText(c.layout.Poses(index), FormatPosesCsv(outcome.object_poses));
+  watch.Lap(&profile->csv);
   if (reason.empty()) {
     row.status = "valid";
     row.label = sim::ToString(outcome.label);
@@ -388,9 +411,19 @@ GenerateSummary GenerateDataset(const Scenario& scenario_in, const GenerateOptio
       sim::DepthRenderer renderer(c.intrinsics);
       for (std::int64_t k; !stop && (k = next.fetch_add(1)) < sequence.count;) {
         if (writer.IsCommitted(k)) continue;
-        const SampleRow row = MakeSample(c, sequence.at(k), &models, &renderer);
+        GenerateProfile profile;
+        const SampleRow row = MakeSample(c, sequence.at(k), &models, &renderer, &profile);
+        Stopwatch commit;
         writer.Complete(row);
+        commit.Lap(&profile.csv);
         std::lock_guard<std::mutex> lock(summary_mutex);
+        for (auto [sum, add] : {std::pair{&summary.profile.setup, profile.setup}, {&summary.profile.physics, profile.physics},
+                                {&summary.profile.render, profile.render}, {&summary.profile.depth_png, profile.depth_png},
+                                {&summary.profile.back_project, profile.back_project},
+                                {&summary.profile.segment, profile.segment}, {&summary.profile.cloud_pcd, profile.cloud_pcd},
+                                {&summary.profile.csv, profile.csv}}) {
+          *sum += add;
+        }
         CountRow(row, &summary.progress);
         if (!row.valid()) ++summary.invalid_reasons[row.reason];
       }
