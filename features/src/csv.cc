@@ -67,6 +67,24 @@ double ParseCsvDouble(const std::string& text, const std::string& what) {
   return v;
 }
 
+std::int64_t ParseInt64(const std::string& text, const std::string& what) {
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno == ERANGE) throw std::invalid_argument(what + ": '" + text + "' is not an integer");
+  return v;
+}
+
+std::uint64_t ParseUint64(const std::string& text, const std::string& what) {
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
+  if (text.empty() || text[0] == '-' || *end != '\0' || errno == ERANGE) {
+    throw std::invalid_argument(what + ": '" + text + "' is not a non-negative integer");
+  }
+  return v;
+}
+
 std::string ReadTextFile(const std::string& path, const std::string& kind) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot read " + kind + " file");

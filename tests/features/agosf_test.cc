@@ -9,16 +9,9 @@
 namespace agpush::features {
 namespace {
 
-// A solid 4 × 4 × 4 grid filling [−0.04, 0.04] × [0.7, 0.78] × [0, 0.08]:
-// points at the cell centres (i + 0.5)·0.02, so the tight box spans 0.06 per
-// axis and each level-2 cell (n = 4) holds exactly one point.
-DescriptorInput GridInput() {
-  const ObjectCloud cloud = MakeObjectCloud(test::SampleBoxGrid({-0.04, 0.7, 0}, {0.08, 0.08, 0.08}, 4, 4, 4),
-                                            test::LookAt({0, 0, 0.5}, {0, 0.74, 0.04}));
-  // Explicit contact at the front-bottom-centre, pushing along +y: A = W shifted.
-  return PrepareDescriptorInput(cloud, test::StraightPush({0, 0.6, 0.01}, {0, 1, 0}, 0.005, 40),
-                                Eigen::Vector3d(0, 0.71, 0.01), {}, {});
-}
+// test::GridPushInput(): the tight box spans 0.06 per axis, so each level-2
+// cell (n = 4) holds exactly one point.
+DescriptorInput GridInput() { return test::GridPushInput(); }
 
 TEST(Agosf, DimensionsPerDepth) {
   const DescriptorInput in = GridInput();

@@ -8,14 +8,7 @@
 namespace agpush::features {
 namespace {
 
-// The 4 × 4 × 4 grid of agosf_test: x ∈ {±0.01, ±0.03}, y ∈ {0.71 .. 0.77},
-// z ∈ {0.01 .. 0.07}, contact (0, 0.71, 0.01), push +y (A = W shifted).
-DescriptorInput GridInput() {
-  const ObjectCloud cloud = MakeObjectCloud(test::SampleBoxGrid({-0.04, 0.7, 0}, {0.08, 0.08, 0.08}, 4, 4, 4),
-                                            test::LookAt({0, 0, 0.5}, {0, 0.74, 0.04}));
-  return PrepareDescriptorInput(cloud, test::StraightPush({0, 0.6, 0.01}, {0, 1, 0}, 0.005, 40),
-                                Eigen::Vector3d(0, 0.71, 0.01), {}, {});
-}
+DescriptorInput GridInput() { return test::GridPushInput(); }
 
 TEST(Agsf, PartCentroidsByHand) {
   const DescriptorInput in = GridInput();

@@ -4,9 +4,6 @@
 #include "support/test_data.h"
 
 #include <gtest/gtest.h>
-#include <sys/resource.h>
-
-#include <csignal>
 #include <filesystem>
 
 namespace agpush::features {
@@ -39,20 +36,15 @@ TEST(WriteFileAtomically, FailedWriteKeepsTheExistingFile) {
   const std::string dir = test::MakeScratchDir();
   const std::string path = dir + "/keep.csv";
   WriteFileAtomically(path, "original\n");
-  rlimit old{};
-  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old), 0);
-  auto* previous = std::signal(SIGXFSZ, SIG_IGN);
-  rlimit tight = old;
-  tight.rlim_cur = 1024;
-  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &tight), 0);
   std::string error;
-  try {
-    WriteFileAtomically(path, std::string(1 << 20, 'x'));
-  } catch (const std::runtime_error& e) {
-    error = e.what();
+  {
+    const test::FileSizeLimit full_disk(1024);
+    try {
+      WriteFileAtomically(path, std::string(1 << 20, 'x'));
+    } catch (const std::runtime_error& e) {
+      error = e.what();
+    }
   }
-  setrlimit(RLIMIT_FSIZE, &old);
-  std::signal(SIGXFSZ, previous);
   EXPECT_EQ(error, path + ": cannot write: File too large");
   EXPECT_EQ(ReadTextFile(path, "test"), "original\n");
   int entries = 0;

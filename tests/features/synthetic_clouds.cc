@@ -163,6 +163,13 @@ MilkScene QuantizedMilk(const Eigen::Isometry3d& X) {
   return {Transform(cloud, X), Transform(trajectory, X)};
 }
 
+features::DescriptorInput GridPushInput() {
+  const auto cloud = features::MakeObjectCloud(SampleBoxGrid({-0.04, 0.7, 0}, {0.08, 0.08, 0.08}, 4, 4, 4),
+                                               LookAt({0, 0, 0.5}, {0, 0.74, 0.04}));
+  return features::PrepareDescriptorInput(cloud, StraightPush({0, 0.6, 0.01}, {0, 1, 0}, 0.005, 40),
+                                          Eigen::Vector3d(0, 0.71, 0.01), {}, {});
+}
+
 Eigen::Isometry3d YawThenTranslate(double yaw, const Eigen::Vector3d& t) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();

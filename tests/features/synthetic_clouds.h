@@ -3,6 +3,7 @@
 /// Analytic clouds for the feature tests: sampled boxes, cylinders, spheres and
 /// planes, with a camera pose, plus rigid motions of cloud, push and camera.
 
+#include "agpush/features/descriptor_input.h"
 #include "agpush/features/object_cloud.h"
 #include "agpush/features/trajectory.h"
 
@@ -63,6 +64,13 @@ struct MilkScene {
   features::Trajectory trajectory;
 };
 MilkScene QuantizedMilk(const Eigen::Isometry3d& X = Eigen::Isometry3d::Identity());
+
+/// A solid 4 × 4 × 4 grid filling [−0.04, 0.04] × [0.7, 0.78] × [0, 0.08]
+/// (points at x ∈ {±0.01, ±0.03}, y ∈ {0.71 .. 0.77}, z ∈ {0.01 .. 0.07}),
+/// pushed along +y with the explicit contact (0, 0.71, 0.01), so that the
+/// action frame is the table frame shifted by the contact: octree cells and
+/// part centroids can be written down by hand.
+features::DescriptorInput GridPushInput();
 
 /// A yaw about z by `yaw` radians followed by a translation.
 Eigen::Isometry3d YawThenTranslate(double yaw, const Eigen::Vector3d& t);

@@ -5,9 +5,6 @@
 #include "support/test_data.h"
 
 #include <gtest/gtest.h>
-#include <sys/resource.h>
-
-#include <csignal>
 #include <filesystem>
 #include <thread>
 
@@ -114,21 +111,16 @@ TEST(SamplesWriter, AFullDiskLeavesOnlyCompleteRows) {
   const DatasetLayout d{test::MakeScratchDir()};
   const IndexSequence seq{0, 1, 1000};
   SamplesWriter w(d, seq);
-  rlimit old{};
-  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old), 0);
-  auto* previous = std::signal(SIGXFSZ, SIG_IGN);
-  rlimit tight = old;
-  tight.rlim_cur = 4096;
-  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &tight), 0);
   std::string error;
   std::int64_t done = 0;
-  try {
-    for (; done < 1000; ++done) w.Complete(Row(done));
-  } catch (const std::runtime_error& e) {
-    error = e.what();
+  {
+    const test::FileSizeLimit full_disk(4096);
+    try {
+      for (; done < 1000; ++done) w.Complete(Row(done));
+    } catch (const std::runtime_error& e) {
+      error = e.what();
+    }
   }
-  setrlimit(RLIMIT_FSIZE, &old);
-  std::signal(SIGXFSZ, previous);
   EXPECT_NE(error.find("File too large"), std::string::npos) << error;
   const auto rows = ReadSamplesCsv(d.SamplesCsv().string());
   ASSERT_GT(rows.size(), 10u);

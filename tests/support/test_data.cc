@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
+#include <csignal>
 #include <filesystem>
 
 namespace agpush::test {
@@ -10,6 +13,23 @@ std::string SharedDataPath(const std::string& relative) { return std::string(AGP
 std::string TestDataPath(const std::string& relative) { return std::string(AGPUSH_TEST_DATA_DIR) + "/" + relative; }
 std::string SourcePath(const std::string& relative) { return std::string(AGPUSH_SOURCE_DIR) + "/" + relative; }
 std::string AgpushExecutable() { return std::string(AGPUSH_BINARY_DIR) + "/tools/agpush"; }
+
+FileSizeLimit::FileSizeLimit(unsigned long bytes) {
+  rlimit limit{};
+  getrlimit(RLIMIT_FSIZE, &limit);
+  old_soft_ = limit.rlim_cur;
+  old_handler_ = std::signal(SIGXFSZ, SIG_IGN);
+  limit.rlim_cur = bytes;
+  if (setrlimit(RLIMIT_FSIZE, &limit) != 0) ADD_FAILURE() << "setrlimit(RLIMIT_FSIZE) failed";
+}
+
+FileSizeLimit::~FileSizeLimit() {
+  rlimit limit{};
+  getrlimit(RLIMIT_FSIZE, &limit);
+  limit.rlim_cur = old_soft_;
+  setrlimit(RLIMIT_FSIZE, &limit);
+  std::signal(SIGXFSZ, old_handler_);
+}
 
 std::string MakeNamedScratchDir(const std::string& name) {
   const std::filesystem::path dir = std::filesystem::path(AGPUSH_BINARY_DIR) / "test-scratch" / name;

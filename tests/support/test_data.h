@@ -22,6 +22,21 @@ std::string MakeScratchDir();
 /// fixtures shared by several tests of one binary).
 std::string MakeNamedScratchDir(const std::string& name);
 
+/// A full disk, simulated: while it lives, no file can grow past `bytes`
+/// (RLIMIT_FSIZE), and writes past it fail with EFBIG instead of raising
+/// SIGXFSZ.
+class FileSizeLimit {
+ public:
+  explicit FileSizeLimit(unsigned long bytes);
+  ~FileSizeLimit();
+  FileSizeLimit(const FileSizeLimit&) = delete;
+  FileSizeLimit& operator=(const FileSizeLimit&) = delete;
+
+ private:
+  unsigned long old_soft_ = 0;
+  void (*old_handler_)(int) = nullptr;
+};
+
 /// Marks the running test as one that expects output on stderr (for example
 /// from a child process it does not capture); otherwise any stderr output
 /// fails the test as a logged warning.

@@ -38,24 +38,6 @@ double ParsedArgs::GetDouble(const std::string& flag, double fallback) const {
   return x;
 }
 
-std::int64_t ParseInt64(const std::string& text, const std::string& flag) {
-  char* end = nullptr;
-  errno = 0;
-  const long long v = std::strtoll(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || errno == ERANGE) throw std::invalid_argument(flag + ": '" + text + "' is not an integer");
-  return v;
-}
-
-std::uint64_t ParseUint64(const std::string& text, const std::string& flag) {
-  char* end = nullptr;
-  errno = 0;
-  const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
-  if (text.empty() || text[0] == '-' || *end != '\0' || errno == ERANGE) {
-    throw std::invalid_argument(flag + ": '" + text + "' is not a non-negative integer");
-  }
-  return v;
-}
-
 ParsedArgs ParseArgs(const std::string& command, const std::vector<std::string>& args, const ArgSpec& spec) {
   ParsedArgs out;
   for (std::size_t i = 0; i < args.size(); ++i) {

@@ -3,6 +3,8 @@
 /// A strict command-line parser for the subcommands: `--flag value`,
 /// `--flag=value` and bare `--switch`; anything unknown is an error naming it.
 
+#include "agpush/features/csv.h"
+
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -30,9 +32,8 @@ struct ParsedArgs {
   double GetDouble(const std::string& flag, double fallback) const;
 };
 
-/// Whole numbers, with the flag named in the error.
-std::int64_t ParseInt64(const std::string& text, const std::string& flag);
-std::uint64_t ParseUint64(const std::string& text, const std::string& flag);
+using features::ParseInt64;
+using features::ParseUint64;
 
 /// Throws std::invalid_argument "<command>: ..." for unknown flags, missing
 /// values and surplus positional arguments.

@@ -28,6 +28,7 @@ agpush_add_library(pipeline SOURCES
   src/samples_csv.cc
   src/samples_writer.cc
   src/scenario.cc
+  src/seeds.cc
   src/shard_environment.cc
   src/sweep.cc
   src/version.cc

@@ -2,6 +2,7 @@
 
 #include "agpush/features/atomic_file.h"
 #include "agpush/features/csv.h"
+#include "agpush/pipeline/seeds.h"
 
 #include <algorithm>
 #include <atomic>
@@ -18,19 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::uint64_t Fnv1a(const std::string& bytes, std::uint64_t h = 0xcbf29ce484222325ull) {
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 0x100000001b3ull;
-  }
-  return h;
-}
-
-std::string Hex(std::uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
 
 std::string FileStamp(const fs::path& p) {
   std::error_code ec;
@@ -105,7 +93,7 @@ std::string DatasetFingerprint(const Dataset& d) {
     stamp += FileStamp(d.layout.Cloud(d.rows[k].index));
     stamp += FileStamp(d.layout.Trajectory(d.rows[k].index));
   }
-  return Hex(Fnv1a(stamp));
+  return ContentHash(stamp);
 }
 
 std::size_t EstimateTableBytes(const Dataset& d, const std::vector<features::DescriptorSpec>& specs) {
@@ -138,7 +126,7 @@ FeatureTable BuildFeatureTable(const Dataset& d, const std::vector<features::Des
   options.Validate();
   CheckTableFitsInMemory(d, specs);
   const std::string fingerprint = options.cache_dir.empty() ? "" : DatasetFingerprint(d);
-  const std::string options_hash = Hex(Fnv1a(features::OptionsFingerprint(options.descriptors))).substr(0, 8);
+  const std::string options_hash = ContentHash(features::OptionsFingerprint(options.descriptors)).substr(0, 8);
   const std::size_t n = d.valid.size();
 
   std::vector<CachedDescriptor> values(specs.size());

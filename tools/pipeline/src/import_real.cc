@@ -6,6 +6,7 @@
 #include "agpush/features/trajectory.h"
 #include "agpush/pipeline/dataset_meta.h"
 #include "agpush/pipeline/samples_csv.h"
+#include "agpush/pipeline/seeds.h"
 #include "agpush/pipeline/version.h"
 #include "agpush/sim/catalogue.h"
 #include "agpush/sim/depth_image.h"
@@ -287,11 +288,7 @@ ImportSummary ImportReal(const std::string& manifest_path, const ImportOptions& 
   meta.git_describe = AgpushGitDescribe();
   meta.created = UtcTimestamp();
   meta.scenario_file = fs::absolute(manifest_path).lexically_normal().string();
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ull;
-  char hex[17];
-  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(h));
-  meta.scenario_hash = hex;
+  meta.scenario_hash = ContentHash(text);
   meta.seed = 0;
   meta.count = summary.samples;
   meta.depth = options.write_depth;

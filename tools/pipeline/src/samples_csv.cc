@@ -19,23 +19,6 @@ double ParseOptional(const std::string& text, const std::string& what) {
   return text.empty() ? SampleRow::kMissing : features::ParseCsvDouble(text, what);
 }
 
-std::int64_t ParseInt(const std::string& text, const std::string& what) {
-  char* end = nullptr;
-  errno = 0;
-  const long long v = std::strtoll(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || errno == ERANGE) throw std::invalid_argument(what + ": '" + text + "' is not an integer");
-  return v;
-}
-
-std::uint64_t ParseSeed(const std::string& text, const std::string& what) {
-  char* end = nullptr;
-  errno = 0;
-  const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
-  if (text.empty() || text[0] == '-' || *end != '\0' || errno == ERANGE) {
-    throw std::invalid_argument(what + ": '" + text + "' is not a uint64 seed");
-  }
-  return v;
-}
 
 }  // namespace
 
@@ -75,20 +58,20 @@ SampleRow ParseSampleRow(const std::string& line, const std::string& where) {
   }
   auto what = [&](std::size_t c) { return where + ": " + kColumns[c]; };
   SampleRow r;
-  r.index = ParseInt(f[0], what(0));
+  r.index = features::ParseInt64(f[0], what(0));
   r.object = f[1];
   r.pose = f[2];
   r.push_category = f[3];
   r.label = f[4];
   r.status = f[5];
   r.reason = f[6];
-  r.seed = ParseSeed(f[7], what(7));
+  r.seed = features::ParseUint64(f[7], what(7));
   double* doubles[] = {&r.start_x,        &r.start_y,        &r.start_yaw_deg,  &r.scale,   &r.mass,   &r.friction,
                        &r.contact_true_x, &r.contact_true_y, &r.contact_true_z, &r.push_dx, &r.push_dy, &r.push_dz,
                        &r.disp_x,         &r.disp_y,         &r.disp_z,         &r.yaw_change_deg, &r.tilt_deg,
                        &r.travel_m};
   for (std::size_t k = 0; k < std::size(doubles); ++k) *doubles[k] = ParseOptional(f[8 + k], what(8 + k));
-  r.points = ParseInt(f[26], what(26));
+  r.points = features::ParseInt64(f[26], what(26));
   static const char* kLabels[] = {"topple", "translate", "rotate_left", "rotate_right", "unknown"};
   if (std::find(std::begin(kLabels), std::end(kLabels), r.label) == std::end(kLabels)) {
     throw std::invalid_argument(what(4) + ": '" + r.label + "' is not a label");

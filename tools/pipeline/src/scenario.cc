@@ -401,16 +401,7 @@ std::string ResolvedScenarioYaml(const Scenario& s) {
   return std::string(out.c_str()) + "\n";
 }
 
-std::string ScenarioHash(const Scenario& s) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : ResolvedScenarioYaml(s)) {
-    h ^= c;
-    h *= 0x100000001b3ull;
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
+std::string ScenarioHash(const Scenario& s) { return ContentHash(ResolvedScenarioYaml(s)); }
 
 SampleSetup SampleSetupFor(const Scenario& s, const sim::Catalogue& catalogue, std::int64_t index) {
   if (index < 0 || (!s.mixture && index >= s.count())) {

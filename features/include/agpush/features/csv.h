@@ -4,6 +4,7 @@
 /// written with %.9g (round-trips a float exactly, and is locale-free), fields
 /// are split on commas with RFC 4180 double quotes.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,10 @@ std::string QuoteCsvField(const std::string& field, bool always = false);
 
 /// Parses a finite double; throws std::invalid_argument "<what>: '<text>' is not a number".
 double ParseCsvDouble(const std::string& text, const std::string& what);
+
+/// Whole numbers; throw std::invalid_argument "<what>: '<text>' is not an integer".
+std::int64_t ParseInt64(const std::string& text, const std::string& what);
+std::uint64_t ParseUint64(const std::string& text, const std::string& what);
 
 /// Reads a whole file; throws std::runtime_error "<path>: cannot read <kind> file".
 std::string ReadTextFile(const std::string& path, const std::string& kind);
