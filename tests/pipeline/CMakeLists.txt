@@ -1,4 +1,4 @@
-foreach(name cloud_statistics dataset_layout dataset_reader feature_table import_real paper_reference progress samples_csv samples_writer scenario seeds shard_environment sweep)
+foreach(name cloud_statistics dataset_inspect dataset_layout dataset_merge dataset_meta compare embedded_scenarios evaluation evaluation_report generator poses_csv dataset_reader feature_table import_real paper_reference progress samples_csv samples_writer scenario seeds shard_environment sweep version)
   agpush_add_test(${name} LIBS agpush::pipeline agpush_pipeline_test_support)
 endforeach()
 

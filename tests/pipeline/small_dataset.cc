@@ -3,6 +3,7 @@
 #include "agpush/features/atomic_file.h"
 #include "agpush/features/object_cloud.h"
 #include "agpush/features/trajectory.h"
+#include "agpush/pipeline/dataset_meta.h"
 #include "agpush/pipeline/samples_csv.h"
 #include "support/test_data.h"
 
@@ -12,12 +13,14 @@
 
 namespace agpush::test {
 
-pipeline::DatasetLayout WriteSmallDataset(const std::string& dir, const std::vector<SmallSample>& samples) {
+pipeline::DatasetLayout WriteSmallDataset(const std::string& dir, const std::vector<SmallSample>& samples, int shard_index,
+                                          int shard_count) {
   const auto milk = features::LoadObjectCloud(SharedDataPath("kinect/milk_world.pcd"));
   const Eigen::Vector3d centre(-0.0565, 0.7138, 0.135);
   pipeline::DatasetLayout layout{dir};
   std::string csv = pipeline::SamplesCsvHeader() + "\n";
   for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (static_cast<int>(i % static_cast<std::size_t>(shard_count)) != shard_index) continue;
     const auto& s = samples[i];
     const auto index = static_cast<std::int64_t>(i);
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
@@ -37,6 +40,8 @@ pipeline::DatasetLayout WriteSmallDataset(const std::string& dir, const std::vec
     const double x = centre.x() + s.lateral + (s.misses ? 0.3 : 0.0);
     for (int k = 0; k < 60; ++k) t.push_back({k / 60.0, {x, 0.6 + 0.0025 * k, 0.1}});
     features::WriteFileAtomically(layout.Trajectory(index).string(), features::FormatTrajectoryCsv(t));
+    std::filesystem::create_directories(layout.Poses(index).parent_path());
+    features::WriteFileAtomically(layout.Poses(index).string(), "t,x,y,z,qw,qx,qy,qz\n");
     pipeline::SampleRow row;
     row.index = index;
     row.object = "milk";
@@ -53,6 +58,18 @@ pipeline::DatasetLayout WriteSmallDataset(const std::string& dir, const std::vec
     csv += pipeline::FormatSampleRow(row) + "\n";
   }
   features::WriteFileAtomically(layout.SamplesCsv().string(), csv);
+  pipeline::DatasetMeta meta;
+  meta.agpush_version = "test";
+  meta.git_describe = "test";
+  meta.created = "2026-01-01T00:00:00Z";
+  meta.scenario_file = "small_dataset.cc";
+  meta.scenario_hash = "5ma11da7a5e70000";
+  meta.count = static_cast<std::int64_t>(samples.size());
+  meta.shard_index = shard_index;
+  meta.shard_count = shard_count;
+  meta.depth = false;
+  meta.source = "imported";
+  pipeline::WriteDatasetMeta(layout.DatasetYaml().string(), meta);
   return layout;
 }
 

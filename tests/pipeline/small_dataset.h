@@ -18,7 +18,10 @@ struct SmallSample {
   bool misses = false;        ///< the push passes beside the carton
 };
 
-/// Writes samples.csv, clouds and trajectories under `dir`.
-pipeline::DatasetLayout WriteSmallDataset(const std::string& dir, const std::vector<SmallSample>& samples);
+/// Writes dataset.yaml, samples.csv, clouds, trajectories and (empty) pose
+/// files under `dir`. With shard_count > 1, only the ids i with
+/// i mod shard_count == shard_index, as `agpush generate --shard` would.
+pipeline::DatasetLayout WriteSmallDataset(const std::string& dir, const std::vector<SmallSample>& samples,
+                                          int shard_index = 0, int shard_count = 1);
 
 }  // namespace agpush::test

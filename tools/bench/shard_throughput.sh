@@ -4,11 +4,11 @@
 # scenarios/random.yaml as 1, 2 and 4 array tasks (each task 1 worker
 # thread), and the table gives samples/s against the single task.
 #
-#   tools/bench/shard_throughput.sh [SAMPLES=400]
+#   tools/bench/shard_throughput.sh [SAMPLES=1000]
 set -euo pipefail
 here=$(cd "$(dirname "$0")/../.." && pwd)
 agpush=$here/build/tools/agpush
-samples=${1:-400}
+samples=${1:-1000}
 work=$(mktemp -d /tmp/agpush-shard-bench.XXXXXX)
 trap '"$here/tools/slurm/local-cluster.sh" stop "$work/cluster"; rm -rf "$work"' EXIT
 eval "$("$here/tools/slurm/local-cluster.sh" start "$work/cluster")"
@@ -21,7 +21,9 @@ for tasks in 1 2 4; do
   AGPUSH=$agpush SCENARIO=$here/scenarios/random.yaml OUT=$out COUNT=$samples JOBS=1 NO_DEPTH=1 \
     sbatch --parsable --wait --array=0-$((tasks - 1)) --cpus-per-task=1 --export=ALL \
     --output="$out/logs/%A_%a.out" "$here/tools/slurm/generate.sbatch" >/dev/null
-  end=$(date +%s.%N)
+  # sbatch --wait polls the controller every few seconds: take the end from
+  # the shards' last written samples.csv instead.
+  end=$(stat -c %.Y "$out"/shard-*/samples.csv | sort -n | tail -1)
   wall=$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')
   rate=$(awk -v n="$samples" -v w="$wall" 'BEGIN { print n / w }')
   [ -z "$base" ] && base=$rate

@@ -27,21 +27,21 @@ Shard ReadShard(const std::string& dir) {
   Shard s;
   s.layout.root = dir;
   std::error_code ec;
-  if (!fs::is_regular_file(s.layout.DatasetYaml(), ec)) throw std::invalid_argument(dir + ": not a dataset (no dataset.yaml)");
+  if (!fs::is_regular_file(s.layout.DatasetYaml(), ec)) throw std::invalid_argument("merge: " + dir + ": not a dataset (no dataset.yaml)");
   s.meta = ReadDatasetMeta(s.layout.DatasetYaml().string());
   if (fs::is_directory(s.layout.PendingDir(), ec) && !fs::is_empty(s.layout.PendingDir(), ec)) {
-    throw std::invalid_argument(dir + ": the shard is incomplete (rows pending in .pending/); rerun its generate command");
+    throw std::invalid_argument("merge: " + dir + ": the shard is incomplete (rows pending in .pending/); rerun its generate command");
   }
   std::istringstream in(features::ReadTextFile(s.layout.SamplesCsv().string(), "samples"));
   std::string line;
-  if (!std::getline(in, line) || line != SamplesCsvHeader()) throw std::invalid_argument(dir + "/samples.csv: bad header");
+  if (!std::getline(in, line) || line != SamplesCsvHeader()) throw std::invalid_argument("merge: " + dir + "/samples.csv: bad header");
   int n = 1;
   while (std::getline(in, line)) {
     ++n;
     if (line.empty()) continue;
     const SampleRow row = ParseSampleRow(line, s.layout.SamplesCsv().string() + ":" + std::to_string(n));
     if (row.index % s.meta.shard_count != s.meta.shard_index) {
-      throw std::invalid_argument(dir + ": sample " + SampleId(row.index) + " does not belong to shard " +
+      throw std::invalid_argument("merge: " + dir + ": sample " + SampleId(row.index) + " does not belong to shard " +
                                   std::to_string(s.meta.shard_index) + "/" + std::to_string(s.meta.shard_count));
     }
     s.lines.push_back(line);

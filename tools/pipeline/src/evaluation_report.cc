@@ -133,19 +133,28 @@ void WriteEvaluationOutputs(const EvaluationReport& report, const std::string& o
   features::WriteFileAtomically((fs::path(out_dir) / "report.md").string(), FormatReportMarkdown({report}));
 }
 
+// Right-aligns UTF-8 text (the ± of mean ± sd is two bytes, one column).
+std::string RightAligned(const std::string& text, std::size_t width) {
+  std::size_t columns = 0;
+  for (unsigned char c : text) columns += (c & 0xC0) != 0x80;
+  return std::string(width > columns ? width - columns : 0, ' ') + text;
+}
+
 std::string FormatResultsTable(const std::vector<EvaluationReport>& reports) {
   std::string out;
   char line[256];
   const bool several = reports.size() > 1;
-  std::snprintf(line, sizeof(line), "%-22s %6s %*s %10s\n", "descriptor", "dims", several ? 17 : 8, "F1", "paper F1");
+  const std::size_t f1_width = several ? 17 : 8;
+  std::snprintf(line, sizeof(line), "%-22s %6s %s %10s\n", "descriptor", "dims", RightAligned("F1", f1_width).c_str(),
+                "paper F1");
   out += line;
   for (const auto& [name, values] : F1ByDescriptor(reports)) {
     const PaperRow* paper = PaperRowFor(name);
     int dims = 0;
     for (const auto& r : reports.front().results)
       if (r.spec.name == name) dims = r.spec.dims;
-    std::snprintf(line, sizeof(line), "%-22s %6d %*s %10s\n", name.c_str(), dims, several ? 17 : 8,
-                  MeanSd(Summarise(values)).c_str(), paper ? F4(paper->table_ii_f1).c_str() : "");
+    std::snprintf(line, sizeof(line), "%-22s %6d %s %10s\n", name.c_str(), dims,
+                  RightAligned(MeanSd(Summarise(values)), f1_width).c_str(), paper ? F4(paper->table_ii_f1).c_str() : "");
     out += line;
   }
   return out;

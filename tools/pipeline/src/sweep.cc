@@ -216,7 +216,7 @@ void WritePlots(const Sweep& s, const std::vector<std::pair<Cell, double>>& resu
     const bool curve = s.axes[a].name == "samples_per_class";
     write(curve ? "learning_curve.png" : "f1_vs_" + s.axes[a].name + ".png",
           s.name + (curve ? ": learning curve" : ": F1 against " + s.axes[a].name),
-          curve ? "training samples per class" : s.axes[a].name, by);
+          curve ? "samples per class (cross-validated)" : s.axes[a].name, by);
   }
 }
 
