@@ -15,6 +15,7 @@ add_executable(physics_bench physics_bench.cc)
 agpush_set_target_defaults(physics_bench)
 target_link_libraries(physics_bench PRIVATE agpush::sim agpush_bench_support)
 target_compile_definitions(physics_bench PRIVATE AGPUSH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(physics_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 # The agpush side of tools/bench/rf_compare.sh (RTrees vs scikit-learn and
 # ranger on the same CSV matrices).

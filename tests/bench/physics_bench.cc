@@ -13,6 +13,7 @@
 
 #include "agpush/sim/push_simulation.h"
 #include "ratio_reporter.h"
+#include "sim/catalogue_models.h"
 
 #include <benchmark/benchmark.h>
 
@@ -26,17 +27,9 @@ namespace {
 
 using namespace agpush::sim;
 
-const Catalogue& Repo() {
-  static const Catalogue c = LoadCatalogue(AGPUSH_SOURCE_DIR "/assets/objects.yaml");
-  return c;
-}
-
-const ObjectModel& Model(const std::string& name) {
-  static std::map<std::string, ObjectModel> models;
-  auto it = models.find(name);
-  if (it == models.end()) it = models.emplace(name, BuildObjectModel(Repo().Find(name))).first;
-  return it->second;
-}
+const char* kCatalogue = AGPUSH_SOURCE_DIR "/assets/objects.yaml";
+const Catalogue& Repo() { return agpush::test::RepoCatalogue(kCatalogue); }
+const ObjectModel& Model(const std::string& name) { return agpush::test::RepoModel(kCatalogue, name); }
 
 // CPU time of this thread: the machine is shared, and the goal is per core.
 double ThreadSeconds() {

@@ -1,5 +1,6 @@
 #include "agpush/sim/push_simulation.h"
 
+#include "sim/catalogue_models.h"
 #include "support/test_data.h"
 
 #include <gtest/gtest.h>
@@ -11,17 +12,8 @@
 namespace agpush::sim {
 namespace {
 
-const Catalogue& Repo() {
-  static const Catalogue c = LoadCatalogue(test::SourcePath("assets/objects.yaml"));
-  return c;
-}
-
-const ObjectModel& Model(const std::string& name) {
-  static std::map<std::string, ObjectModel> models;
-  auto it = models.find(name);
-  if (it == models.end()) it = models.emplace(name, BuildObjectModel(Repo().Find(name))).first;
-  return it->second;
-}
+const Catalogue& Repo() { return test::RepoCatalogue(test::SourcePath("assets/objects.yaml")); }
+const ObjectModel& Model(const std::string& name) { return test::RepoModel(test::SourcePath("assets/objects.yaml"), name); }
 
 PushSetup MakeSetup(const std::string& pose, PushCategory category, double yaw_deg = 0) {
   PushSetup s;
