@@ -12,7 +12,6 @@
 namespace agpush::sim {
 namespace {
 
-const Catalogue& Repo() { return test::RepoCatalogue(test::SourcePath("assets/objects.yaml")); }
 const ObjectModel& Model(const std::string& name) { return test::RepoModel(test::SourcePath("assets/objects.yaml"), name); }
 
 PushSetup MakeSetup(const std::string& pose, PushCategory category, double yaw_deg = 0) {
