@@ -14,10 +14,13 @@ samples:
   - {object: biscuit_box, pose: upright, pushes: {top: 12, bottom: 9, right: 6, left: 6}}
   - {object: book, pose: flat, pushes: {centre: 6, right: 6, left: 6}}
   - {object: yoghurt_bottle, pose: upright, pushes: {top: 6, bottom: 6, right: 3, left: 3}}
-  # The mug's handle turned away from the camera (yaw 90°), so that its
-  # silhouette is centred on its body. Being squat, it slides rather than tips
-  # when pushed high: Table I's three cup topples are not reproduced.
-  - {object: coffee_cup, pose: upright, pushes: {top: 3, bottom: 6, right: 5}, start: {yaw_deg: [82, 98]}}
+  # The mug. Pushed high with its handle to one side (yaw 180°), it tips over
+  # its foot onto its side; with the handle away from the camera it would tilt
+  # onto the handle and fall back. For the other pushes the handle is turned
+  # away (yaw 90°), so that its silhouette is centred on its body; pushed
+  # mid-height it slides, where a low push on its narrow foot often turns it.
+  - {object: coffee_cup, pose: upright, pushes: {top: 3}, start: {yaw_deg: [172, 188]}}
+  - {object: coffee_cup, pose: upright, pushes: {centre: 6, right: 5}, start: {yaw_deg: [82, 98]}}
 start:
   x: [-0.04, 0.04]
   y: [0.74, 0.80]

@@ -126,6 +126,11 @@ def write_obj(filename, parts, comment):
 
 # Coffee mug: outer radius, height, wall and base thickness.
 CUP_R, CUP_H, CUP_WALL, CUP_BASE = 0.041, 0.095, 0.005, 0.008
+# Like most mugs it stands on a narrower foot: the base bevels in from the wall
+# to this radius at the table. The foot, not the body, sets how easily it tips:
+# pushed at 85 % of its height with the handle to one side, a Ø 6 cm foot tips
+# at the catalogue's friction (0.45) and the full Ø 8.2 cm body would only slide.
+CUP_FOOT_R = 0.030
 CUP_WALL_PIECES = 12
 HANDLE_WIDTH, HANDLE_THICKNESS = 0.012, 0.009
 
@@ -162,7 +167,7 @@ def handle_pieces(attach_x):
 
 def cup_visual():
     r_in = CUP_R - CUP_WALL
-    body = revolve("mug", [(0, 0), (CUP_R, 0), (CUP_R, CUP_H), (r_in, CUP_H), (r_in, CUP_BASE), (0, CUP_BASE)], 48)
+    body = revolve("mug", [(0, 0), (CUP_FOOT_R, 0), (CUP_R, CUP_BASE), (CUP_R, CUP_H), (r_in, CUP_H), (r_in, CUP_BASE), (0, CUP_BASE)], 48)
     # The handle meets the smooth wall; the 1 mm overlap hides the seam in depth images.
     return [body] + handle_pieces(CUP_R - 0.001)
 
@@ -171,8 +176,10 @@ def cup_collision():
     n = CUP_WALL_PIECES
     ro = equal_area_radius(CUP_R, n)
     ri = equal_area_radius(CUP_R - CUP_WALL, n)
-    parts = [extrude("base", [(ro * math.cos(2 * math.pi * (k + 0.5) / n), ro * math.sin(2 * math.pi * (k + 0.5) / n))
-                              for k in range(n)], 0.0, CUP_BASE)]
+    rf = equal_area_radius(CUP_FOOT_R, n)
+    corners = [(math.cos(2 * math.pi * (k + 0.5) / n), math.sin(2 * math.pi * (k + 0.5) / n)) for k in range(n)]
+    parts = [prism("base", [(rf * cx, rf * cy, 0.0) for cx, cy in corners],
+                   [(ro * cx, ro * cy, CUP_BASE) for cx, cy in corners])]
     for k in range(n):
         a0, a1 = 2 * math.pi * (k + 0.5) / n, 2 * math.pi * (k + 1.5) / n
         quad = [(ri * math.cos(a0), ri * math.sin(a0)), (ro * math.cos(a0), ro * math.sin(a0)),
@@ -215,9 +222,9 @@ def main():
     write_obj("yoghurt_bottle_collision.obj", yoghurt_bottle_collision(),
               "Collision outline of the yoghurt bottle: its convex hull with 16 sides.")
     write_obj("coffee_cup.obj", cup_visual(),
-              "Coffee mug, outer diameter 0.082 m, height 0.095 m, hollow, handle on +x.")
+              "Coffee mug, outer diameter 0.082 m on a 0.060 m foot, height 0.095 m, hollow, handle on +x.")
     write_obj("coffee_cup_collision.obj", cup_collision(),
-              "Convex pieces of the coffee mug for collision: base, %d wall segments, 4 handle segments.\n"
+              "Convex pieces of the coffee mug for collision: bevelled base, %d wall segments, 4 handle segments.\n"
               "Each 'o' object is one convex piece." % CUP_WALL_PIECES)
 
 

@@ -24,13 +24,17 @@ std::string ErrorOf(const std::string& body) {
 TEST(Scenario, PaperArrangementFollowsTableOne) {
   const Scenario s = LoadScenario(test::SourcePath("scenarios/paper.yaml"));
   EXPECT_EQ(s.count(), 134);
-  ASSERT_EQ(s.samples.size(), 6u);
+  ASSERT_EQ(s.samples.size(), 7u);
   EXPECT_EQ(s.samples[0].object, "cookie_pack");
   // Categories in the paper's order whatever the file's order: left, right, centre.
   EXPECT_EQ(s.samples[0].pushes, (std::vector<std::pair<sim::PushCategory, int>>{
                                      {sim::PushCategory::kLeft, 6}, {sim::PushCategory::kRight, 6}, {sim::PushCategory::kCentre, 6}}));
   EXPECT_EQ(s.catalogue, test::SourcePath("assets/objects.yaml"));
-  EXPECT_EQ(s.samples[5].ranges.start.yaw_deg.lo, 82);  // the mug's override
+  // The mug's overrides: handle to one side for its high pushes, away otherwise.
+  EXPECT_EQ(s.samples[5].ranges.start.yaw_deg.lo, 172);
+  EXPECT_EQ(s.samples[6].ranges.start.yaw_deg.lo, 82);
+  EXPECT_EQ(s.samples[6].pushes, (std::vector<std::pair<sim::PushCategory, int>>{
+                                     {sim::PushCategory::kRight, 5}, {sim::PushCategory::kCentre, 6}}));
   EXPECT_EQ(s.samples[0].ranges.start.yaw_deg.lo, -8);
 }
 
@@ -50,7 +54,7 @@ TEST(Scenario, SampleSetupsDependOnlyOnSeedAndIndex) {
   EXPECT_NE(a.push.noise_seed, a.depth_noise_seed);
   for (int i = 0; i < 134; ++i) {
     const SampleSetup x = SampleSetupFor(s, c, i);
-    const auto& r = i >= 120 ? s.samples[5].ranges : s.samples[0].ranges;
+    const auto& r = i >= 123 ? s.samples[6].ranges : i >= 120 ? s.samples[5].ranges : s.samples[0].ranges;
     EXPECT_GE(x.push.start_xy.x(), r.start.x.lo);
     EXPECT_LE(x.push.start_xy.x(), r.start.x.hi);
     EXPECT_GE(x.push.start_yaw_deg, r.start.yaw_deg.lo);

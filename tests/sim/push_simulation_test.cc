@@ -131,6 +131,31 @@ TEST(PushSimulation, ConcaveCupRestsUprightAndStable) {
   EXPECT_NEAR(o.X_WO_final.translation().z(), o.X_WO_settled.translation().z(), 5e-4);
 }
 
+// Pushed at 85 % of its height the mug tips over its Ø 6 cm foot: quasi-
+// statically it tips when 0.5 m g (h − 0.225 · 0.071 m) > m g · 0.029 m, i.e.
+// h > 7.4 cm, and the top push lands at 8.1 cm (friction 0.45 at the table,
+// 0.5 × 0.45 at the fingertip). Whether it falls over depends on its handle.
+TEST(PushSimulation, MugPushedHighTipsOverItsFootUnlessItsHandleCatchesIt) {
+  const ObjectModel& cup = Model("coffee_cup");
+  const SimOptions options;
+  // Handle to one side: it falls onto its side.
+  const PushOutcome side = SimulatePush(cup, MakeSetup("upright", PushCategory::kTop, 180), options);
+  ASSERT_EQ(side.status, SampleStatus::kValid) << Describe(side);
+  EXPECT_EQ(side.label, Label::kTopple) << Describe(side);
+  EXPECT_NEAR(side.tilt_deg, 90, 2);
+  // Handle away from the pusher: it tilts until the handle's lower end meets
+  // the table (about 30° about the foot's edge) and falls back upright.
+  const PushOutcome away = SimulatePush(cup, MakeSetup("upright", PushCategory::kTop, 90), options);
+  ASSERT_EQ(away.status, SampleStatus::kValid) << Describe(away);
+  EXPECT_NE(away.label, Label::kTopple) << Describe(away);
+  EXPECT_GT(away.max_tilt_deg, 25);
+  EXPECT_LT(away.max_tilt_deg, 35);
+  EXPECT_LT(away.tilt_deg, 1);
+  // Pushed at half height (4.75 cm < 7.4 cm) it only slides.
+  const PushOutcome centre = SimulatePush(cup, MakeSetup("upright", PushCategory::kCentre, 180), options);
+  EXPECT_LT(centre.max_tilt_deg, 2) << Describe(centre);
+}
+
 TEST(PushSimulation, YcbMustardBottleLoadsAndCanBePushed) {
   const ObjectModel& mustard = Model("ycb_mustard_bottle");
   const PushOutcome o = SimulatePush(mustard, MakeSetup("upright", PushCategory::kBottom), SimOptions{});
