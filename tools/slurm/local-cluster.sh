@@ -26,19 +26,26 @@ start() {
     command -v "$tool" >/dev/null || { echo "local-cluster: $tool not found (install slurm-wlm and munge)" >&2; exit 77; }
   done
   [ "$(id -u)" -eq 0 ] || { echo "local-cluster: slurmd must run as root" >&2; exit 77; }
-  mkdir -p "$dir/state" "$dir/spool" "$dir/munge"
-  # munge: reuse a running daemon, else start one of our own.
-  if ! munge -n 2>/dev/null | unmunge >/dev/null 2>&1; then
-    [ -f /etc/munge/munge.key ] || /usr/sbin/mungekey --create >/dev/null 2>&1 || true
-    install -d -o munge -g munge -m 0755 /run/munge
-    chown munge:munge "$dir/munge"
-    runuser -u munge -- /usr/sbin/munged --force --pid-file="$dir/munge/munged.pid"
-    cp "$dir/munge/munged.pid" "$dir/munged.pid"
-    for _ in $(seq 50); do munge -n 2>/dev/null | unmunge >/dev/null 2>&1 && break; sleep 0.1; done
-  fi
+  mkdir -p "$dir/state" "$dir/spool"
   local host base
   host=$(hostname)
   base=$(( 20000 + $(printf '%s' "$dir" | cksum | cut -d' ' -f1) % 20000 ))
+  # munge: reuse a running daemon, else start one of our own. Its pid file
+  # goes under /run/munge, since the munge user may not be able to enter DIR
+  # (mktemp -d makes it 0700).
+  if ! munge -n 2>/dev/null | unmunge >/dev/null 2>&1; then
+    [ -f /etc/munge/munge.key ] || /usr/sbin/mungekey --create >/dev/null 2>&1 || true
+    install -d -o munge -g munge -m 0755 /run/munge
+    local munge_pid=/run/munge/agpush-$base.pid
+    runuser -u munge -- /usr/sbin/munged --force --pid-file="$munge_pid"
+    cp "$munge_pid" "$dir/munged.pid"
+    for _ in $(seq 50); do munge -n 2>/dev/null | unmunge >/dev/null 2>&1 && break; sleep 0.1; done
+    munge -n 2>/dev/null | unmunge >/dev/null 2>&1 || {
+      echo "local-cluster: munged started but does not answer; see its log under /var/log/munge" >&2
+      stop
+      exit 1
+    }
+  fi
   cat > "$dir/slurm.conf" <<CONF
 ClusterName=agpush
 SlurmctldHost=$host(127.0.0.1)
