@@ -21,21 +21,9 @@ std::string ParsedArgs::Require(const std::string& flag) const {
 int ParsedArgs::GetInt(const std::string& flag, int fallback) const {
   const auto v = Get(flag);
   if (!v) return fallback;
-  char* end = nullptr;
-  const long x = std::strtol(v->c_str(), &end, 10);
-  if (v->empty() || *end != '\0' || x < -2147483647L || x > 2147483647L) {
-    throw std::invalid_argument(flag + ": '" + *v + "' is not an integer");
-  }
+  const std::int64_t x = ParseInt64(*v, flag);
+  if (x < -2147483647LL || x > 2147483647LL) throw std::invalid_argument(flag + ": '" + *v + "' is not an integer");
   return static_cast<int>(x);
-}
-
-double ParsedArgs::GetDouble(const std::string& flag, double fallback) const {
-  const auto v = Get(flag);
-  if (!v) return fallback;
-  char* end = nullptr;
-  const double x = std::strtod(v->c_str(), &end);
-  if (v->empty() || *end != '\0') throw std::invalid_argument(flag + ": '" + *v + "' is not a number");
-  return x;
 }
 
 ParsedArgs ParseArgs(const std::string& command, const std::vector<std::string>& args, const ArgSpec& spec) {

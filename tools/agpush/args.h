@@ -29,7 +29,6 @@ struct ParsedArgs {
   std::optional<std::string> Get(const std::string& flag) const;
   std::string Require(const std::string& flag) const;  ///< throws "missing --flag"
   int GetInt(const std::string& flag, int fallback) const;
-  double GetDouble(const std::string& flag, double fallback) const;
 };
 
 using features::ParseInt64;

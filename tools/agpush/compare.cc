@@ -10,12 +10,13 @@ namespace agpush::cli {
 
 int RunCompare(const std::vector<std::string>& argv) {
   ArgSpec spec;
-  spec.valued = {"--sim", "--real", "--out", "--descriptors", "--trials", "--trees", "--seed", "--jobs", "--cache"};
-  spec.switches = {"--no-cache", "--no-figures", "--help"};
+  spec.valued = {"--sim", "--real", "--out"};
+  AddEvaluationFlags(&spec, false);
   const ParsedArgs args = ParseArgs("compare", argv, spec);
   if (args.Has("--help")) {
     std::cout << "usage: agpush compare --sim DIR --real DIR --out OUT [--descriptors paper|NAME,...]\n"
                  "                      [--trials 10] [--trees 500] [--seed N] [--jobs N]\n"
+                 "                      [--cache DIR | --no-cache] [--no-figures]\n"
                  "Compares a simulated with a real dataset: label distributions, cloud statistics per\n"
                  "object, and F1 trained on one and tested on the other. Writes OUT/report.md and PNGs.\n";
     return 0;

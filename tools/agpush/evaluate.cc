@@ -26,9 +26,8 @@ const char* kHelp =
 
 int RunEvaluate(const std::vector<std::string>& argv) {
   ArgSpec spec;
-  spec.valued = {"--dataset", "--train", "--test", "--descriptors", "--out", "--trials", "--folds", "--trees", "--seed",
-                 "--jobs", "--importance", "--group-by", "--cache"};
-  spec.switches = {"--no-cache", "--no-figures", "--help"};
+  spec.valued = {"--dataset", "--train", "--test", "--out", "--group-by"};
+  AddEvaluationFlags(&spec, true);
   const ParsedArgs args = ParseArgs("evaluate", argv, spec);
   if (args.Has("--help")) {
     std::cout << kHelp;

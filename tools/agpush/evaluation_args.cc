@@ -11,6 +11,12 @@ std::string DefaultCacheDir() {
   return "";
 }
 
+void AddEvaluationFlags(ArgSpec* spec, bool cross_validation) {
+  spec->valued.insert({"--descriptors", "--trials", "--trees", "--seed", "--jobs", "--cache"});
+  if (cross_validation) spec->valued.insert({"--folds", "--importance"});
+  spec->switches.insert({"--no-cache", "--no-figures", "--help"});
+}
+
 pipeline::EvaluateOptions EvaluateOptionsFromArgs(const ParsedArgs& args) {
   pipeline::EvaluateOptions o;
   if (const auto d = args.Get("--descriptors")) o.descriptors = *d;

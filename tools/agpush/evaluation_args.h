@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// What `evaluate`, `paper` and `sweep` share on the command line: the
-/// forest and CV flags, the feature cache, and the progress display.
+/// What `evaluate`, `paper` and `compare` share on the command line: the
+/// forest and CV flags, the feature cache, figures, and the progress display.
 
 #include "agpush/args.h"
 
@@ -12,6 +12,11 @@
 #include <string>
 
 namespace agpush::cli {
+
+/// Adds the flags EvaluateOptionsFromArgs reads to `spec`: --descriptors,
+/// --trials, --trees, --seed, --jobs, --cache, --no-cache and --no-figures,
+/// and with `cross_validation` also --folds and --importance.
+void AddEvaluationFlags(ArgSpec* spec, bool cross_validation);
 
 /// --descriptors, --trials, --folds, --trees, --seed, --jobs, --importance,
 /// --cache / --no-cache.

@@ -4,6 +4,7 @@
 #include "agpush/pipeline/generator.h"
 #include "agpush/pipeline/progress.h"
 #include "agpush/pipeline/shard_environment.h"
+#include "agpush/sim/labels.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -22,9 +23,9 @@ const char* kHelp =
     "variables choose the shard (README, \"Running on a cluster\").\n";
 
 std::string LabelCounts(const pipeline::GenerateProgress& p) {
-  static const char* kNames[] = {"topple", "translate", "rotate_left", "rotate_right"};
   std::string s;
-  for (int c = 0; c < 4; ++c) s += std::string(kNames[c]) + " " + std::to_string(p.labels[static_cast<std::size_t>(c)]) + " ";
+  for (std::size_t c = 0; c < p.labels.size(); ++c)
+    s += sim::ToString(sim::PaperLabelOrder()[c]) + " " + std::to_string(p.labels[c]) + " ";
   return s + "invalid " + std::to_string(p.invalid);
 }
 

@@ -16,6 +16,7 @@ namespace {
 const char* kHelp =
     "usage: agpush paper [--out OUT] [--trials 10] [--folds 10] [--jobs N] [--seeds N]\n"
     "                    [--scenario FILE] [--descriptors paper|NAME,...] [--importance full|all|none]\n"
+    "                    [--trees 500] [--seed N] [--cache DIR | --no-cache] [--no-figures]\n"
     "\n"
     "The main job: generates the paper's scenario (built in; scenarios/paper.yaml), evaluates\n"
     "the 17 descriptors of Table II with 10 x 10 CV and prints them next to the paper's F1.\n"
@@ -26,9 +27,8 @@ const char* kHelp =
 
 int RunPaper(const std::vector<std::string>& argv) {
   ArgSpec spec;
-  spec.valued = {"--out", "--trials", "--folds", "--jobs", "--seeds", "--scenario", "--descriptors", "--importance",
-                 "--trees", "--seed", "--cache"};
-  spec.switches = {"--no-cache", "--no-figures", "--help"};
+  spec.valued = {"--out", "--seeds", "--scenario"};
+  AddEvaluationFlags(&spec, true);
   const ParsedArgs args = ParseArgs("paper", argv, spec);
   if (args.Has("--help")) {
     std::cout << kHelp;
