@@ -21,18 +21,10 @@ std::string Milk() {
          test::SharedDataPath("kinect/milk_push.csv");
 }
 
-std::vector<std::string> Lines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) lines.push_back(line);
-  return lines;
-}
-
 TEST(DescribeCli, PaperDescriptorsOfTheMilkCartonMatchTheLibrary) {
   const auto r = RunCommand(test::AgpushExecutable() + " describe" + Milk() + " --descriptors paper");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto lines = Lines(r.out);
+  const auto lines = test::Lines(r.out);
   ASSERT_EQ(lines.size(), 18u);
   const auto header = features::SplitCsvLine(lines[0]);
   ASSERT_EQ(header.size(), 591u);  // descriptor + v0..v589 (non-agosf-3+action)
@@ -73,7 +65,7 @@ TEST(DescribeCli, ListAndNames) {
   EXPECT_NE(list.out.find("agosf-D\t8*sum(8^l, l<D)"), std::string::npos);
   const auto names = RunCommand(test::AgpushExecutable() + " describe --names agosf-2+action");
   ASSERT_EQ(names.exit_code, 0);
-  const auto lines = Lines(names.out);
+  const auto lines = test::Lines(names.out);
   ASSERT_EQ(lines.size(), 78u);
   EXPECT_EQ(lines[8 + 3], "agosf-2.l1.c0.centroid_x");
   EXPECT_EQ(lines[77], "action.push_z");

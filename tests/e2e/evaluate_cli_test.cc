@@ -36,15 +36,7 @@ std::string Evaluate(const std::string& args) {
 std::string Strip(const std::string& results_csv) {
   // Everything but the seconds column.
   std::string out;
-  for (const auto& line : [&] {
-         std::vector<std::string> lines;
-         std::string l;
-         std::istringstream in(results_csv);
-         while (std::getline(in, l)) lines.push_back(l);
-         return lines;
-       }()) {
-    out += line.substr(0, line.rfind(',')) + "\n";
-  }
+  for (const auto& line : test::Lines(results_csv)) out += line.substr(0, line.rfind(',')) + "\n";
   return out;
 }
 

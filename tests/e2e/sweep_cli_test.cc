@@ -19,8 +19,7 @@ using test::RunCommand;
 
 std::vector<std::vector<std::string>> Csv(const std::string& path) {
   std::vector<std::vector<std::string>> rows;
-  std::istringstream in(features::ReadTextFile(path, "csv"));
-  for (std::string line; std::getline(in, line);)
+  for (const auto& line : test::Lines(features::ReadTextFile(path, "csv")))
     if (!line.empty()) rows.push_back(features::SplitCsvLine(line));
   return rows;
 }

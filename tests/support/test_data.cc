@@ -6,6 +6,7 @@
 
 #include <csignal>
 #include <filesystem>
+#include <sstream>
 
 namespace agpush::test {
 
@@ -43,10 +44,14 @@ std::string MakeScratchDir() {
   std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "scratch";
   for (char& c : name)
     if (c == '/') c = '_';
-  const std::filesystem::path dir = std::filesystem::path(AGPUSH_BINARY_DIR) / "test-scratch" / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
+  return MakeNamedScratchDir(name);
+}
+
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
 }
 
 }  // namespace agpush::test

@@ -4,6 +4,7 @@
 /// from the working directory.
 
 #include <string>
+#include <vector>
 
 namespace agpush::test {
 
@@ -17,6 +18,9 @@ std::string SourcePath(const std::string& relative);
 std::string AgpushExecutable();
 /// A fresh empty directory under the build tree, unique to the running test.
 std::string MakeScratchDir();
+
+/// The lines of `text`, without their newlines.
+std::vector<std::string> Lines(const std::string& text);
 
 /// A fresh empty directory under the build tree with the given name (for
 /// fixtures shared by several tests of one binary).
