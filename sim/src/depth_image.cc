@@ -1,6 +1,7 @@
 #include "agpush/sim/depth_image.h"
 
 #include "agpush/features/atomic_file.h"
+#include "agpush/features/csv.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -9,8 +10,6 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <limits>
 #include <stdexcept>
 
@@ -78,11 +77,9 @@ DepthImage ReadDepthPng(const std::string& path) {
   // an error naming it, not an OpenCV warning on stderr.
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw std::runtime_error(path + ": no such depth PNG file");
-  std::ifstream in(path, std::ios::binary);
-  const std::vector<uchar> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (!in.good() && !in.eof()) throw std::runtime_error(path + ": cannot read the depth PNG file");
+  std::string bytes = features::ReadTextFile(path, "the depth PNG");
   cv::Mat mm;
-  if (!bytes.empty()) mm = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+  if (!bytes.empty()) mm = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, bytes.data()), cv::IMREAD_UNCHANGED);
   if (mm.empty()) throw std::runtime_error(path + ": not a decodable image");
   if (mm.type() != CV_16UC1) {
     throw std::invalid_argument(path + ": a depth PNG must be 16-bit single-channel (millimetres), got " +

@@ -1,5 +1,7 @@
 #include "agpush/sim/labels.h"
 
+#include "agpush/sim/yaml_reader.h"
+
 #include "agpush/features/csv.h"
 
 #include <algorithm>
@@ -27,11 +29,12 @@ std::string ToString(Label label) {
 }
 
 Label LabelFromString(const std::string& name) {
+  std::vector<std::string> known;
   for (Label l : {Label::kTopple, Label::kTranslate, Label::kRotateLeft, Label::kRotateRight, Label::kUnknown}) {
     if (ToString(l) == name) return l;
+    known.push_back(ToString(l));
   }
-  throw std::invalid_argument("unknown label '" + name +
-                              "' (known: topple, translate, rotate_left, rotate_right, unknown)");
+  throw std::invalid_argument("unknown label '" + name + "' (known: " + JoinNames(known) + ")");
 }
 
 const std::array<Label, 4>& PaperLabelOrder() {

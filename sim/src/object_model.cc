@@ -1,5 +1,7 @@
 #include "agpush/sim/object_model.h"
 
+#include "agpush/sim/yaml_reader.h"
+
 #include "agpush/features/csv.h"
 
 #include <Eigen/Eigenvalues>
@@ -43,12 +45,12 @@ void ObjectModelOptions::Validate() const {
 }
 
 const PoseGeometry& ObjectModel::FindPose(const std::string& pose_name) const {
-  std::string known;
+  std::vector<std::string> known;
   for (const auto& p : poses) {
     if (p.pose.name == pose_name) return p;
-    known += (known.empty() ? "" : ", ") + p.pose.name;
+    known.push_back(p.pose.name);
   }
-  throw std::invalid_argument("object '" + name + "': unknown pose '" + pose_name + "' (known: " + known + ")");
+  throw std::invalid_argument("object '" + name + "': unknown pose '" + pose_name + "' (known: " + JoinNames(known) + ")");
 }
 
 ObjectMeshes LoadObjectMeshes(const ObjectSpec& spec) {

@@ -1,5 +1,9 @@
 #include "agpush/sim/push_simulation.h"
 
+#include "agpush/sim/yaml_reader.h"
+
+#include "checks.h"
+
 #include "agpush/features/csv.h"
 
 #include <algorithm>
@@ -16,9 +20,7 @@ using features::FormatG9;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
 
-void Require(bool ok, const std::string& what, const std::string& message, double value) {
-  if (!ok) throw std::invalid_argument(what + ": " + message + ", got " + FormatG9(value));
-}
+using detail::Require;
 
 // Box–Muller over the generator's raw 64-bit output: unlike
 // std::normal_distribution its values are the same with every standard library.
@@ -218,9 +220,12 @@ const std::array<PushCategory, 5>& AllPushCategories() {
 }
 
 PushCategory PushCategoryFromString(const std::string& name) {
-  for (PushCategory c : AllPushCategories())
+  std::vector<std::string> known;
+  for (PushCategory c : AllPushCategories()) {
     if (ToString(c) == name) return c;
-  throw std::invalid_argument("unknown push category '" + name + "' (known: top, bottom, left, right, centre)");
+    known.push_back(ToString(c));
+  }
+  throw std::invalid_argument("unknown push category '" + name + "' (known: " + JoinNames(known) + ")");
 }
 
 void TrackerNoise::Validate() const {

@@ -17,7 +17,6 @@ namespace agpush::sim {
 namespace {
 
 using detail::Require;
-std::string Num(double v) { return detail::FormatNumber(v); }
 
 bool Finite(const pcl::PointXYZ& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
@@ -106,8 +105,8 @@ void SegmentationOptions::Validate() const {
     if (!(std::isfinite(workspace_min_W[a]) && std::isfinite(workspace_max_W[a]) &&
           workspace_min_W[a] < workspace_max_W[a])) {
       throw std::invalid_argument(what + ": workspace_min_W must be below workspace_max_W on every axis, axis " +
-                                  std::to_string(a) + " has " + Num(workspace_min_W[a]) + " and " +
-                                  Num(workspace_max_W[a]));
+                                  std::to_string(a) + " has " + features::FormatG9(workspace_min_W[a]) + " and " +
+                                  features::FormatG9(workspace_max_W[a]));
     }
   }
   Require(std::isfinite(plane_distance_threshold) && plane_distance_threshold > 0, what, "plane_distance_threshold", "> 0",
