@@ -1,10 +1,16 @@
 #include "agpush/features/object_cloud.h"
 
 #include <pcl/io/pcd_io.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
+#include <thread>
 
 namespace agpush::features {
 
@@ -35,6 +41,21 @@ ObjectCloud MakeObjectCloud(const pcl::PointCloud<pcl::PointXYZ>& points, const 
   cloud.points = copy;
   cloud.X_WC = X_WC;
   return cloud;
+}
+
+void WriteCloudPcdAtomically(const std::string& path, const pcl::PointCloud<pcl::PointXYZ>& cloud) {
+  std::ostringstream tmp_name;
+  tmp_name << path << ".tmp." << ::getpid() << "." << std::this_thread::get_id();
+  const std::string tmp = tmp_name.str();
+  if (pcl::io::savePCDFileBinaryCompressed(tmp, cloud) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(path + ": cannot write PCD");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    std::remove(tmp.c_str());
+    throw std::runtime_error(path + ": cannot write: " + std::strerror(err));
+  }
 }
 
 ObjectCloud LoadObjectCloud(const std::string& pcd_path) {

@@ -11,13 +11,6 @@ std::uint64_t Combine(std::uint64_t state, std::uint64_t value) { return SplitMi
 
 }  // namespace
 
-std::uint64_t SplitMix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
 std::uint64_t FitKey(const std::string& name) {
   std::uint64_t hash = 0xcbf29ce484222325ULL;
   for (unsigned char c : name) {

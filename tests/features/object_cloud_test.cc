@@ -7,6 +7,7 @@
 #include <pcl/io/pcd_io.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
 namespace agpush::features {
@@ -38,6 +39,36 @@ TEST(ObjectCloud, MakeStoresThePoseInTheSensorFields) {
   EXPECT_EQ(c.points->sensor_origin_.head<3>(), Eigen::Vector3f(0.5f, -0.25f, 0.75f));
   const Eigen::Isometry3d back = ViewpointToPose(c.points->sensor_origin_, c.points->sensor_orientation_);
   EXPECT_TRUE(back.isApprox(X, 1e-6));
+}
+
+TEST(ObjectCloud, AtomicPcdWriteRoundTripsAndAFailedOneKeepsTheOldFile) {
+  const std::string dir = test::MakeScratchDir();
+  pcl::PointCloud<pcl::PointXYZ> p;
+  p.push_back({0.125f, -0.5f, 0.03125f});
+  p.push_back({0.25f, 0.75f, 0.0625f});
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(0, 0, 0.6);
+  const ObjectCloud c = MakeObjectCloud(p, X);
+  const std::string path = dir + "/c.pcd";
+  WriteCloudPcdAtomically(path, *c.points);
+  const ObjectCloud back = LoadObjectCloud(path);
+  ASSERT_EQ(back.points->size(), 2u);
+  EXPECT_EQ(back.points->at(1).getVector3fMap(), Eigen::Vector3f(0.25f, 0.75f, 0.0625f));
+  EXPECT_TRUE(back.X_WC.isApprox(X, 1e-6));
+  // A destination that cannot be renamed over (a non-empty directory) fails,
+  // naming it, and leaves neither it nor a temporary file behind changed.
+  const std::string blocked = dir + "/blocked.pcd";
+  std::filesystem::create_directories(blocked + "/inside");
+  try {
+    WriteCloudPcdAtomically(blocked, *c.points);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(blocked + ": cannot write", 0), 0u) << e.what();
+  }
+  EXPECT_TRUE(std::filesystem::is_directory(blocked + "/inside"));
+  std::size_t files = 0;
+  for (const auto& f : std::filesystem::directory_iterator(dir)) files += f.is_regular_file();
+  EXPECT_EQ(files, 1u);  // c.pcd only
 }
 
 TEST(ObjectCloud, MissingFileNamesTheFile) {

@@ -105,8 +105,12 @@ CompareSummary RunCompare(const std::string& sim_dir, const std::string& real_di
   const Dataset sim = ReadDataset(sim_dir), real = ReadDataset(real_dir);
   const DatasetMeta sim_meta = ReadDatasetMeta(sim.layout.DatasetYaml().string());
   const DatasetMeta real_meta = ReadDatasetMeta(real.layout.DatasetYaml().string());
-  const EvaluationReport to_real = EvaluateTrainTest(sim_dir, real_dir, options.evaluate, feature_progress, progress);
-  const EvaluationReport to_sim = EvaluateTrainTest(real_dir, sim_dir, options.evaluate, feature_progress, progress);
+  options.evaluate.Validate();
+  const auto specs = features::ParseDescriptorList(options.evaluate.descriptors);
+  const FeatureTable sim_table = BuildFeatureTable(sim, specs, options.evaluate.features, feature_progress);
+  const FeatureTable real_table = BuildFeatureTable(real, specs, options.evaluate.features, feature_progress);
+  const EvaluationReport to_real = EvaluateTrainTest(sim_table, real_table, sim_dir, real_dir, options.evaluate, progress);
+  const EvaluationReport to_sim = EvaluateTrainTest(real_table, sim_table, real_dir, sim_dir, options.evaluate, progress);
   const auto sim_stats = StatsByObject(sim), real_stats = StatsByObject(real);
 
   std::error_code ec;

@@ -106,6 +106,16 @@ EvaluationReport EvaluateTrainTest(const std::string& train_dir, const std::stri
   const auto t0 = Clock::now();
   const FeatureTable a = BuildFeatureTable(train, specs, options.features, feature_progress);
   const FeatureTable b = BuildFeatureTable(test, specs, options.features, feature_progress);
+  const double feature_seconds = Since(t0);
+  EvaluationReport report = EvaluateTrainTest(a, b, train_dir, test_dir, options, progress);
+  report.feature_seconds = feature_seconds;
+  return report;
+}
+
+EvaluationReport EvaluateTrainTest(const FeatureTable& a, const FeatureTable& b, const std::string& train_dir,
+                                   const std::string& test_dir, const EvaluateOptions& options,
+                                   const DescriptorProgressFn& progress) {
+  options.Validate();
   EvaluationReport report;
   report.protocol = Protocol::kTrainTest;
   report.dataset = train_dir;
@@ -118,7 +128,6 @@ EvaluationReport EvaluateTrainTest(const std::string& train_dir, const std::stri
   report.test_skipped = b.skipped;
   report.options = options;
   report.options.protocol = Protocol::kTrainTest;
-  report.feature_seconds = Since(t0);
   const int n_classes = static_cast<int>(Dataset::ClassNames().size());
   for (std::size_t s = 0; s < a.descriptors.size(); ++s) {
     if (progress) progress(s, a.descriptors.size(), a.descriptors[s].spec.name);

@@ -2,8 +2,10 @@
 
 #include "agpush/features/atomic_file.h"
 #include "agpush/features/csv.h"
+#include "agpush/features/object_cloud.h"
 #include "agpush/pipeline/dataset_layout.h"
 #include "agpush/pipeline/dataset_meta.h"
+#include "agpush/pipeline/dataset_reader.h"
 #include "agpush/pipeline/poses_csv.h"
 #include "agpush/pipeline/samples_writer.h"
 #include "agpush/pipeline/version.h"
@@ -15,7 +17,6 @@
 #include "agpush/sim/segmentation.h"
 
 #include <fcntl.h>
-#include <pcl/io/pcd_io.h>
 #include <sys/file.h>
 #include <unistd.h>
 
@@ -91,12 +92,6 @@ struct Context {
   sim::DepthPngOptions png;
 };
 
-std::string TempPath(const fs::path& path) {
-  std::ostringstream s;
-  s << path.string() << ".tmp." << ::getpid() << "." << std::this_thread::get_id();
-  return s.str();
-}
-
 void EnsureParent(const fs::path& path) {
   std::error_code ec;
   fs::create_directories(path.parent_path(), ec);
@@ -105,15 +100,7 @@ void EnsureParent(const fs::path& path) {
 
 void WritePcd(const fs::path& path, const pcl::PointCloud<pcl::PointXYZ>& cloud) {
   EnsureParent(path);
-  const std::string tmp = TempPath(path);
-  if (pcl::io::savePCDFileBinaryCompressed(tmp, cloud) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path.string() + ": cannot write PCD");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path.string() + ": cannot write: " + std::strerror(errno));
-  }
+  features::WriteCloudPcdAtomically(path.string(), cloud);
 }
 
 void WriteText(const fs::path& path, const std::string& text) {
@@ -281,7 +268,7 @@ void RemoveStaleTemporaries(const DatasetLayout& layout, std::int64_t first_inde
 
 void CountRow(const SampleRow& row, GenerateProgress* p) {
   ++p->done;
-  const int c = row.valid() ? (row.label == "topple" ? 0 : row.label == "translate" ? 1 : row.label == "rotate_left" ? 2 : 3) : -1;
+  const int c = row.valid() ? Dataset::ClassIndex(row.label) : -1;
   if (c >= 0) ++p->labels[static_cast<std::size_t>(c)];
   else ++p->invalid;
 }

@@ -5,6 +5,7 @@
 #include "agpush/features/object_cloud.h"
 #include "agpush/features/trajectory.h"
 #include "agpush/pipeline/dataset_meta.h"
+#include "agpush/pipeline/dataset_reader.h"
 #include "agpush/pipeline/samples_csv.h"
 #include "agpush/pipeline/seeds.h"
 #include "agpush/pipeline/version.h"
@@ -138,9 +139,7 @@ std::optional<DatasetMeta::Pinhole> FitPinhole(const pcl::PointCloud<pcl::PointX
 
 void WriteCloud(const fs::path& path, const pcl::PointCloud<pcl::PointXYZ>& cloud) {
   fs::create_directories(path.parent_path());
-  const std::string tmp = path.string() + ".tmp";
-  if (pcl::io::savePCDFileBinaryCompressed(tmp, cloud) != 0) throw std::runtime_error(path.string() + ": cannot write PCD");
-  fs::rename(tmp, path);
+  features::WriteCloudPcdAtomically(path.string(), cloud);
 }
 
 }  // namespace
@@ -175,7 +174,7 @@ ImportSummary ImportReal(const std::string& manifest_path, const ImportOptions& 
     s.cloud = (base / r.Scalar<std::string>(r.Required(n, "cloud", c), c, "cloud")).lexically_normal().string();
     s.trajectory = (base / r.Scalar<std::string>(r.Required(n, "trajectory", c), c, "trajectory")).lexically_normal().string();
     s.label = r.Scalar<std::string>(r.Required(n, "label", c), c, "label");
-    if (s.label != "topple" && s.label != "translate" && s.label != "rotate_left" && s.label != "rotate_right") {
+    if (Dataset::ClassIndex(s.label) < 0) {
       r.Fail(n["label"], c + ": label must be topple, translate, rotate_left or rotate_right, got '" + s.label + "'");
     }
     s.object = r.Scalar<std::string>(r.Required(n, "object", c), c, "object");

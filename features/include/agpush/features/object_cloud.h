@@ -28,6 +28,12 @@ struct ObjectCloud {
 /// ValidateObjectCloud (the message names the file).
 ObjectCloud LoadObjectCloud(const std::string& pcd_path);
 
+/// Writes `cloud` to `path` as binary_compressed PCD (its sensor pose becomes
+/// VIEWPOINT) through "<path>.tmp.<pid>.<thread>" and rename(2), so that a
+/// reader never sees a truncated file. Throws std::runtime_error naming the
+/// path; the temporary file is removed and an existing `path` left untouched.
+void WriteCloudPcdAtomically(const std::string& path, const pcl::PointCloud<pcl::PointXYZ>& cloud);
+
 /// Builds an ObjectCloud from points and a camera pose (copies the points and
 /// stores X_WC in the cloud's sensor origin/orientation as well).
 ObjectCloud MakeObjectCloud(const pcl::PointCloud<pcl::PointXYZ>& points, const Eigen::Isometry3d& X_WC);

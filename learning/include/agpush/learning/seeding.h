@@ -12,7 +12,12 @@ namespace agpush::learning {
 
 /// One step of splitmix64 (Steele, Lea, Flood 2014): a bijective mixer whose
 /// outputs for consecutive inputs are statistically independent.
-std::uint64_t SplitMix64(std::uint64_t x);
+constexpr std::uint64_t SplitMix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
 
 /// A stable 64-bit key for a name (FNV-1a), e.g. a descriptor name for
 /// RunRepeatedCv's fit_key: each descriptor's forests draw other random

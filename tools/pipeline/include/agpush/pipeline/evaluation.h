@@ -66,6 +66,12 @@ EvaluationReport EvaluateTrainTest(const std::string& train_dir, const std::stri
                                    const EvaluateOptions& options, const ProgressFn& feature_progress = {},
                                    const DescriptorProgressFn& progress = {});
 
+/// kTrainTest on feature tables already built with the same descriptor list
+/// (both directions of a comparison share them). feature_seconds is 0.
+EvaluationReport EvaluateTrainTest(const FeatureTable& train, const FeatureTable& test, const std::string& train_dir,
+                                   const std::string& test_dir, const EvaluateOptions& options,
+                                   const DescriptorProgressFn& progress = {});
+
 /// "repeated-cv", "grouped-cv", "train-test".
 std::string ToString(Protocol protocol);
 

@@ -3,18 +3,14 @@
 /// Per-sample seeds by construction: sample i's randomness depends only on
 /// (master seed, i), never on thread count, shard or order of completion.
 
+#include "agpush/learning/seeding.h"
+
 #include <cstdint>
 #include <string>
 
 namespace agpush::pipeline {
 
-/// One step of Vigna's splitmix64 finaliser: a bijective 64-bit mix.
-constexpr std::uint64_t SplitMix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
+using learning::SplitMix64;
 
 /// The seed of sample `index` in a dataset generated with `master_seed`.
 constexpr std::uint64_t SampleSeed(std::uint64_t master_seed, std::int64_t index) {
@@ -28,7 +24,7 @@ constexpr std::uint64_t SubSeed(std::uint64_t sample_seed, std::uint64_t purpose
   return SplitMix64(sample_seed + SplitMix64(purpose));
 }
 
-/// FNV-1a over bytes, as 16 hex digits: the content keys of datasets,
+/// FNV-1a over bytes (learning::FitKey), as 16 hex digits: the content keys of datasets,
 /// scenarios and feature caches (identity, not security).
 std::string ContentHash(const std::string& bytes);
 
