@@ -13,6 +13,7 @@ add_library(agpush_cli STATIC
   agpush/merge.cc
   agpush/paper.cc
   agpush/plan.cc
+  agpush/plan_eval.cc
   agpush/predict.cc
   agpush/progress.cc
   agpush/shard_environment.cc

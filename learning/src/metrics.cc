@@ -1,5 +1,8 @@
 #include "agpush/learning/metrics.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -80,6 +83,19 @@ ConfusionMatrix SumConfusions(const std::vector<ConfusionMatrix>& confusions) {
     sum += confusions[i];
   }
   return sum;
+}
+
+ProportionInterval WilsonInterval(std::int64_t successes, std::int64_t trials) {
+  if (trials < 1 || successes < 0 || successes > trials) {
+    throw std::invalid_argument("WilsonInterval: need 0 <= successes <= trials and trials >= 1, got " +
+                                std::to_string(successes) + " of " + std::to_string(trials));
+  }
+  constexpr double z = 1.959963984540054;  // the 97.5th percentile of the standard normal
+  const double n = static_cast<double>(trials), p = static_cast<double>(successes) / n;
+  const double d = 1 + z * z / n;
+  const double centre = (p + z * z / (2 * n)) / d;
+  const double half = z * std::sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d;
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
 }
 
 }  // namespace agpush::learning

@@ -299,4 +299,81 @@ void WriteLinePlotPng(const std::string& path, const std::string& title, const s
   WritePng(path, image);
 }
 
+namespace {
+
+void CheckBarSeries(const std::string& path, std::size_t groups, const std::vector<BarSeries>& series) {
+  if (groups == 0 || series.empty()) throw std::invalid_argument(path + ": no groups or no series to draw");
+  for (const BarSeries& s : series) {
+    const bool whiskers = !s.lo.empty() || !s.hi.empty();
+    if (s.values.size() != groups || (whiskers && (s.lo.size() != groups || s.hi.size() != groups))) {
+      throw std::invalid_argument(path + ": series '" + s.name + "' needs " + std::to_string(groups) +
+                                  " values (and as many lo and hi, or none)");
+    }
+    for (std::size_t g = 0; g < groups; ++g) {
+      const bool bad_whisker = whiskers && !(std::isfinite(s.lo[g]) && std::isfinite(s.hi[g]) && s.lo[g] <= s.hi[g]);
+      if (!std::isfinite(s.values[g]) || s.values[g] < 0 || bad_whisker) {
+        throw std::invalid_argument(path + ": series '" + s.name + "' group " + std::to_string(g) +
+                                    ": values must be finite and >= 0, whiskers finite with lo <= hi");
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void WriteBarChartPng(const std::string& path, const std::string& title, const std::string& y_label,
+                      const std::vector<std::string>& groups, const std::vector<BarSeries>& series) {
+  CheckPngPath(path);
+  CheckBarSeries(path, groups.size(), series);
+  double y_hi = 1;
+  for (const BarSeries& s : series) {
+    for (double v : s.values) y_hi = std::max(y_hi, v);
+    for (double v : s.hi) y_hi = std::max(y_hi, v);
+  }
+  cv::Mat image(kPlotHeight, kPlotWidth, CV_8UC3, kWhite);
+  PutTitle(image, title);
+  constexpr double kLegendScale = 0.5;
+  int legend_text = 0;
+  for (const BarSeries& s : series) legend_text = std::max(legend_text, TextSize(s.name, kLegendScale, 1).width);
+  const int legend_width = std::min(legend_text, 260) + 50;
+  const int left = 100, right = kPlotWidth - legend_width - 30, top = 60, bottom = kPlotHeight - 80;
+  auto to_y = [&](double v) { return bottom - static_cast<int>(std::lround(v / y_hi * (bottom - top))); };
+  for (double t : NiceTicks(0, y_hi, 6)) {
+    cv::line(image, {left, to_y(t)}, {right, to_y(t)}, kGrid, 1);
+    cv::line(image, {left - 5, to_y(t)}, {left, to_y(t)}, kAxis, 1);
+    PutText(image, TickLabel(t), left - 9, to_y(t), 0.45, kBlack, 1, Align::kRight);
+  }
+  cv::rectangle(image, cv::Rect(left, top, right - left + 1, bottom - top + 1), kAxis, 1);
+  PutVerticalText(image, y_label, 22, (top + bottom) / 2, 0.6);
+  const int n = static_cast<int>(series.size());
+  const double group_width = static_cast<double>(right - left) / static_cast<double>(groups.size());
+  const int bar = std::max(2, static_cast<int>(0.8 * group_width / n));
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const int x0 = left + static_cast<int>(std::lround(group_width * (g + 0.5))) - bar * n / 2;
+    for (int k = 0; k < n; ++k) {
+      const BarSeries& s = series[static_cast<std::size_t>(k)];
+      const int x = x0 + k * bar;
+      const cv::Scalar colour = Bgr(SeriesRgb(k));
+      cv::rectangle(image, cv::Point(x + 1, to_y(s.values[g])), cv::Point(x + bar - 2, bottom - 1), colour, cv::FILLED);
+      if (s.lo.empty()) continue;
+      const int mid = x + bar / 2;
+      cv::line(image, {mid, to_y(s.lo[g])}, {mid, to_y(s.hi[g])}, kBlack, 1);
+      for (double v : {s.lo[g], s.hi[g]}) cv::line(image, {mid - bar / 4, to_y(v)}, {mid + bar / 4, to_y(v)}, kBlack, 1);
+    }
+    const int centre = left + static_cast<int>(std::lround(group_width * (g + 0.5)));
+    PutText(image, groups[g], centre, bottom + 20, FitScale(groups[g], 0.5, 1, static_cast<int>(group_width) - 4),
+            kBlack, 1, Align::kCenter);
+  }
+  const int row_height = 22;
+  const cv::Rect box(right + 15, top, legend_width, row_height * n + 8);
+  cv::rectangle(image, box, kAxis, 1);
+  for (int k = 0; k < n; ++k) {
+    const int y = box.y + 4 + row_height * k + row_height / 2;
+    cv::rectangle(image, cv::Point(box.x + 8, y - 6), cv::Point(box.x + 34, y + 6), Bgr(SeriesRgb(k)), cv::FILLED);
+    const std::string& name = series[static_cast<std::size_t>(k)].name;
+    PutText(image, name, box.x + 42, y, FitScale(name, kLegendScale, 1, legend_width - 48), kBlack);
+  }
+  WritePng(path, image);
+}
+
 }  // namespace agpush::learning

@@ -419,7 +419,10 @@ void SimOptions::Validate() const {
   labels.Validate();
 }
 
-PushOutcome SimulatePush(const ObjectModel& model, const PushSetup& setup, const SimOptions& options) {
+namespace {
+
+// Validates what both entry points take; the resting pose to start from.
+const PoseGeometry& CheckedStartPose(const ObjectModel& model, const PushSetup& setup, const SimOptions& options) {
   options.Validate();
   setup.Validate();
   const PoseGeometry& pose = model.FindPose(setup.pose);
@@ -428,6 +431,32 @@ PushOutcome SimulatePush(const ObjectModel& model, const PushSetup& setup, const
     throw std::invalid_argument("push setup: start_xy (" + base::FormatG9(setup.start_xy.x()) + ", " +
                                 base::FormatG9(setup.start_xy.y()) + ") is off the table");
   }
+  return pose;
+}
+
+}  // namespace
+
+PushSetup WithExplicitLine(const PushSetup& setup, const ExplicitLine& line) {
+  PushSetup out = setup;
+  out.category = PushCategory::kNone;
+  out.lateral_offset = out.vertical_offset = out.direction_jitter_deg = 0;
+  out.line = line;
+  return out;
+}
+
+SettledObject SettleObject(const ObjectModel& model, const PushSetup& setup, const SimOptions& options) {
+  const PoseGeometry& pose = CheckedStartPose(model, setup, options);
+  PhysicsWorld world(options.world);
+  AddObjectAtStart(model, pose, setup, &world);
+  PushOutcome out;
+  SettledObject settled;
+  settled.reason = SettleAtStart(model, options, &world, &out);
+  settled.X_WO_settled = out.X_WO_settled;
+  return settled;
+}
+
+PushOutcome SimulatePush(const ObjectModel& model, const PushSetup& setup, const SimOptions& options) {
+  const PoseGeometry& pose = CheckedStartPose(model, setup, options);
   PushOutcome out;
   PhysicsWorld world(options.world);
   AddObjectAtStart(model, pose, setup, &world);

@@ -80,6 +80,8 @@ TableFrameResult EstimateTableFrame(const pcl::PointCloud<pcl::PointXYZ>& cloud_
   return result;
 }
 
+PushLine OpticalAxisLine(const Eigen::Isometry3d& X_WC) { return {X_WC.translation(), X_WC.linear().col(2)}; }
+
 SegmentationResult SegmentCameraCloud(const pcl::PointCloud<pcl::PointXYZ>& cloud_C, const std::optional<PushLine>& line_W,
                                       const CameraCloudOptions& options) {
   options.Validate();
@@ -91,8 +93,7 @@ SegmentationResult SegmentCameraCloud(const pcl::PointCloud<pcl::PointXYZ>& clou
   }
   pcl::PointCloud<pcl::PointXYZ> cloud_W;
   pcl::transformPointCloud(cloud_C, cloud_W, frame.X_WC.cast<float>().matrix());
-  const PushLine line = line_W ? *line_W
-                               : PushLine{frame.X_WC.translation(), frame.X_WC.linear().col(2)};  // the optical axis
+  const PushLine line = line_W ? *line_W : OpticalAxisLine(frame.X_WC);
   return SegmentObject(cloud_W, frame.X_WC, line, options.segmentation);
 }
 

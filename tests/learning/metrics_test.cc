@@ -115,5 +115,23 @@ TEST(SumConfusions, AddsAndRejectsMixedSizes) {
   EXPECT_THROW(SumConfusions({}), std::invalid_argument);
 }
 
+// Values computed by hand from Wilson's formula.
+TEST(WilsonInterval, MatchesTheFormulaAndStaysInsideZeroOne) {
+  const ProportionInterval a = WilsonInterval(8, 10);
+  EXPECT_NEAR(a.lo, 0.49016, 1e-5);
+  EXPECT_NEAR(a.hi, 0.94332, 1e-5);
+  const ProportionInterval none = WilsonInterval(0, 10);
+  EXPECT_NEAR(none.lo, 0.0, 1e-15);
+  EXPECT_NEAR(none.hi, 0.27753, 1e-5);
+  const ProportionInterval all = WilsonInterval(10, 10);
+  EXPECT_NEAR(all.lo, 0.72247, 1e-5);
+  EXPECT_NEAR(all.hi, 1.0, 1e-15);
+  const ProportionInterval b = WilsonInterval(85, 100);
+  EXPECT_NEAR(b.lo, 0.76716, 1e-5);
+  EXPECT_NEAR(b.hi, 0.90694, 1e-5);
+  EXPECT_THROW(WilsonInterval(3, 2), std::invalid_argument);
+  EXPECT_THROW(WilsonInterval(0, 0), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace agpush::learning

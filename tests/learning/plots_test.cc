@@ -180,5 +180,48 @@ TEST(WriteLinePlotPng, RejectsMalformedSeries) {
   EXPECT_EQ(Load(dir + "/one.png").cols, kPlotWidth);
 }
 
+// The vertical extent of each run of columns holding series k's colour:
+// one (top row, bottom row) per bar, left to right.
+std::vector<std::pair<int, int>> BarExtents(const cv::Mat& image, int k) {
+  std::vector<std::pair<int, int>> bars;
+  bool in_bar = false;
+  for (int x = 0; x < image.cols - 200; ++x) {  // left of the legend
+    int lo = image.rows, hi = -1;
+    for (int y = 0; y < image.rows; ++y) {
+      if (Near(image.at<cv::Vec3b>(y, x), SeriesRgb(k), 0)) lo = std::min(lo, y), hi = std::max(hi, y);
+    }
+    if (hi >= 0 && !in_bar) bars.push_back({lo, hi});
+    in_bar = hi >= 0;
+  }
+  return bars;
+}
+
+TEST(WriteBarChartPng, DrawsOneBarPerSeriesAndGroupInProportionFromZero) {
+  const std::string path = test::MakeScratchDir() + "/bars.png";
+  WriteBarChartPng(path, "success", "rate", {"topple", "translate"},
+                   {{"planned", {0.9, 0.45}, {0.8, 0.3}, {0.95, 0.6}}, {"random", {0.3, 0.15}, {}, {}}});
+  const cv::Mat image = Load(path);
+  ASSERT_EQ(image.cols, kPlotWidth);
+  const auto planned = BarExtents(image, 0), random = BarExtents(image, 1);
+  ASSERT_EQ(planned.size(), 2u);
+  ASSERT_EQ(random.size(), 2u);
+  // Every bar stands on the same baseline; heights in proportion to the values.
+  const int base = planned[0].second;
+  for (const auto& b : {planned[1], random[0], random[1]}) EXPECT_EQ(b.second, base);
+  const double unit = (base - planned[0].first) / 0.9;
+  EXPECT_NEAR(base - planned[1].first, 0.45 * unit, 2);
+  EXPECT_NEAR(base - random[0].first, 0.3 * unit, 2);
+  EXPECT_NEAR(base - random[1].first, 0.15 * unit, 2);
+}
+
+TEST(WriteBarChartPng, RejectsMalformedSeries) {
+  const std::string dir = test::MakeScratchDir();
+  EXPECT_THROW_MESSAGE(WriteBarChartPng(dir + "/b.png", "t", "y", {"a", "b"}, {{"s", {1}, {}, {}}}),
+                       std::invalid_argument, dir + "/b.png: series 's' needs 2 values (and as many lo and hi, or none)");
+  EXPECT_THROW(WriteBarChartPng(dir + "/b.png", "t", "y", {"a"}, {{"s", {-1}, {}, {}}}), std::invalid_argument);
+  EXPECT_THROW(WriteBarChartPng(dir + "/b.png", "t", "y", {"a"}, {{"s", {0.5}, {0.6}, {0.4}}}), std::invalid_argument);
+  EXPECT_THROW(WriteBarChartPng(dir + "/b.png", "t", "y", {}, {}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace agpush::learning

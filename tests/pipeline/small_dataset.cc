@@ -51,7 +51,7 @@ pipeline::DatasetLayout WriteSmallDataset(const std::string& dir, const std::vec
     base::WriteFileAtomically(layout.Poses(index).string(), "t,x,y,z,qw,qx,qy,qz\n");
     pipeline::SampleRow row;
     row.index = index;
-    row.object = "milk";
+    row.object = s.object;
     row.pose = "upright";
     row.push_category = sim::PushCategory::kCentre;
     row.seed = i;

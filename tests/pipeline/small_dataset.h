@@ -16,6 +16,7 @@ struct SmallSample {
   double yaw = 0;             ///< [rad] about the carton's centroid
   double lateral = 0;         ///< push offset along x [m]
   bool misses = false;        ///< the push passes beside the carton
+  std::string object = "milk";  ///< the samples.csv object name
 };
 
 /// `n` samples cycling through topple, translate, rotate_left, rotate_right,

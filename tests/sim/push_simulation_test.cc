@@ -136,6 +136,33 @@ TEST(PushSimulation, ExplicitLineBesideTheObjectIsNoContactAndLowLinesAreLifted)
   EXPECT_EQ(o.label, Label::kTranslate) << Describe(o);
 }
 
+TEST(PushSimulation, SettleObjectIsTheSettledSceneOfEveryPushFromIt) {
+  const UprightBox box;
+  const SimOptions options;
+  PushSetup setup = MakeSetup("upright", PushCategory::kCentre, 7);
+  setup.start_xy = Eigen::Vector2d(0.02, 0.72);
+  const SettledObject settled = SettleObject(box.model, setup, options);
+  ASSERT_EQ(settled.reason, InvalidReason::kNone);
+  // Upright on its base: centre of mass at -box_min.z above the table, yaw 7°.
+  EXPECT_NEAR(settled.X_WO_settled.translation().z(), -box.pose.box_min.z(), 0.002);
+  EXPECT_NEAR(settled.X_WO_settled.translation().x(), 0.02, 0.002);
+  // Bit for bit the scene a category push and an explicit line start from.
+  EXPECT_EQ(SimulatePush(box.model, setup, options).X_WO_settled.matrix(), settled.X_WO_settled.matrix());
+  setup.lateral_offset = 0.004;
+  setup.direction_jitter_deg = 3;
+  const PushSetup line =
+      WithExplicitLine(setup, ExplicitLine{Eigen::Vector3d(0.03, 0.7, 0.05), Eigen::Vector3d(-0.6, 0.8, 0)});
+  EXPECT_EQ(line.category, PushCategory::kNone);
+  EXPECT_EQ(line.lateral_offset, 0);
+  EXPECT_EQ(line.direction_jitter_deg, 0);
+  EXPECT_EQ(line.start_yaw_deg, 7);
+  EXPECT_EQ(line.line->point_W, Eigen::Vector3d(0.03, 0.7, 0.05));
+  EXPECT_EQ(SimulatePush(box.model, line, options).X_WO_settled.matrix(), settled.X_WO_settled.matrix());
+  setup.start_xy = Eigen::Vector2d(0, 3);
+  EXPECT_THROW_MESSAGE(SettleObject(box.model, setup, options), std::invalid_argument,
+                       "push setup: start_xy (0, 3) is off the table");
+}
+
 TEST(PushSimulation, RandomLineCrossesTheObjectAtItsFractions) {
   const UprightBox box;
   Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();

@@ -2,6 +2,7 @@
 
 #include "agpush/features/trajectory.h"
 #include "agpush/sim/back_projection.h"
+#include "agpush/sim/camera.h"
 #include "agpush/sim/depth_noise.h"
 #include "agpush/sim/primitive_meshes.h"
 #include "support/test_data.h"
@@ -766,6 +767,14 @@ TEST(SegmentClusters, FloatingPartsJoinTheClusterTheyAreOver) {
 
 // ---------------------------------------------------------------------------
 // Expected failures and bad input.
+
+TEST(OpticalAxisLine, RunsFromTheCameraThroughTheTablePointItLooksAt) {
+  const PushLine axis = OpticalAxisLine(DefaultCameraPose(0.6, 0.75));
+  EXPECT_NEAR((axis.point_W - Eigen::Vector3d(0, 0, 0.6)).norm(), 0, 1e-12);
+  // Towards (0, 0.75, 0): (0, 0.75, -0.6) / 0.96047.
+  const Eigen::Vector3d expected = Eigen::Vector3d(0, 0.75, -0.6) / std::sqrt(0.75 * 0.75 + 0.6 * 0.6);
+  EXPECT_NEAR((axis.direction_W - expected).norm(), 0, 1e-12);
+}
 
 TEST(SegmentObject, NoObjectInView) {
   RenderedScene s;

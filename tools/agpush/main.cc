@@ -27,6 +27,7 @@ const char* kUsage =
     "  train      train one descriptor's forest on a dataset and save it as a model file\n"
     "  predict    apply a model to a dataset, a cloud and trajectory, or a planned push\n"
     "  plan       choose the push of a cloud most likely to give an outcome, by a model\n"
+    "  plan-eval  the planner's closed loop in the simulator, against random and oracle pushes\n"
     "\n"
     "Run `agpush <subcommand> --help` for its options.\n";
 
@@ -69,6 +70,7 @@ int main(int argc, char** argv) {
       {"train", agpush::cli::RunTrain},
       {"predict", agpush::cli::RunPredict},
       {"plan", agpush::cli::RunPlan},
+      {"plan-eval", agpush::cli::RunPlanEval},
   };
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
     std::cout << kUsage;

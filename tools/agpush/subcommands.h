@@ -37,5 +37,6 @@ int RunMerge(const std::vector<std::string>& args);
 int RunTrain(const std::vector<std::string>& args);
 int RunPredict(const std::vector<std::string>& args);
 int RunPlan(const std::vector<std::string>& args);
+int RunPlanEval(const std::vector<std::string>& args);
 
 }  // namespace agpush::cli

@@ -32,6 +32,7 @@ int RunTrain(const std::vector<std::string>& argv) {
   app.add_option("--trees", options.forest.trees, "trees (default 500)");
   app.add_option("--forest", forest, "agpush (default) or opencv-rtrees");
   app.add_option("--seed", options.seed, "the forest's seed (default 1)");
+  app.add_option("--exclude-object", options.exclude_objects, "leave this object's samples out (repeatable)");
   app.add_option("--jobs", jobs, "worker threads; 0 = all cores");
   const CLI::Option* cache_option = app.add_option("--cache", cache, "feature cache folder (as evaluate)");
   app.add_flag("--no-cache", no_cache, "compute every feature, read and write no cache");

@@ -25,12 +25,15 @@ agpush_add_library(pipeline SOURCES
   src/evaluation/paper_reference.cc
   src/evaluation/regression.cc
   src/model/model_file.cc
+  src/model/plan_evaluation.cc
+  src/model/plan_evaluation_report.cc
   src/model/planning.cc
   src/model/training.cc
   src/evaluation/report.cc
   src/generation/embedded_paper.cc
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cc
   src/generation/generator.cc
+  src/generation/model_cache.cc
   src/generation/import_real.cc
   src/generation/scenario.cc
   src/sweep.cc

@@ -30,6 +30,7 @@ Model SmallModel() {
   h.scenario_hash = "abc123";
   h.seed = 5;
   h.samples = 8;
+  h.objects = {"book", "coffee_cup"};
   return Model{h, learning::TrainForest(X, y, 2, o, 3)};
 }
 
@@ -46,14 +47,15 @@ TEST(ModelFile, RoundTripsTheHeaderAndTheForestExactly) {
   EXPECT_EQ(back.header.scenario_hash, "abc123");
   EXPECT_EQ(back.header.seed, 5u);
   EXPECT_EQ(back.header.samples, 8);
+  EXPECT_EQ(back.header.objects, (std::vector<std::string>{"book", "coffee_cup"}));
   Eigen::MatrixXf Q(3, 2);
   Q << 0.5f, 1, 3.5f, 2, 6.5f, 0;
   EXPECT_EQ(back.forest.PredictProba(Q), model.forest.PredictProba(Q));
   // The file is the documented header, an empty line, then the forest bytes.
   const std::string bytes = base::ReadTextFile(path, "model");
   const std::string forest = model.forest.ToBytes();
-  EXPECT_EQ(bytes.substr(0, 32), "agpush-model: 1\nagpush_version: ");
-  EXPECT_NE(bytes.find("\nfeatures: 2\na.x\na.y\nforest_bytes: " + std::to_string(forest.size()) + "\n\n"),
+  EXPECT_EQ(bytes.substr(0, 32), "agpush-model: 2\nagpush_version: ");
+  EXPECT_NE(bytes.find("\nsamples: 8\nobjects: book,coffee_cup\nfeatures: 2\na.x\na.y\nforest_bytes: " + std::to_string(forest.size()) + "\n\n"),
             std::string::npos);
   EXPECT_EQ(bytes.substr(bytes.size() - forest.size()), forest);
   // The fingerprint is the descriptor version and a 16-hex-digit hash.
@@ -77,8 +79,14 @@ TEST(ModelFile, BadFilesAreErrorsNamingTheFileAndTheProblem) {
   const std::string bare = dir + "/bare";
   model.forest.Save(bare);
   EXPECT_THROW_MESSAGE(LoadModel(bare), std::runtime_error, testing::HasSubstr("bare: not an agpush model file"));
-  EXPECT_THROW_MESSAGE(LoadModel(write("newer", "agpush-model: 2" + bytes.substr(15))), std::runtime_error,
-                       testing::HasSubstr("newer: model header version 2 is newer than this build reads (1)"));
+  EXPECT_THROW_MESSAGE(LoadModel(write("newer", "agpush-model: 3" + bytes.substr(15))), std::runtime_error,
+                       testing::HasSubstr("newer: model header version 3 is newer than this build reads (2)"));
+  // Version 1 had no objects line: it still loads, with no objects known.
+  std::string v1 = "agpush-model: 1" + bytes.substr(15);
+  v1.erase(v1.find("objects: book,coffee_cup\n"), 25);
+  const Model old = LoadModel(write("v1", v1));
+  EXPECT_TRUE(old.header.objects.empty());
+  EXPECT_EQ(old.header.samples, 8);
   EXPECT_THROW_MESSAGE(LoadModel(write("cut", bytes.substr(0, bytes.size() - 10))), std::runtime_error,
                        testing::HasSubstr("cut: truncated or corrupt: the header announces a forest of"));
   std::string flipped = bytes;

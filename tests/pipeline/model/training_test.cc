@@ -54,6 +54,33 @@ TEST(TrainModel, IsTheForestOnTheFeatureTableAndPredictsWhatItLearned) {
   EXPECT_EQ(csv.substr(csv.find('\n') + 1, 16), "five,translate,0");
 }
 
+// Leaving an object out trains on the other rows only, and the header
+// records the objects trained on.
+TEST(TrainModel, ExcludedObjectsAreLeftOutAndTheHeaderNamesTheRest) {
+  const std::string dir = test::MakeScratchDir() + "/data";
+  std::vector<test::SmallSample> samples = test::FourClassSamples(12);
+  for (std::size_t i = 8; i < samples.size(); ++i) samples[i].object = "juice";
+  test::WriteSmallDataset(dir, samples);
+  EXPECT_EQ(TrainModel(dir, Quick()).header.objects, (std::vector<std::string>{"juice", "milk"}));
+  TrainOptions o = Quick();
+  o.exclude_objects = {"juice"};
+  const Model model = TrainModel(dir, o);
+  EXPECT_EQ(model.header.samples, 8);
+  EXPECT_EQ(model.header.objects, (std::vector<std::string>{"milk"}));
+  // The forest is the one on the first eight rows.
+  const FeatureTable table = BuildFeatureTable(ReadDataset(dir), {features::ParseDescriptorName("agsf")}, {});
+  const Eigen::MatrixXf X8 = table.descriptors[0].X.topRows(8);
+  const std::vector<int> y8(table.labels.begin(), table.labels.begin() + 8);
+  EXPECT_EQ(model.forest.PredictProba(table.descriptors[0].X),
+            learning::TrainForest(X8, y8, 4, Quick().forest, 4).PredictProba(table.descriptors[0].X));
+  o.exclude_objects = {"jiuce"};
+  EXPECT_THROW_MESSAGE(TrainModel(dir, o), std::invalid_argument,
+                       testing::HasSubstr("--exclude-object 'jiuce' is not an object of"));
+  o.exclude_objects = {"juice", "milk"};
+  EXPECT_THROW_MESSAGE(TrainModel(dir, o), std::invalid_argument,
+                       testing::HasSubstr("no sample is left after --exclude-object"));
+}
+
 TEST(TrainModel, BadInputNamesTheProblem) {
   const std::string dir = test::MakeScratchDir() + "/data";
   test::WriteSmallDataset(dir, test::FourClassSamples(12));

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <vector>
 
 namespace agpush::learning {
@@ -46,5 +47,14 @@ double MeanMacroF1(const std::vector<ConfusionMatrix>& confusions);
 /// Sum of the matrices (all the same size; throws std::invalid_argument
 /// otherwise or for an empty list).
 ConfusionMatrix SumConfusions(const std::vector<ConfusionMatrix>& confusions);
+
+/// Wilson's score interval of a proportion at 95 % (z = 1.959964): for
+/// `successes` of `trials` (0 <= successes <= trials, trials >= 1; throws
+/// std::invalid_argument otherwise). Unlike the normal approximation it stays
+/// inside [0, 1] and is not empty at 0 or n successes (Wilson 1927).
+struct ProportionInterval {
+  double lo = 0, hi = 0;
+};
+ProportionInterval WilsonInterval(std::int64_t successes, std::int64_t trials);
 
 }  // namespace agpush::learning

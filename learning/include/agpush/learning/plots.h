@@ -60,6 +60,20 @@ struct LineSeries {
 void WriteLinePlotPng(const std::string& path, const std::string& title, const std::string& x_label,
                       const std::string& y_label, const std::vector<LineSeries>& series);
 
+struct BarSeries {
+  std::string name;            ///< legend entry
+  std::vector<double> values;  ///< one per group, finite, >= 0
+  /// Empty, or one interval per group drawn as a whisker (e.g. a 95 %
+  /// confidence interval), lo <= hi, finite.
+  std::vector<double> lo, hi;
+};
+
+/// Vertical bars, one cluster per group along x (named below it), one bar
+/// per series in each cluster in SeriesRgb colours, rising from 0 on a y axis
+/// up to max(1, the largest value or whisker), and a legend right of the plot.
+void WriteBarChartPng(const std::string& path, const std::string& title, const std::string& y_label,
+                      const std::vector<std::string>& groups, const std::vector<BarSeries>& series);
+
 /// Colour (R, G, B) of series i (cycling through ten).
 std::vector<int> SeriesRgb(int i);
 

@@ -200,6 +200,22 @@ struct PushOutcome {
 /// with a reason (a line that misses the object is `no_contact`).
 PushOutcome SimulatePush(const ObjectModel& model, const PushSetup& setup, const SimOptions& options);
 
+/// The same scene and push parameters (pose, start, speed, distances,
+/// friction, tracker) pushed along `line` instead of setup's category or line:
+/// category kNone, and the category-only offsets and jitter zeroed.
+PushSetup WithExplicitLine(const PushSetup& setup, const ExplicitLine& line);
+
+/// The scene before the push: the object placed at setup's pose and start
+/// and settled, exactly as SimulatePush settles it (bit-identical
+/// X_WO_settled, since the fingertip does not exist yet), without pushing.
+struct SettledObject {
+  InvalidReason reason = InvalidReason::kNotRun;  ///< kNone, or kBlowUp, kLeftTable, kNotSettled
+  Eigen::Isometry3d X_WO_settled = Eigen::Isometry3d::Identity();
+};
+/// Throws std::invalid_argument like SimulatePush; the push fields of setup
+/// are validated but unused.
+SettledObject SettleObject(const ObjectModel& model, const PushSetup& setup, const SimOptions& options);
+
 /// The line of a kRandom push on the object at X_WO (SimulatePush passes the
 /// settled pose): direction n = +y turned by setup.direction_jitter_deg about
 /// +z; across the collision hull's extent perpendicular to n, at

@@ -99,6 +99,10 @@ struct PushLine {
   Eigen::Vector3d direction_W = Eigen::Vector3d::UnitY();  ///< non-zero
 };
 
+/// The camera's optical axis as a line in W: SegmentObject with it keeps the
+/// cluster nearest the image centre (a scene with no push yet).
+PushLine OpticalAxisLine(const Eigen::Isometry3d& X_WC);
+
 /// The outcome; `ok` false with a reason is an expected per-sample failure:
 /// kEmptyWorkspace (fewer than 3 finite points in the workspace),
 /// kNoTablePlane (no near-horizontal plane holding min_table_fraction),

@@ -9,6 +9,7 @@
 #include "agpush/pipeline/dataset/reader.h"
 #include "agpush/pipeline/dataset/poses_csv.h"
 #include "agpush/pipeline/dataset/samples_writer.h"
+#include "agpush/pipeline/generation/model_cache.h"
 #include "agpush/pipeline/version.h"
 #include "agpush/sim/back_projection.h"
 #include "agpush/sim/camera.h"
@@ -38,56 +39,12 @@ using base::FormatG9;
 
 namespace {
 
-// Loaded meshes per object and built models per (object, scale, mass),
-// shared read-only by the workers; entries are handed out as shared_ptr
-// because a worker may still simulate a model the cache has dropped.
-class ModelCache {
- public:
-  explicit ModelCache(const sim::Catalogue& catalogue) : catalogue_(catalogue) {}
-
-  std::shared_ptr<const sim::ObjectModel> Get(const std::string& object, double scale, double mass) {
-    const std::string key = object + "|" + base::FormatG9(scale) + "|" + base::FormatG9(mass);
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      const auto it = models_.find(key);
-      if (it != models_.end()) return it->second;
-    }
-    const sim::ObjectSpec& spec = catalogue_.Find(object);
-    std::shared_ptr<const sim::ObjectMeshes> meshes = Meshes(spec);
-    auto model = std::make_shared<const sim::ObjectModel>(sim::BuildObjectModel(spec, *meshes, scale, mass));
-    std::lock_guard<std::mutex> lock(mutex_);
-    // Randomised scale or mass makes nearly every key new: keep memory bounded.
-    if (models_.size() >= kMaxModels) models_.clear();
-    models_.emplace(key, model);
-    return model;
-  }
-
- private:
-  static constexpr std::size_t kMaxModels = 64;
-
-  std::shared_ptr<const sim::ObjectMeshes> Meshes(const sim::ObjectSpec& spec) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    auto& slot = meshes_[spec.name];
-    if (!slot) slot = std::make_shared<const sim::ObjectMeshes>(sim::LoadObjectMeshes(spec));
-    return slot;
-  }
-
-  const sim::Catalogue& catalogue_;
-  std::mutex mutex_;
-  std::map<std::string, std::shared_ptr<const sim::ObjectMeshes>> meshes_;
-  std::map<std::string, std::shared_ptr<const sim::ObjectModel>> models_;
-};
-
 struct Context {
   const Scenario* scenario = nullptr;
   const sim::Catalogue* catalogue = nullptr;
   DatasetLayout layout;
   GenerateOptions options;
-  sim::SimOptions sim;
-  sim::CameraIntrinsics intrinsics;
-  Eigen::Isometry3d X_WC;
-  sim::NoiseOptions noise;
-  sim::SegmentationOptions segmentation;
+  SceneSettings scene;
   sim::DepthPngOptions png;
 };
 
@@ -144,7 +101,7 @@ SampleRow MakeSample(const Context& c, std::int64_t index, ModelCache* models, s
   const SampleSetup setup = SampleSetupFor(*c.scenario, *c.catalogue, index);
   const auto model = models->Get(setup.object, setup.scale, setup.mass);
   watch.Lap(&profile->setup);
-  const sim::PushOutcome outcome = sim::SimulatePush(*model, setup.push, c.sim);
+  const sim::PushOutcome outcome = sim::SimulatePush(*model, setup.push, c.scene.sim);
   watch.Lap(&profile->physics);
 
   SampleRow row;
@@ -178,16 +135,16 @@ SampleRow MakeSample(const Context& c, std::int64_t index, ModelCache* models, s
   if (Rendered(outcome)) {
     std::mt19937_64 rng(setup.depth_noise_seed);
     const sim::DepthImage depth =
-        sim::RenderNoisyDepth(*renderer, {{&model->visual, outcome.X_WO_settled}}, c.X_WC, c.noise, rng);
+        sim::RenderNoisyDepth(*renderer, {{&model->visual, outcome.X_WO_settled}}, c.scene.X_WC, c.scene.noise, rng);
     watch.Lap(&profile->render);
     if (c.options.write_depth) {
       EnsureParent(c.layout.Depth(index));
       sim::WriteDepthPng(c.layout.Depth(index).string(), depth, c.png);
     }
     watch.Lap(&profile->depth_png);
-    const auto cloud_W = sim::BackProject(depth, c.intrinsics, c.X_WC);
+    const auto cloud_W = sim::BackProject(depth, c.scene.intrinsics, c.scene.X_WC);
     watch.Lap(&profile->back_project);
-    const sim::SegmentationResult seg = sim::SegmentObject(cloud_W, c.X_WC, FingertipLine(outcome), c.segmentation);
+    const sim::SegmentationResult seg = sim::SegmentObject(cloud_W, c.scene.X_WC, FingertipLine(outcome), c.scene.segmentation);
     watch.Lap(&profile->segment);
     if (seg.ok) {
       WritePcd(c.layout.Cloud(index), *seg.object.points);
@@ -280,6 +237,17 @@ void CountRow(const SampleRow& row, GenerateProgress* p) {
 
 }  // namespace
 
+void ConfigureRasterizerOnce() {
+  static std::once_flag rasterizer_once;
+  std::call_once(rasterizer_once, [] {
+    try {
+      sim::ConfigureRasterizerThreads(0);
+    } catch (const std::logic_error&) {
+      // A renderer already exists in this process (e.g. a test): keep its setting.
+    }
+  });
+}
+
 void GenerateProfile::Add(const GenerateProfile& o) {
   setup += o.setup;
   physics += o.physics;
@@ -324,15 +292,7 @@ Context MakeContext(const Scenario& scenario, const sim::Catalogue& catalogue, c
   c.catalogue = &catalogue;
   c.layout.root = options.out_dir;
   c.options = options;
-  c.sim.world.time_step = scenario.time_step;
-  c.sim.labels = scenario.labels;
-  c.sim.Validate();
-  c.intrinsics = scenario.camera.intrinsics;
-  c.intrinsics.Validate();
-  c.X_WC = sim::DefaultCameraPose(scenario.camera.height, scenario.camera.look_at_distance);
-  c.noise.model = scenario.noise.model;
-  c.noise.noise_scale = scenario.noise.scale;
-  c.noise.Validate();
+  c.scene = SceneSettingsFor(scenario);
   c.png.compression = options.png_compression;
   return c;
 }
@@ -368,19 +328,6 @@ IndexSequence ShardSequence(const GenerateOptions& o, std::int64_t total) {
   return sequence;
 }
 
-// One rasteriser thread per worker renders fastest on a loaded machine;
-// Mesa reads this once, before the first context.
-void ConfigureRasterizerOnce() {
-  static std::once_flag rasterizer_once;
-  std::call_once(rasterizer_once, [] {
-    try {
-      sim::ConfigureRasterizerThreads(0);
-    } catch (const std::logic_error&) {
-      // A renderer already exists in this process (e.g. a test): keep its setting.
-    }
-  });
-}
-
 // Generates the sequence's samples not yet committed, on the worker pool:
 // one renderer per worker slot, rows committed in id order by the writer.
 void GenerateSamples(const Context& c, const IndexSequence& sequence, const sim::Catalogue& catalogue,
@@ -392,7 +339,7 @@ void GenerateSamples(const Context& c, const IndexSequence& sequence, const sim:
   base::ParallelForWorkers(sequence.count, c.options.jobs, [&](std::int64_t k, int worker) {
     if (writer->IsCommitted(k)) return;
     auto& renderer = renderers[static_cast<std::size_t>(worker)];
-    if (!renderer) renderer = std::make_unique<sim::DepthRenderer>(c.intrinsics);
+    if (!renderer) renderer = std::make_unique<sim::DepthRenderer>(c.scene.intrinsics);
     GenerateProfile profile;
     const SampleRow row = MakeSample(c, sequence.at(k), &models, renderer.get(), &profile);
     Stopwatch commit;

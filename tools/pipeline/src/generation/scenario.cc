@@ -393,6 +393,20 @@ std::string ResolvedScenarioYaml(const Scenario& s) {
 
 std::string ScenarioHash(const Scenario& s) { return base::ContentHash(ResolvedScenarioYaml(s)); }
 
+SceneSettings SceneSettingsFor(const Scenario& scenario) {
+  SceneSettings c;
+  c.sim.world.time_step = scenario.time_step;
+  c.sim.labels = scenario.labels;
+  c.sim.Validate();
+  c.intrinsics = scenario.camera.intrinsics;
+  c.intrinsics.Validate();
+  c.X_WC = sim::DefaultCameraPose(scenario.camera.height, scenario.camera.look_at_distance);
+  c.noise.model = scenario.noise.model;
+  c.noise.noise_scale = scenario.noise.scale;
+  c.noise.Validate();
+  return c;
+}
+
 SampleSetup SampleSetupFor(const Scenario& s, const sim::Catalogue& catalogue, std::int64_t index) {
   if (index < 0 || (!s.mixture && index >= s.count())) {
     throw std::invalid_argument("sample " + std::to_string(index) + " is outside scenario '" + s.name + "' (" +

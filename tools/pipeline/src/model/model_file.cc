@@ -77,7 +77,7 @@ void SaveModel(const std::string& path, const Model& model) {
   out << "agpush-model: " << kModelFileVersion << "\nagpush_version: " << h.agpush_version
       << "\ndescriptor: " << h.descriptor << "\ndescriptor_fingerprint: " << h.descriptor_fingerprint
       << "\ntarget: " << h.target << "\nclasses: " << Join(h.classes) << "\nscenario_hash: " << h.scenario_hash
-      << "\nseed: " << h.seed << "\nsamples: " << h.samples << "\nfeatures: " << h.features.size() << "\n";
+      << "\nseed: " << h.seed << "\nsamples: " << h.samples << "\nobjects: " << Join(h.objects) << "\nfeatures: " << h.features.size() << "\n";
   for (const std::string& f : h.features) out << f << "\n";
   const std::string forest = model.forest.ToBytes();
   out << "forest_bytes: " << forest.size() << "\n\n";
@@ -109,6 +109,7 @@ Model LoadModel(const std::string& path) {
   h.scenario_hash = r.Value("scenario_hash");
   h.seed = r.Number("seed", base::ParseUint64);
   h.samples = r.Number("samples", base::ParseInt64);
+  if (version >= 2) h.objects = Split(r.Value("objects"));
   const std::int64_t n_features = r.Number("features", base::ParseInt64);
   if (n_features < 1 || static_cast<std::size_t>(n_features) > bytes.size()) {
     throw std::runtime_error(path + ": corrupt model header: " + std::to_string(n_features) + " features");

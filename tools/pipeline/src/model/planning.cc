@@ -75,6 +75,13 @@ int FirstContact(const features::ObjectCloud& cloud, const Line& line, double ra
 
 }  // namespace
 
+void CheckClassificationModel(const Model& model, const std::string& model_path) {
+  if (!model.header.classification()) {
+    throw std::invalid_argument(model_path + ": a regression model (" + model.header.target +
+                                ") cannot plan for an outcome; train one with --target label");
+  }
+}
+
 void PlanOptions::Validate() const {
   const std::string what = "plan options: ";
   if (directions < 1) throw std::invalid_argument(what + "directions must be >= 1, got " + std::to_string(directions));
@@ -96,13 +103,7 @@ PlanOptions PlanOptions::ForCandidates(int n) {
   return o;
 }
 
-Plan PlanPush(const Model& model, const std::string& model_path, const features::ObjectCloud& cloud,
-              const std::string& goal, const PlanOptions& options) {
-  options.Validate();
-  if (!model.header.classification()) {
-    throw std::invalid_argument(model_path + ": a regression model (" + model.header.target +
-                                ") cannot plan for an outcome; train one with --target label");
-  }
+int GoalClassIndex(const Model& model, const std::string& goal) {
   const auto& classes = model.header.classes;
   const auto it = std::find(classes.begin(), classes.end(), goal);
   if (it == classes.end()) {
@@ -110,15 +111,20 @@ Plan PlanPush(const Model& model, const std::string& model_path, const features:
     for (const auto& c : classes) known += (known.empty() ? "" : ", ") + c;
     throw std::invalid_argument("plan: goal '" + goal + "' is not one of the model's classes (" + known + ")");
   }
-  CheckModelMatchesBuild(model.header, model_path, options.descriptors);
-  Plan plan;
-  plan.goal = static_cast<int>(it - classes.begin());
+  return static_cast<int>(it - classes.begin());
+}
 
+ScoredCandidates ScorePushCandidates(const Model& model, const std::string& model_path,
+                                     const features::ObjectCloud& cloud, const PlanOptions& options) {
+  options.Validate();
+  CheckClassificationModel(model, model_path);
+  CheckModelMatchesBuild(model.header, model_path, options.descriptors);
+  ScoredCandidates scored;
   auto t = Clock::now();
   features::DescriptorInput input = features::PrepareCloudInput(cloud, options.descriptors.normals);
-  plan.normals_seconds = Since(t);
+  scored.normals_seconds = Since(t);
   t = Clock::now();
-  std::vector<PushCandidate> candidates;
+  std::vector<PushCandidate>& candidates = scored.candidates;
   std::vector<Eigen::VectorXf> rows;
   const std::vector<Line> lines = CandidateLines(cloud, options);
   std::set<std::pair<int, int>> seen;  // (contact point, direction): neighbouring lines may meet the same point
@@ -146,12 +152,28 @@ Plan PlanPush(const Model& model, const std::string& model_path, const features:
     candidates[r].probabilities = proba.row(static_cast<Eigen::Index>(r)).transpose();
     candidates[r].predicted = predicted[r];
   }
-  std::stable_sort(candidates.begin(), candidates.end(), [&](const PushCandidate& a, const PushCandidate& b) {
-    return a.probabilities[plan.goal] > b.probabilities[plan.goal];
+  scored.scoring_seconds = Since(t);
+  return scored;
+}
+
+Plan RankCandidates(ScoredCandidates scored, int goal) {
+  Plan plan;
+  plan.goal = goal;
+  plan.ranked = std::move(scored.candidates);
+  std::stable_sort(plan.ranked.begin(), plan.ranked.end(), [&](const PushCandidate& a, const PushCandidate& b) {
+    return a.probabilities[goal] > b.probabilities[goal];
   });
-  plan.ranked = std::move(candidates);
-  plan.scoring_seconds = Since(t);
+  plan.normals_seconds = scored.normals_seconds;
+  plan.scoring_seconds = scored.scoring_seconds;
   return plan;
+}
+
+Plan PlanPush(const Model& model, const std::string& model_path, const features::ObjectCloud& cloud,
+              const std::string& goal, const PlanOptions& options) {
+  options.Validate();
+  CheckClassificationModel(model, model_path);
+  const int g = GoalClassIndex(model, goal);
+  return RankCandidates(ScorePushCandidates(model, model_path, cloud, options), g);
 }
 
 std::string FormatPlanCsv(const Model& model, const Plan& plan) {

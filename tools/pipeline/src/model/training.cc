@@ -8,10 +8,48 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <set>
 #include <stdexcept>
 
 namespace agpush::pipeline {
 namespace fs = std::filesystem;
+
+namespace {
+
+// The table without the rows of the named objects; each must occur in the
+// dataset (a misspelt name would otherwise exclude nothing).
+FeatureTable WithoutObjects(const Dataset& dataset, FeatureTable table, const std::vector<std::string>& exclude) {
+  if (exclude.empty()) return table;
+  std::set<std::string> present;
+  for (const SampleRow& row : dataset.rows) present.insert(row.object);
+  for (const std::string& name : exclude) {
+    if (!present.count(name)) {
+      throw std::invalid_argument("train: --exclude-object '" + name + "' is not an object of " +
+                                  dataset.layout.root.string());
+    }
+  }
+  std::vector<Eigen::Index> keep;
+  for (std::size_t k = 0; k < table.samples.size(); ++k) {
+    const std::string& object = dataset.rows[table.samples[k]].object;
+    if (std::find(exclude.begin(), exclude.end(), object) == exclude.end()) keep.push_back(static_cast<Eigen::Index>(k));
+  }
+  FeatureTable out;
+  out.classes = table.classes;
+  out.skipped = table.skipped;
+  for (Eigen::Index k : keep) {
+    out.samples.push_back(table.samples[static_cast<std::size_t>(k)]);
+    out.labels.push_back(table.labels[static_cast<std::size_t>(k)]);
+  }
+  for (DescriptorMatrix& m : table.descriptors) {
+    Eigen::MatrixXf X = m.X(keep, Eigen::all);
+    m.X = std::move(X);
+    out.descriptors.push_back(std::move(m));
+  }
+  if (out.samples.empty()) throw std::invalid_argument("train: no sample is left after --exclude-object");
+  return out;
+}
+
+}  // namespace
 
 void TrainOptions::Validate() const {
   features::ParseDescriptorName(descriptor);
@@ -24,7 +62,8 @@ Model TrainModel(const std::string& dataset_dir, const TrainOptions& options, co
   options.Validate();
   const features::DescriptorSpec spec = features::ParseDescriptorName(options.descriptor);
   const Dataset dataset = ReadDataset(dataset_dir);
-  const FeatureTable table = BuildFeatureTable(dataset, {spec}, options.features, progress);
+  const FeatureTable table =
+      WithoutObjects(dataset, BuildFeatureTable(dataset, {spec}, options.features, progress), options.exclude_objects);
   const DescriptorMatrix& m = table.descriptors.front();
   ModelHeader h;
   h.agpush_version = AgpushVersion();
@@ -33,6 +72,9 @@ Model TrainModel(const std::string& dataset_dir, const TrainOptions& options, co
   h.target = options.target;
   h.features = m.feature_names;
   h.samples = static_cast<std::int64_t>(table.samples.size());
+  std::set<std::string> objects;
+  for (std::size_t r : table.samples) objects.insert(dataset.rows[r].object);
+  h.objects.assign(objects.begin(), objects.end());
   const fs::path meta_path = dataset.layout.root / "dataset.yaml";
   if (fs::exists(meta_path)) {
     const DatasetMeta meta = ReadDatasetMeta(meta_path.string());

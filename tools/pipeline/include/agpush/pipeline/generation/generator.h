@@ -90,4 +90,9 @@ using GenerateCallback = std::function<void(const GenerateProgress&)>;
 GenerateSummary GenerateDataset(const Scenario& scenario, const GenerateOptions& options,
                                 const GenerateCallback& progress = {});
 
+/// One rasteriser thread per worker renders fastest on a loaded machine:
+/// sets that once per process, before the first renderer (Mesa reads it once),
+/// unless a renderer already exists (a test), whose setting then stays.
+void ConfigureRasterizerOnce();
+
 }  // namespace agpush::pipeline

@@ -51,6 +51,7 @@
 #include "agpush/sim/catalogue.h"
 #include "agpush/sim/depth_noise.h"
 #include "agpush/sim/push_simulation.h"
+#include "agpush/sim/segmentation.h"
 
 #include <Eigen/Core>
 
@@ -140,6 +141,18 @@ struct Scenario {
   /// Samples in the scenario: the sum of the pushes, or the mixture's count.
   std::int64_t count() const;
 };
+
+/// What every sample of a scenario shares: the physics and label settings,
+/// the camera (intrinsics and pose in W) and its noise, and the segmentation.
+struct SceneSettings {
+  sim::SimOptions sim;
+  sim::CameraIntrinsics intrinsics;
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  sim::NoiseOptions noise;
+  sim::SegmentationOptions segmentation;
+};
+/// Validated; throws std::invalid_argument naming the bad field.
+SceneSettings SceneSettingsFor(const Scenario& scenario);
 
 /// Loads and validates a scenario file; every object and pose must exist in
 /// its catalogue. Throws std::runtime_error when the file cannot be read and

@@ -4,7 +4,7 @@
 /// `plan-eval` read: what the forest was trained on, then the forest itself.
 ///
 /// Layout (README, "Model files"): a text header of `key: value` lines,
-///   agpush-model: 1                  (this header's format version)
+///   agpush-model: 2                  (this header's format version; 1 had no objects line)
 ///   agpush_version: 0.1.0
 ///   descriptor: agosf-3
 ///   descriptor_fingerprint: v1-1b2c…  (kDescriptorVersion and the FNV-1a of
@@ -14,6 +14,7 @@
 ///   scenario_hash: …                  (the training dataset's identity:
 ///   seed: 1                             ScenarioHash, seed and the number of
 ///   samples: 3000                       training samples; never file times)
+///   objects: book,cookie_pack,…       (the catalogue objects trained on, sorted)
 ///   features: <n>                     (then n lines, one feature name each)
 ///   forest_bytes: <m>
 /// an empty line, then the m bytes of TrainedForest::ToBytes (the forest's
@@ -28,7 +29,7 @@
 
 namespace agpush::pipeline {
 
-constexpr int kModelFileVersion = 1;
+constexpr int kModelFileVersion = 2;
 
 struct ModelHeader {
   std::string agpush_version;
@@ -40,6 +41,7 @@ struct ModelHeader {
   std::string scenario_hash;           ///< of the training dataset ("" for imported data)
   std::uint64_t seed = 0;              ///< the training dataset's generation seed
   std::int64_t samples = 0;            ///< training rows
+  std::vector<std::string> objects;    ///< sorted object names of the training rows; empty from a version-1 file
   bool classification() const { return target == "label"; }
 };
 

@@ -55,9 +55,32 @@ struct Plan {
   double normals_seconds = 0, scoring_seconds = 0;
 };
 
-/// Throws std::invalid_argument for a regression model, a goal that is not
-/// one of the model's classes (naming them), a fingerprint mismatch
-/// (CheckModelMatchesBuild), bad options, or a cloud no candidate line meets.
+/// Every candidate of the cloud, described and scored, in generation order
+/// (plan-eval ranks one set for several goals).
+struct ScoredCandidates {
+  std::vector<PushCandidate> candidates;
+  double normals_seconds = 0, scoring_seconds = 0;
+};
+
+/// Throws std::invalid_argument for a regression model, a fingerprint
+/// mismatch (CheckModelMatchesBuild), bad options, or a cloud no candidate
+/// line meets.
+ScoredCandidates ScorePushCandidates(const Model& model, const std::string& model_path,
+                                     const features::ObjectCloud& cloud, const PlanOptions& options = {});
+
+/// Throws std::invalid_argument naming the file for a regression model.
+void CheckClassificationModel(const Model& model, const std::string& model_path);
+
+/// The goal's class index in the model; throws std::invalid_argument for a
+/// goal that is not one of its classes, naming them.
+int GoalClassIndex(const Model& model, const std::string& goal);
+
+/// The candidates ranked by the goal class's probability, highest first,
+/// ties by generation order.
+Plan RankCandidates(ScoredCandidates scored, int goal);
+
+/// ScorePushCandidates, then RankCandidates for the goal; throws as they do
+/// (the goal is checked first).
 Plan PlanPush(const Model& model, const std::string& model_path, const features::ObjectCloud& cloud,
               const std::string& goal, const PlanOptions& options = {});
 

@@ -24,6 +24,9 @@ struct TrainOptions {
   learning::ForestOptions forest;
   FeatureTableOptions features;
   std::uint64_t seed = 1;              ///< the forest's seed
+  /// Objects whose samples are left out (plan-eval on objects never seen);
+  /// each must occur in the dataset.
+  std::vector<std::string> exclude_objects;
   void Validate() const;               ///< throws std::invalid_argument naming the field
 };
 
