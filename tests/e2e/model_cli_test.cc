@@ -80,5 +80,49 @@ TEST(ModelCli, BadInputExitsOneNamingTheProblem) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/m"));
 }
 
+// plan-eval closes the loop on a generated dataset; every refusal exits 1
+// naming the problem and writes nothing.
+TEST(ModelCli, PlanEvalReportsEveryGoalAndRefusesWhatItCannotEvaluate) {
+  const std::string dir = test::MakeScratchDir();
+  const std::string scenario = dir + "/two_boxes.yaml";
+  base::WriteFileAtomically(scenario, "name: two_boxes\nseed: 1\ncatalogue: " + test::SourcePath("assets/objects.yaml") +
+                                          "\nsamples:\n"
+                                          "  - {object: biscuit_box, pose: upright, pushes: {random: 40}}\n"
+                                          "  - {object: cookie_pack, pose: flat, pushes: {random: 40}}\n");
+  ASSERT_EQ(RunCommand(Agpush("generate " + scenario + " --no-depth --out " + dir + "/data")).exit_code, 0);
+  const std::string train = "train --dataset " + dir + "/data --descriptor agsf --trees 40 --no-cache ";
+  ASSERT_EQ(RunCommand(Agpush(train + "--out " + dir + "/m.agmodel")).exit_code, 0);
+  ASSERT_EQ(RunCommand(Agpush(train + "--exclude-object cookie_pack --out " + dir + "/box.agmodel")).exit_code, 0);
+  ASSERT_EQ(RunCommand(Agpush(train + "--target forward_m --out " + dir + "/forward.agmodel")).exit_code, 0);
+
+  const std::string eval = "plan-eval " + scenario + " --trials 2 --candidates 20 ";
+  const auto ok = RunCommand(Agpush(eval + "--model " + dir + "/m.agmodel --goal all --seed 2 --out " + dir + "/pe"));
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  const auto lines = test::Lines(base::ReadTextFile(dir + "/pe/plan-eval.csv", "plan-eval"));
+  EXPECT_EQ(lines[0], "goal,object,trials,planned,planned_lo,planned_hi,random,random_lo,random_hi,oracle,oracle_lo,"
+                      "oracle_hi,oracle_trials,planned_given_oracle,planned_given_oracle_lo,planned_given_oracle_hi");
+  // Per goal: biscuit_box, cookie_pack, all; then a mean row per object.
+  ASSERT_EQ(lines.size(), 1u + 4 * 3 + 3);
+  EXPECT_EQ(lines[3].substr(0, 15), "topple,all,2,0.");
+  EXPECT_EQ(lines.back().substr(0, 11), "mean,all,8,");
+  EXPECT_EQ(test::Lines(base::ReadTextFile(dir + "/pe/plan-eval-trials.csv", "trials")).size(), 1u + 2 * 4);
+  EXPECT_EQ(base::ReadTextFile(dir + "/pe/plan-eval.png", "png").substr(1, 3), "PNG");
+  EXPECT_NE(ok.out.find("rotate_right"), std::string::npos) << ok.out;
+
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--model " + dir + "/m.agmodel --goal all", "seed 1 is the seed " + dir + "/m.agmodel was trained with"},
+      {"--model " + dir + "/m.agmodel --goal roll --seed 2", "goal 'roll' is not one of the model's classes"},
+      {"--model " + dir + "/box.agmodel --goal all --seed 2", "was never trained on cookie_pack (it knows biscuit_box)"},
+      {"--model " + dir + "/forward.agmodel --goal all --seed 2", "a regression model (forward_m) cannot plan"},
+      {"--model " + dir + "/m.agmodel --goal all --seed 2 --trials 81", "has 80 samples, fewer than the 81 trials"},
+  };
+  for (const auto& [args, message] : cases) {
+    const auto r = RunCommand(Agpush(eval + args + " --out " + dir + "/refused"));
+    EXPECT_EQ(r.exit_code, 1) << args;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << "\n" << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/refused"));
+}
+
 }  // namespace
 }  // namespace agpush
