@@ -2,6 +2,7 @@ add_subdirectory(pipeline)
 
 # The CLI: main.cc dispatches to one thin file per subcommand.
 add_library(agpush_cli STATIC
+  agpush/cloud_file.cc
   agpush/command.cc
   agpush/compare.cc
   agpush/describe.cc

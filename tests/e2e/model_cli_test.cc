@@ -55,6 +55,31 @@ TEST(ModelCli, TrainThenPredictADatasetACloudAndAPlannedPush) {
                                      " --push 0,0,5,0,1"));
   EXPECT_EQ(far.exit_code, 1);
   EXPECT_NE(far.err.find("more than max_explicit_contact_offset"), std::string::npos) << far.err;
+
+  // A push without a direction, and a cloud too small to describe, for
+  // predict and plan alike: exit 1, the file or value named, nothing written.
+  const std::string tiny = dir + "/tiny.pcd";
+  base::WriteFileAtomically(tiny, "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+                                  "WIDTH 2\nHEIGHT 1\nVIEWPOINT 0 0 0.6 1 0 0 0\nPOINTS 2\nDATA ascii\n0 0.7 0.01\n"
+                                  "0.01 0.7 0.02\n");
+  const std::string model = " --model " + dir + "/m.agmodel";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"predict" + model + " --cloud " + test_set.Cloud(2).string() + " --push 0,0.7,0.05,0,0 --out " + dir + "/no.csv",
+       "the planned direction (0, 0) is not a horizontal direction"},
+      {"predict" + model + " --cloud " + tiny + " --push 0,0.7,0.01,0,1 --out " + dir + "/no.csv",
+       tiny + ": the cloud has 2 points; describing it needs at least k = 9"},
+      {"plan" + model + " --cloud " + tiny + " --goal topple --out " + dir + "/no-plan",
+       tiny + ": the cloud has 2 points; describing it needs at least k = 9"},
+      {"plan" + model + " --cloud " + test_set.Cloud(2).string() + " --goal roll --out " + dir + "/no-plan",
+       "plan: goal 'roll' is not one of the model's classes (topple, translate, rotate_left, rotate_right)"},
+  };
+  for (const auto& [args, message] : cases) {
+    const auto r = RunCommand(Agpush(args));
+    EXPECT_EQ(r.exit_code, 1) << args;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << "\n" << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/no.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/no-plan"));
 }
 
 TEST(ModelCli, BadInputExitsOneNamingTheProblem) {

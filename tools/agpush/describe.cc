@@ -1,3 +1,4 @@
+#include "agpush/cloud_file.h"
 #include "agpush/command.h"
 #include "agpush/subcommands.h"
 
@@ -54,7 +55,7 @@ int RunDescribe(const std::vector<std::string>& argv) {
   Command::Require(descriptors_option);
   const auto specs = features::ParseDescriptorList(descriptors);
   Command::Require(app.get_option("--cloud"));
-  const features::ObjectCloud cloud = features::LoadObjectCloud(cloud_path);
+  const features::ObjectCloud cloud = LoadCloudToDescribe(cloud_path);
   Command::Require(app.get_option("--trajectory"));
   const features::Trajectory trajectory = features::LoadTrajectoryCsv(trajectory_path);
   std::optional<Eigen::Vector3d> contact;

@@ -1,3 +1,4 @@
+#include "agpush/cloud_file.h"
 #include "agpush/command.h"
 #include "agpush/subcommands.h"
 
@@ -36,7 +37,7 @@ int RunPlan(const std::vector<std::string>& argv) {
   Command::Require(goal_option);
   const pipeline::PlanOptions options = pipeline::PlanOptions::ForCandidates(candidates);
   const pipeline::Model model = pipeline::LoadModel(model_path);
-  const features::ObjectCloud cloud = features::LoadObjectCloud(cloud_path);
+  const features::ObjectCloud cloud = LoadCloudToDescribe(cloud_path);
   const pipeline::Plan plan = pipeline::PlanPush(model, model_path, cloud, goal, options);
   std::error_code ec;
   std::filesystem::create_directories(out, ec);

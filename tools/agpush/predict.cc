@@ -1,3 +1,4 @@
+#include "agpush/cloud_file.h"
 #include "agpush/command.h"
 #include "agpush/evaluation_args.h"
 #include "agpush/subcommands.h"
@@ -64,7 +65,7 @@ int RunPredict(const std::vector<std::string>& argv) {
     features.cache_dir = no_cache ? "" : cache_option->count() ? cache : DefaultCacheDir();
     p = pipeline::PredictDataset(model, model_path, dataset, features);
   } else {
-    const features::ObjectCloud cloud = features::LoadObjectCloud(cloud_path);
+    const features::ObjectCloud cloud = LoadCloudToDescribe(cloud_path);
     const features::DescriptorOptions options;
     features::DescriptorInput input;
     if (trajectory_option->count()) {
