@@ -119,3 +119,29 @@ objects:
     spinning_friction: 0.001
     poses:
       - {name: upright, rpy_deg: [0, 0, 0], can_topple: true}
+      # On its side, its axis along x: a push along +y rolls it.
+      - {name: lying, rpy_deg: [0, 90, 0], can_topple: false}
+
+  # Round objects for the optional `roll` outcome (scenarios/round.yaml;
+  # meshes from assets/tools/make_meshes.py). Rolling friction [m] stops a
+  # roll within a few centimetres, as a cloth-covered table does.
+  - name: cylinder
+    visual_mesh: meshes/cylinder.obj
+    mass: 0.35
+    friction: 0.5
+    restitution: 0.1
+    rolling_friction: 0.001
+    spinning_friction: 0.001
+    poses:
+      - {name: upright, rpy_deg: [0, 0, 0], can_topple: true}
+      - {name: lying, rpy_deg: [0, 90, 0], can_topple: false}
+
+  - name: ball
+    visual_mesh: meshes/ball.obj
+    mass: 0.058
+    friction: 0.5
+    restitution: 0.3
+    rolling_friction: 0.001
+    spinning_friction: 0.001
+    poses:
+      - {name: resting, rpy_deg: [0, 0, 0], can_topple: false}

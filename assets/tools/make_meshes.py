@@ -209,6 +209,23 @@ def yoghurt_bottle_collision():
     return [revolve("bottle_hull", [(k * r, z) for r, z in outline], n)]
 
 
+def cylinder():
+    """A can-sized cylinder, 32 sides: lying on its side it rolls."""
+    r, h = 0.033, 0.10
+    return [revolve("cylinder", [(0, 0), (r, 0), (r, h), (0, h)], 32)]
+
+
+def ball():
+    """A ball of radius 0.034 m (a tennis ball's), 16 bands of 24 segments."""
+    r, bands = 0.034, 16
+    profile = [(0.0, 0.0)]
+    for k in range(1, bands):
+        a = math.pi * k / bands
+        profile.append((r * math.sin(a), r - r * math.cos(a)))
+    profile.append((0.0, 2 * r))
+    return [revolve("ball", profile, 24)]
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
     write_obj("book.obj", [box("book", 0.24, 0.17, 0.03)], "Hardback book, 0.24 x 0.17 x 0.03 m, lying flat.")
@@ -226,6 +243,8 @@ def main():
     write_obj("coffee_cup_collision.obj", cup_collision(),
               "Convex pieces of the coffee mug for collision: bevelled base, %d wall segments, 4 handle segments.\n"
               "Each 'o' object is one convex piece." % CUP_WALL_PIECES)
+    write_obj("cylinder.obj", cylinder(), "Cylinder, diameter 0.066 m, height 0.10 m, 32 sides (a can's size).")
+    write_obj("ball.obj", ball(), "Ball, diameter 0.068 m (a tennis ball's), 16 bands of 24 segments.")
 
 
 if __name__ == "__main__":

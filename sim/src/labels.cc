@@ -12,10 +12,11 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
-constexpr base::EnumTable<Label, 5> kLabelNames = {{{Label::kTopple, "topple"},
+constexpr base::EnumTable<Label, 6> kLabelNames = {{{Label::kTopple, "topple"},
                                                     {Label::kTranslate, "translate"},
                                                     {Label::kRotateLeft, "rotate_left"},
                                                     {Label::kRotateRight, "rotate_right"},
+                                                    {Label::kRoll, "roll"},
                                                     {Label::kUnknown, "unknown"}}};
 
 constexpr base::EnumTable<SampleStatus, 2> kStatusNames = {{{SampleStatus::kValid, "valid"},
@@ -84,16 +85,30 @@ InvalidReason InvalidReasonFromString(const std::string& name) {
   return base::EnumFromString(kReasonNames, name, "invalid reason");
 }
 
+bool LabelThresholds::rolls() const { return std::find(classes.begin(), classes.end(), Label::kRoll) != classes.end(); }
+
 void LabelThresholds::Validate() const {
-  if (!(topple_tilt_deg > 0 && topple_tilt_deg < 180))
-    throw std::invalid_argument("label thresholds: topple_tilt_deg must be in (0, 180), got " + base::FormatG9(topple_tilt_deg));
-  if (!(rest_face_tilt_deg > 0 && rest_face_tilt_deg <= topple_tilt_deg))
-    throw std::invalid_argument("label thresholds: rest_face_tilt_deg must be in (0, topple_tilt_deg], got " +
-                                base::FormatG9(rest_face_tilt_deg));
+  const std::string w = "label thresholds: ";
+  if (!(rest_face_tilt_deg > 0 && rest_face_tilt_deg < 180))
+    throw std::invalid_argument(w + "rest_face_tilt_deg must be in (0, 180), got " + base::FormatG9(rest_face_tilt_deg));
   if (!(rotate_yaw_deg > 0 && rotate_yaw_deg < 180))
-    throw std::invalid_argument("label thresholds: rotate_yaw_deg must be in (0, 180), got " + base::FormatG9(rotate_yaw_deg));
+    throw std::invalid_argument(w + "rotate_yaw_deg must be in (0, 180), got " + base::FormatG9(rotate_yaw_deg));
   if (!(min_translation > 0 && std::isfinite(min_translation)))
-    throw std::invalid_argument("label thresholds: min_translation must be > 0, got " + base::FormatG9(min_translation));
+    throw std::invalid_argument(w + "min_translation must be > 0, got " + base::FormatG9(min_translation));
+  if (!(roll_deg > 0 && std::isfinite(roll_deg)))
+    throw std::invalid_argument(w + "roll_deg must be > 0, got " + base::FormatG9(roll_deg));
+  if (!(roll_height_tolerance > 0 && std::isfinite(roll_height_tolerance)))
+    throw std::invalid_argument(w + "roll_height_tolerance must be > 0, got " + base::FormatG9(roll_height_tolerance));
+  for (Label required : PaperLabelOrder()) {
+    if (std::find(classes.begin(), classes.end(), required) == classes.end())
+      throw std::invalid_argument(w + "classes must hold topple, translate, rotate_left and rotate_right (and may add "
+                                  "roll); " + ToString(required) + " is missing");
+  }
+  for (std::size_t i = 0; i < classes.size(); ++i) {
+    if (classes[i] == Label::kUnknown || std::count(classes.begin(), classes.end(), classes[i]) > 1)
+      throw std::invalid_argument(w + "classes may hold only topple, translate, rotate_left, rotate_right and roll, "
+                                  "each once; got " + ToString(classes[i]) + " at " + std::to_string(i));
+  }
 }
 
 double TiltDeg(const Eigen::Quaterniond& q_WO_start, const Eigen::Quaterniond& q_WO_end) {
@@ -111,6 +126,11 @@ double YawChangeDeg(const Eigen::Quaterniond& q_WO_start, const Eigen::Quaternio
   return angle;
 }
 
+Eigen::Vector2d HorizontalTurnDeg(const Eigen::Quaterniond& q_WO_start, const Eigen::Quaterniond& q_WO_end) {
+  const Eigen::AngleAxisd turn((q_WO_end * q_WO_start.conjugate()).normalized());
+  return (turn.angle() * kRadToDeg) * turn.axis().head<2>();
+}
+
 Motion MeasureMotion(const Eigen::Isometry3d& X_WO_start, const Eigen::Isometry3d& X_WO_end,
                      const Eigen::Vector3d& push_direction_W) {
   const Eigen::Vector2d horizontal = push_direction_W.head<2>();
@@ -123,6 +143,8 @@ Motion MeasureMotion(const Eigen::Isometry3d& X_WO_start, const Eigen::Isometry3
   m.yaw_change_deg = YawChangeDeg(q_start, q_end);
   m.tilt_deg = TiltDeg(q_start, q_end);
   m.max_tilt_deg = m.tilt_deg;
+  m.roll_deg = HorizontalTurnDeg(q_start, q_end).norm();
+  m.max_height_change_m = std::abs(m.displacement_W.z());
   m.travel_m = m.displacement_W.head<2>().norm();
   return m;
 }
@@ -132,7 +154,10 @@ LabelResult LabelMotion(const Motion& motion, const LabelThresholds& thresholds)
   LabelResult r;
   r.status = SampleStatus::kValid;
   r.reason = InvalidReason::kNone;
-  if (motion.max_tilt_deg >= thresholds.topple_tilt_deg || motion.tilt_deg >= thresholds.rest_face_tilt_deg) {
+  if (thresholds.rolls() && motion.roll_deg >= thresholds.roll_deg &&
+      motion.max_height_change_m <= thresholds.roll_height_tolerance) {
+    r.label = Label::kRoll;
+  } else if (motion.tilt_deg >= thresholds.rest_face_tilt_deg) {
     r.label = Label::kTopple;
   } else if (motion.yaw_change_deg >= thresholds.rotate_yaw_deg) {
     r.label = Label::kRotateLeft;

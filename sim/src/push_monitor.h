@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include <cmath>
 #include <deque>
 
 namespace agpush::sim::detail {
@@ -24,7 +25,7 @@ class Monitor {
  public:
   Monitor(const SimOptions& options, const Eigen::Isometry3d& X_WO_reference)
       : options_(options), q_reference_(X_WO_reference.linear()), q_last_(q_reference_),
-        p_last_(X_WO_reference.translation()) {}
+        p_reference_(X_WO_reference.translation()), p_last_(p_reference_) {}
 
   // kNone while all is well, else the invalid reason.
   InvalidReason Check(const PhysicsWorld& world) const {
@@ -39,11 +40,14 @@ class Monitor {
     return InvalidReason::kNone;
   }
 
-  // Accumulates yaw, tilt and travel relative to the reference pose.
+  // Accumulates yaw, tilt, roll, height change and travel relative to the
+  // reference pose.
   void Track(const Eigen::Isometry3d& X_WO) {
     const Eigen::Quaterniond q(X_WO.linear());
     yaw_deg_ += YawChangeDeg(q_last_, q);
+    roll_deg_W_ += HorizontalTurnDeg(q_last_, q);
     max_tilt_deg_ = std::max(max_tilt_deg_, TiltDeg(q_reference_, q));
+    max_height_change_m_ = std::max(max_height_change_m_, std::abs(X_WO.translation().z() - p_reference_.z()));
     travel_m_ += (X_WO.translation() - p_last_).head<2>().norm();
     q_last_ = q;
     p_last_ = X_WO.translation();
@@ -84,13 +88,16 @@ class Monitor {
 
   double yaw_deg() const { return yaw_deg_; }
   double max_tilt_deg() const { return max_tilt_deg_; }
+  double roll_deg() const { return roll_deg_W_.norm(); }
+  double max_height_change_m() const { return max_height_change_m_; }
   double travel_m() const { return travel_m_; }
 
  private:
   const SimOptions& options_;
   Eigen::Quaterniond q_reference_, q_last_;
-  Eigen::Vector3d p_last_;
-  double yaw_deg_ = 0, max_tilt_deg_ = 0, travel_m_ = 0;
+  Eigen::Vector3d p_reference_, p_last_;
+  double yaw_deg_ = 0, max_tilt_deg_ = 0, max_height_change_m_ = 0, travel_m_ = 0;
+  Eigen::Vector2d roll_deg_W_ = Eigen::Vector2d::Zero();  // summed horizontal turn vectors
   std::deque<Eigen::Isometry3d> window_;
 };
 

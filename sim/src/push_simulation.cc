@@ -262,12 +262,16 @@ InvalidReason SettleAfterPush(const ObjectModel& model, const SimOptions& option
   Motion m = MeasureMotion(out.X_WO_settled, out.X_WO_final, out.push_direction_W);
   m.yaw_change_deg = st->motion->yaw_deg();
   m.max_tilt_deg = std::max(st->motion->max_tilt_deg(), m.tilt_deg);
+  m.roll_deg = st->motion->roll_deg();
+  m.max_height_change_m = std::max(st->motion->max_height_change_m(), m.max_height_change_m);
   m.travel_m = st->motion->travel_m();
   out.displacement_W = m.displacement_W;
   out.forward_m = m.forward_m;
   out.yaw_change_deg = m.yaw_change_deg;
   out.tilt_deg = m.tilt_deg;
   out.max_tilt_deg = m.max_tilt_deg;
+  out.roll_deg = m.roll_deg;
+  out.max_height_change_m = m.max_height_change_m;
   out.travel_m = m.travel_m;
   return settled ? InvalidReason::kNone : InvalidReason::kNotSettled;
 }
@@ -280,6 +284,8 @@ Motion MeasuredMotion(const PushOutcome& out) {
   m.yaw_change_deg = out.yaw_change_deg;
   m.tilt_deg = out.tilt_deg;
   m.max_tilt_deg = out.max_tilt_deg;
+  m.roll_deg = out.roll_deg;
+  m.max_height_change_m = out.max_height_change_m;
   m.travel_m = out.travel_m;
   return m;
 }

@@ -42,6 +42,8 @@ TEST(Sweep, ShippedSweepsLoad) {
 TEST(Sweep, BadSweepFilesNameLineAndKey) {
   EXPECT_EQ(ErrorOf("name: s\n" + kScenario + "grid: {depth: [1, 2]}\n").rfind("s.yaml:3: unknown key 'depth' in grid", 0), 0u);
   EXPECT_EQ(ErrorOf("name: s\n" + kScenario + "grid: {}\n"), "s.yaml:3: grid: no axis: the sweep has no cell");
+  EXPECT_EQ(ErrorOf("name: s\n" + kScenario + "grid: {labels.topple_tilt_deg: [40, 50]}\n"),
+            std::string("s.yaml:3: grid: ") + kRetiredToppleTilt);
   EXPECT_EQ(ErrorOf("name: s\n" + kScenario + "grid: {noise.scale: []}\n"),
             "s.yaml:3: grid: noise.scale must be a non-empty list of values");
   EXPECT_NE(ErrorOf("name: s\n" + kScenario + "grid: {descriptors: [agosf-9]}\n").find("octree depth must be in 1..8"),

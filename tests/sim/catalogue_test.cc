@@ -41,7 +41,7 @@ TEST(Catalogue, LoadsTheRepositoryCatalogue) {
   for (const auto& o : c.objects) names.push_back(o.name);
   EXPECT_EQ(names, (std::vector<std::string>{"book", "marshmallow_box", "cookie_pack", "biscuit_box", "yoghurt_bottle",
                                              "coffee_cup", "ycb_cracker_box", "ycb_gelatin_box", "ycb_mustard_bottle",
-                                             "ycb_tomato_soup_can"}));
+                                             "ycb_tomato_soup_can", "cylinder", "ball"}));
   const ObjectSpec& book = c.Find("book");
   EXPECT_EQ(book.mass, 0.5);
   EXPECT_EQ(book.friction, 0.35);

@@ -266,6 +266,88 @@ TEST(PushSimulation, TallUprightBoxesToppleTranslateAndRotate) {
   }
 }
 
+// A rocker: half a cylinder (radius 5 cm, 10 cm long along x) lying on its
+// curved side with its flat face up, so that its centre of mass sits 2.1 cm
+// below the axis and any tilt short of 90° rights it again.
+ObjectModel Rocker() {
+  constexpr double kR = 0.05, kL = 0.1;
+  constexpr int kArc = 24;
+  TriangleMesh mesh;
+  for (double x : {-kL / 2, kL / 2}) {
+    for (int i = 0; i <= kArc; ++i) {
+      const double a = M_PI + M_PI * i / kArc;  // from (y = -r, z = r) down to z = 0 and up to (y = r, z = r)
+      mesh.vertices.push_back({x, kR * std::cos(a), kR + kR * std::sin(a)});
+    }
+  }
+  const int n = kArc + 1;
+  for (int i = 1; i + 1 < n; ++i) {  // end caps, fanned from the first arc point
+    mesh.triangles.push_back({0, i + 1, i});
+    mesh.triangles.push_back({n, n + i, n + i + 1});
+  }
+  for (int i = 0; i + 1 < n; ++i) {  // the curved side
+    mesh.triangles.push_back({i, i + 1, n + i + 1});
+    mesh.triangles.push_back({i, n + i + 1, n + i});
+  }
+  mesh.triangles.push_back({n - 1, 0, n});  // the flat top
+  mesh.triangles.push_back({n - 1, n, 2 * n - 1});
+  ObjectSpec spec;
+  spec.name = "rocker";
+  spec.mass = 0.3;
+  spec.friction = 0.5;
+  spec.restitution = 0.1;
+  spec.rolling_friction = 0.001;
+  spec.poses = {RestingPose{"rocking", Eigen::Quaterniond::Identity(), true}};
+  ObjectMeshes meshes;
+  meshes.collision_parts = {mesh};
+  meshes.visual = mesh;
+  return BuildObjectModel(spec, meshes, 1.0, spec.mass);
+}
+
+// Pushed high across its axis, the rocker rocks far past 45° and falls back
+// onto its curved side: no topple, whatever the peak (the old rule counted
+// any instant past 45°).
+TEST(PushSimulation, ARockerThatRocksFarAndFallsBackIsNoTopple) {
+  const ObjectModel rocker = Rocker();
+  PushSetup s = MakeSetup("rocking", PushCategory::kNone);
+  s.start_xy = Eigen::Vector2d(0, 0.7);
+  s.line = ExplicitLine{Eigen::Vector3d(0, 0.65, 0.045), Eigen::Vector3d::UnitY()};
+  s.distance_past_contact = 0.05;
+  SimOptions options;
+  PushOutcome o = SimulatePush(rocker, s, options);
+  EXPECT_GT(o.max_tilt_deg, 55) << Describe(o);  // past the old 45° rule
+  EXPECT_LT(o.tilt_deg, 5) << Describe(o);       // back on its curved side
+  // Neither turned nor moved 2 cm: no rule applies, whatever the rocking.
+  EXPECT_EQ(ToString(o.reason), "no_effect") << Describe(o);
+  EXPECT_EQ(o.label, Label::kUnknown);
+  // Rocking to and fro is no roll either: its net horizontal turn is its rest tilt.
+  EXPECT_NEAR(o.roll_deg, o.tilt_deg, 1.0);
+  options.labels.classes.push_back(Label::kRoll);
+  o = SimulatePush(rocker, s, options);
+  EXPECT_EQ(ToString(o.reason), "no_effect") << Describe(o);
+}
+
+// A lying cylinder pushed at its middle rolls away; with roll among the
+// classes that is a roll, otherwise a topple (it rests on another facet). An
+// upright one pushed high tips over, which is never a roll: its centre of
+// mass drops.
+TEST(PushSimulation, ALyingCylinderRollsAndAToppledOneDoesNot) {
+  const ObjectModel& cylinder = Model("cylinder");
+  SimOptions paper, round;
+  round.labels.classes.push_back(Label::kRoll);
+  PushSetup lying = MakeSetup("lying", PushCategory::kCentre);
+  PushOutcome o = SimulatePush(cylinder, lying, round);
+  ASSERT_EQ(o.label, Label::kRoll) << Describe(o);
+  // It turned about its axis (x) by more than 90°, as far as it rolled:
+  // travel / radius, give or take the sliding at the start.
+  EXPECT_GT(o.roll_deg, 90);
+  EXPECT_NEAR(o.roll_deg, o.travel_m / 0.033 * 180 / M_PI, 0.25 * o.roll_deg);
+  EXPECT_LT(o.max_height_change_m, 0.005);
+  EXPECT_EQ(SimulatePush(cylinder, lying, paper).label, Label::kTopple);
+  const PushOutcome tipped = SimulatePush(cylinder, MakeSetup("upright", PushCategory::kTop), round);
+  EXPECT_EQ(tipped.label, Label::kTopple) << Describe(tipped);
+  EXPECT_GT(tipped.max_height_change_m, 0.01);
+}
+
 TEST(PushSimulation, FlatBookNeverTopples) {
   const SimOptions options;
   const ObjectModel& book = Model("book");
@@ -509,7 +591,7 @@ TEST(PushSimulation, BadSetupAndOptionsAreErrors) {
   EXPECT_THROW_MESSAGE(SimulatePush(box, MakeSetup("upright", PushCategory::kCentre), o), std::invalid_argument,
                        "sim options: record_rate_hz must divide the step rate 1/time_step, got 70");
   o = SimOptions{};
-  o.labels.topple_tilt_deg = 200;
+  o.labels.rest_face_tilt_deg = 200;
   EXPECT_THROW(SimulatePush(box, MakeSetup("upright", PushCategory::kCentre), o), std::invalid_argument);
 }
 

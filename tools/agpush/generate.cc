@@ -21,8 +21,10 @@ const char* kHelp =
 
 std::string LabelCounts(const pipeline::GenerateProgress& p) {
   std::string s;
-  for (std::size_t c = 0; c < p.labels.size(); ++c)
+  for (std::size_t c = 0; c < p.labels.size(); ++c) {
+    if (c >= sim::PaperLabelOrder().size() && p.labels[c] == 0) continue;  // roll only when it occurs
     s += sim::ToString(sim::ClassLabels()[c]) + " " + std::to_string(p.labels[c]) + " ";
+  }
   return s + "invalid " + std::to_string(p.invalid);
 }
 

@@ -16,16 +16,22 @@ std::vector<test::SmallSample> Four() { return {{"topple"}, {"translate", 0.2}, 
 TEST(DatasetInspect, CountsObjectsLabelsAndReasons) {
   const std::string dir = test::MakeScratchDir();
   test::WriteSmallDataset(dir, Four());
-  const InspectReport r = InspectDataset(dir);
+  InspectReport r = InspectDataset(dir);
   EXPECT_TRUE(r.ok()) << r.problems.front();
   EXPECT_EQ(r.rows, 4);
   EXPECT_EQ(r.valid, 3);
   EXPECT_EQ(r.invalid_reasons.at("no_effect"), 1);
-  EXPECT_EQ(r.matrix.at("milk"), (std::vector<std::int64_t>{1, 1, 1, 0}));
+  EXPECT_EQ(r.matrix.at("milk"), (std::vector<std::int64_t>{1, 1, 1, 0, 0}));  // ... rotate_right, roll
   const std::string text = FormatInspectReport(r);
   EXPECT_NE(text.find("milk                         1       1         1          0       3"), std::string::npos) << text;
   EXPECT_NE(text.find("  no_effect            1"), std::string::npos);
   EXPECT_NE(text.find("dataset OK"), std::string::npos);
+  EXPECT_EQ(text.find("roll"), std::string::npos) << "no sample rolled: Table I's four columns only\n" << text;
+  // A dataset with a roll shows its column.
+  r.matrix.at("milk")[4] = 2;
+  EXPECT_NE(FormatInspectReport(r).find("milk                         1       1         1          0       2       5"),
+            std::string::npos)
+      << FormatInspectReport(r);
 }
 
 TEST(DatasetInspect, ReportsEveryKindOfProblem) {

@@ -38,7 +38,7 @@ TEST(Generator, ProgressCountsEverySampleAndLabel) {
   EXPECT_GE(calls, 1);
   EXPECT_EQ(last.done, 9);
   EXPECT_EQ(last.total, 9);
-  std::vector<std::int64_t> labels(4, 0);
+  std::vector<std::int64_t> labels(5, 0);  // ClassLabels(): the paper's four and roll, which smoke never enables
   for (const auto& row : ReadSamplesCsv(out + "/samples.csv")) {
     const char* names[] = {"topple", "translate", "rotate_left", "rotate_right"};
     for (int c = 0; c < 4; ++c) labels[static_cast<std::size_t>(c)] += row.valid() && sim::ToString(row.label) == names[c];

@@ -57,7 +57,7 @@ TEST(ImportReal, RebuildsTheCommittedFixture) {
 TEST(ImportReal, BadManifestsNameLineAndKey) {
   const std::string head = "name: t\nsamples:\n";
   EXPECT_EQ(ErrorOf(head + "  - {cloud: c.pcd, trajectory: t.csv, object: o, label: spin}\n"),
-            "m.yaml:3: samples[0]: label must be topple, translate, rotate_left or rotate_right, got 'spin'");
+            "m.yaml:3: samples[0]: label must be topple, translate, rotate_left, rotate_right or roll, got 'spin'");
   // `random` is how simulated pushes are drawn, not a category of a recorded one.
   EXPECT_EQ(ErrorOf(head + "  - {cloud: c.pcd, trajectory: t.csv, object: o, label: topple, push_category: random}\n"),
             "m.yaml:3: samples[0]: push_category must be top, bottom, left, right or centre, got 'random'");

@@ -168,6 +168,23 @@ TEST(Scenario, ResolvedYamlRoundTrips) {
   EXPECT_NE(ScenarioHash(s), hash);
 }
 
+// Roll is opt-in: the round scenario enables it and writes it into the
+// resolved YAML; the paper's resolved YAML has no trace of it.
+TEST(Scenario, RollIsAClassOnlyWhereAScenarioAsksForIt) {
+  const Scenario round = LoadScenario(test::SourcePath("scenarios/round.yaml"));
+  EXPECT_TRUE(round.labels.rolls());
+  EXPECT_EQ(round.labels.roll_deg, 90);
+  const std::string yaml = ResolvedScenarioYaml(round);
+  EXPECT_NE(yaml.find("  classes:\n    - topple\n    - translate\n    - rotate_left\n    - rotate_right\n    - roll\n"
+                      "  roll_deg: 90\n  roll_height_tolerance: 0.005\n"),
+            std::string::npos)
+      << yaml;
+  EXPECT_EQ(ParseScenario(yaml, "resolved", ".").labels.classes, round.labels.classes);
+  const Scenario paper = LoadScenario(test::SourcePath("scenarios/paper.yaml"));
+  EXPECT_FALSE(paper.labels.rolls());
+  EXPECT_EQ(ResolvedScenarioYaml(paper).find("roll"), std::string::npos);
+}
+
 TEST(Scenario, BadFilesAreErrorsNamingLineAndKey) {
   const std::string groups = "samples:\n  - {object: book, pose: flat, pushes: {centre: 2}}\n";
   EXPECT_EQ(ErrorOf(groups + "colour: red\n"),
@@ -175,7 +192,8 @@ TEST(Scenario, BadFilesAreErrorsNamingLineAndKey) {
             "start, push, physics, labels, randomisation, camera, noise)");
   EXPECT_EQ(ErrorOf("samples:\n  - {object: sofa, pose: flat, pushes: {centre: 2}}\n"),
             "t.yaml:4: samples[0]: unknown object 'sofa' (known: book, marshmallow_box, cookie_pack, biscuit_box, "
-            "yoghurt_bottle, coffee_cup, ycb_cracker_box, ycb_gelatin_box, ycb_mustard_bottle, ycb_tomato_soup_can)");
+            "yoghurt_bottle, coffee_cup, ycb_cracker_box, ycb_gelatin_box, ycb_mustard_bottle, ycb_tomato_soup_can, "
+            "cylinder, ball)");
   EXPECT_EQ(ErrorOf("samples:\n  - {object: book, pose: upright, pushes: {centre: 2}}\n"),
             "t.yaml:4: samples[0]: object 'book': unknown pose 'upright' (known: flat)");
   EXPECT_NE(ErrorOf("samples:\n  - {object: book, pose: flat, pushes: {middle: 2}}\n").find("t.yaml:4: samples[0]: pushes:"),
@@ -190,6 +208,13 @@ TEST(Scenario, BadFilesAreErrorsNamingLineAndKey) {
   EXPECT_EQ(ErrorOf("samples:\n  - {object: book, pose: flat, pushes: {centre: 0}}\n"),
             "t.yaml:1: the scenario generates no sample");
   EXPECT_EQ(ErrorOf(groups + "seed: -3\n"), "t.yaml:5: the scenario: seed: '-3' is not an integer");
+  EXPECT_EQ(ErrorOf(groups + "labels: {topple_tilt_deg: 45}\n"), std::string("t.yaml:5: ") + kRetiredToppleTilt);
+  EXPECT_EQ(ErrorOf(groups + "labels: {classes: [topple, translate, rotate_left, rotate_right, spin]}\n"),
+            "t.yaml:5: labels: classes: unknown label 'spin' (known: topple, translate, rotate_left, rotate_right, "
+            "roll, unknown)");
+  EXPECT_EQ(ErrorOf(groups + "labels: {classes: [topple, roll]}\n"),
+            "t.yaml:5: labels: label thresholds: classes must hold topple, translate, rotate_left and rotate_right "
+            "(and may add roll); translate is missing");
   EXPECT_THROW_MESSAGE(LoadScenario("/nonexistent/scenario.yaml"), std::runtime_error,
                        "/nonexistent/scenario.yaml: no such scenario file");
 }

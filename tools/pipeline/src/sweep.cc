@@ -31,7 +31,7 @@ namespace {
 const std::vector<std::string> kAxes = {
     "descriptors",       "seed",          "noise.model",           "noise.scale",
     "samples_per_class", "objects",       "randomisation.friction", "randomisation.mass",
-    "randomisation.scale", "labels.topple_tilt_deg", "labels.rest_face_tilt_deg", "labels.rotate_yaw_deg",
+    "randomisation.scale", "labels.rest_face_tilt_deg", "labels.rotate_yaw_deg",
     "labels.min_translation", "trees"};
 
 double Number(const std::string& text) { return std::strtod(text.c_str(), nullptr); }
@@ -95,7 +95,6 @@ Scenario ScenarioFor(const Sweep& s, const Cell& cell) {
     if (axis == "seed") sc.seed = std::stoull(v);
     else if (axis == "noise.model") sc.noise.model = sim::NoiseModelFromString(v);
     else if (axis == "noise.scale") sc.noise.scale = Number(v);
-    else if (axis == "labels.topple_tilt_deg") sc.labels.topple_tilt_deg = Number(v);
     else if (axis == "labels.rest_face_tilt_deg") sc.labels.rest_face_tilt_deg = Number(v);
     else if (axis == "labels.rotate_yaw_deg") sc.labels.rotate_yaw_deg = Number(v);
     else if (axis == "labels.min_translation") sc.labels.min_translation = Number(v);
@@ -306,6 +305,7 @@ Sweep ParseSweep(const std::string& text, const std::string& source, const std::
     }
   }
   const YAML::Node grid = r.Required(root, "grid", "the sweep");
+  if (grid["labels.topple_tilt_deg"]) r.Fail(grid["labels.topple_tilt_deg"], std::string("grid: ") + kRetiredToppleTilt);
   r.CheckKeys(grid, kAxes, "grid");
   if (grid.size() == 0) r.Fail(grid, "grid: no axis: the sweep has no cell");
   SweepAxis descriptors{"descriptors", {"agosf-3"}};

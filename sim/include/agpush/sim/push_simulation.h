@@ -191,6 +191,8 @@ struct PushOutcome {
   double yaw_change_deg = 0;  ///< accumulated, counter-clockwise positive
   double tilt_deg = 0;        ///< final tilt of the settled up axis
   double max_tilt_deg = 0;
+  double roll_deg = 0;        ///< turn about horizontal axes, summed over the steps (labels.h Motion)
+  double max_height_change_m = 0;  ///< largest |centre-of-mass height − its settled height| [m]
   double travel_m = 0;        ///< horizontal path length of the centre of mass [m]
   long steps = 0;             ///< Bullet steps simulated
 };

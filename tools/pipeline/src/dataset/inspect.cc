@@ -100,11 +100,21 @@ InspectReport InspectDataset(const std::string& dir) {
 
 namespace {
 
+// The classes shown: the paper's four always, any other only when it occurs.
+std::vector<std::size_t> ShownClasses(const std::vector<std::int64_t>& total) {
+  std::vector<std::size_t> out;
+  for (std::size_t c = 0; c < total.size(); ++c) {
+    if (c < sim::PaperLabelOrder().size() || total[c] > 0) out.push_back(c);
+  }
+  return out;
+}
+
 // Table I's column headings for the paper's classes, the label itself for
 // any other, each at least 7 wide.
-std::vector<std::pair<std::string, int>> InspectColumns() {
+std::vector<std::pair<std::string, int>> InspectColumns(const std::vector<std::size_t>& shown) {
   std::vector<std::pair<std::string, int>> out;
-  for (sim::Label l : sim::ClassLabels()) {
+  for (std::size_t c : shown) {
+    const sim::Label l = sim::ClassLabels()[c];
     switch (l) {
       case sim::Label::kTopple: out.push_back({"Topple", 7}); break;
       case sim::Label::kTranslate: out.push_back({"Trans.", 7}); break;
@@ -116,16 +126,17 @@ std::vector<std::pair<std::string, int>> InspectColumns() {
   return out;
 }
 
-std::string InspectLine(const std::string& name, const std::vector<std::int64_t>& counts) {
-  const auto columns = InspectColumns();
+std::string InspectLine(const std::string& name, const std::vector<std::int64_t>& counts,
+                        const std::vector<std::size_t>& shown) {
+  const auto columns = InspectColumns(shown);
   char cell[64];
   std::snprintf(cell, sizeof(cell), "%-22s", name.c_str());
   std::string line = cell;
   std::int64_t total = 0;
-  for (std::size_t c = 0; c < columns.size(); ++c) {
-    std::snprintf(cell, sizeof(cell), " %*lld", columns[c].second, static_cast<long long>(counts[c]));
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    std::snprintf(cell, sizeof(cell), " %*lld", columns[k].second, static_cast<long long>(counts[shown[k]]));
     line += cell;
-    total += counts[c];
+    total += counts[shown[k]];
   }
   std::snprintf(cell, sizeof(cell), " %7lld\n", static_cast<long long>(total));
   return line + cell;
@@ -138,18 +149,19 @@ std::string FormatInspectReport(const InspectReport& r) {
   char line[256];
   std::snprintf(line, sizeof(line), "%-22s", "");
   out += line;
-  for (const auto& [heading, width] : InspectColumns()) {
+  std::vector<std::int64_t> total(sim::ClassLabels().size(), 0);
+  for (const auto& object : r.objects) {
+    const auto& m = r.matrix.at(object);
+    for (std::size_t c = 0; c < total.size(); ++c) total[c] += m[c];
+  }
+  const std::vector<std::size_t> shown = ShownClasses(total);
+  for (const auto& [heading, width] : InspectColumns(shown)) {
     std::snprintf(line, sizeof(line), " %*s", width, heading.c_str());
     out += line;
   }
   out += "   Total\n";
-  std::vector<std::int64_t> total(sim::ClassLabels().size(), 0);
-  for (const auto& object : r.objects) {
-    const auto& m = r.matrix.at(object);
-    out += InspectLine(object, m);
-    for (std::size_t c = 0; c < total.size(); ++c) total[c] += m[c];
-  }
-  out += InspectLine("Total", total);
+  for (const auto& object : r.objects) out += InspectLine(object, r.matrix.at(object), shown);
+  out += InspectLine("Total", total, shown);
   out += "\n" + std::to_string(r.rows) + " samples: " + std::to_string(r.valid) + " valid, " + std::to_string(r.invalid) +
          " invalid\n";
   for (const auto& [reason, count] : r.invalid_reasons) {

@@ -25,6 +25,22 @@ using yaml::YamlReader;
 
 namespace {
 
+// labels.classes: a list of label names (LabelThresholds::Validate checks
+// which and how many).
+std::vector<sim::Label> LabelClasses(const YamlReader& r, const YAML::Node& n) {
+  if (!n.IsSequence() || n.size() == 0) r.Fail(n, "labels: classes must be a non-empty list of labels");
+  std::vector<sim::Label> out;
+  for (const YAML::Node& item : n) {
+    try {
+      out.push_back(sim::LabelFromString(r.Scalar<std::string>(item, "labels", "classes")));
+    } catch (const std::invalid_argument& e) {
+      r.Fail(item, std::string("labels: classes: ") + e.what());
+    }
+  }
+  return out;
+}
+
+
 Range ReadRange(const YamlReader& r, const YAML::Node& n, const std::string& context, const std::string& what) {
   if (n.IsScalar()) {
     const double v = r.Number(n, context, what);
@@ -279,8 +295,13 @@ Scenario ParseScenario(const std::string& text, const std::string& source, const
   }
   if (root["labels"]) {
     const YAML::Node n = root["labels"];
-    r.CheckKeys(n, {"topple_tilt_deg", "rest_face_tilt_deg", "rotate_yaw_deg", "min_translation"}, "labels");
-    if (n["topple_tilt_deg"]) s.labels.topple_tilt_deg = r.Number(n["topple_tilt_deg"], "labels", "topple_tilt_deg");
+    if (n["topple_tilt_deg"]) r.Fail(n["topple_tilt_deg"], kRetiredToppleTilt);
+    r.CheckKeys(n, {"rest_face_tilt_deg", "rotate_yaw_deg", "min_translation", "classes", "roll_deg",
+                    "roll_height_tolerance"}, "labels");
+    if (n["classes"]) s.labels.classes = LabelClasses(r, n["classes"]);
+    if (n["roll_deg"]) s.labels.roll_deg = r.Number(n["roll_deg"], "labels", "roll_deg");
+    if (n["roll_height_tolerance"])
+      s.labels.roll_height_tolerance = r.Number(n["roll_height_tolerance"], "labels", "roll_height_tolerance");
     if (n["rest_face_tilt_deg"]) s.labels.rest_face_tilt_deg = r.Number(n["rest_face_tilt_deg"], "labels", "rest_face_tilt_deg");
     if (n["rotate_yaw_deg"]) s.labels.rotate_yaw_deg = r.Number(n["rotate_yaw_deg"], "labels", "rotate_yaw_deg");
     if (n["min_translation"]) s.labels.min_translation = r.Number(n["min_translation"], "labels", "min_translation");
@@ -367,10 +388,16 @@ std::string ResolvedScenarioYaml(const Scenario& s) {
     }
   }
   root["physics"]["time_step"] = Num(s.time_step);
-  root["labels"]["topple_tilt_deg"] = Num(s.labels.topple_tilt_deg);
   root["labels"]["rest_face_tilt_deg"] = Num(s.labels.rest_face_tilt_deg);
   root["labels"]["rotate_yaw_deg"] = Num(s.labels.rotate_yaw_deg);
   root["labels"]["min_translation"] = Num(s.labels.min_translation);
+  if (s.labels.rolls()) {  // only then: the paper's four keep today's resolved text
+    YAML::Node classes(YAML::NodeType::Sequence);
+    for (sim::Label l : s.labels.classes) classes.push_back(sim::ToString(l));
+    root["labels"]["classes"] = classes;
+    root["labels"]["roll_deg"] = Num(s.labels.roll_deg);
+    root["labels"]["roll_height_tolerance"] = Num(s.labels.roll_height_tolerance);
+  }
   root["camera"]["height"] = Num(s.camera.height);
   root["camera"]["look_at_distance"] = Num(s.camera.look_at_distance);
   YAML::Node k;

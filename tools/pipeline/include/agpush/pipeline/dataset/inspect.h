@@ -34,7 +34,7 @@ struct InspectReport {
 InspectReport InspectDataset(const std::string& dir);
 
 /// The object × label matrix in Table I's layout (Topple, Trans., Left Rot.,
-/// Right Rot., Total; a Total row), then the invalid reasons with counts.
+/// Right Rot., then roll only when some sample rolled, Total; a Total row), then the invalid reasons with counts.
 std::string FormatInspectReport(const InspectReport& report);
 
 }  // namespace agpush::pipeline

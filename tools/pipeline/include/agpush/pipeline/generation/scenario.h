@@ -33,7 +33,9 @@
 ///   tracker_jitter: 0.0            # Polhemus-like position noise σ [m]
 ///   tracker_offset: [0, 0, 0]      # sensor − fingertip centre [m]
 /// physics: {time_step: 0.004166666666666667}
-/// labels: {topple_tilt_deg: 45, rest_face_tilt_deg: 20, rotate_yaw_deg: 15, min_translation: 0.02}
+/// labels: {rest_face_tilt_deg: 20, rotate_yaw_deg: 15, min_translation: 0.02}
+///   # optional: classes: [topple, translate, rotate_left, rotate_right, roll], roll_deg: 90,
+///   # roll_height_tolerance: 0.005 (sim/labels.h); topple_tilt_deg is retired (kRetiredToppleTilt)
 /// randomisation:                   # uniform multipliers of the catalogue values
 ///   friction: [1, 1]
 ///   mass: [1, 1]
@@ -153,6 +155,12 @@ struct SceneSettings {
 };
 /// Validated; throws std::invalid_argument naming the bad field.
 SceneSettings SceneSettingsFor(const Scenario& scenario);
+
+/// The error for a scenario or sweep that still sets labels.topple_tilt_deg.
+inline constexpr const char* kRetiredToppleTilt =
+    "labels: topple_tilt_deg was retired: topple now means the object rests on another face (tilted at least "
+    "rest_face_tilt_deg at rest), so a curved object that rocks past 45 degrees and falls back is no topple; "
+    "remove the key";
 
 /// Loads and validates a scenario file; every object and pose must exist in
 /// its catalogue. Throws std::runtime_error when the file cannot be read and
