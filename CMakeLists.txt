@@ -24,6 +24,7 @@ find_package(assimp REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(PNG REQUIRED)  # reading depth PNGs and writing figures (base/png.h)
 # Debian's BulletConfig.cmake has broken relative include paths; pkg-config's
 # file is right. Double precision: poses and contact points are stored as
 # doubles, and float32 rounding at 1 m from the origin is ~0.1 um per step.
@@ -34,7 +35,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # The deflate library of agpush's own depth PNG writer (sim/png_encoder.h):
 # 3-4x zlib's speed at the same size, which libpng cannot use.
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
-find_package(AgpushOpenCV REQUIRED COMPONENTS core imgproc imgcodecs ml)
+find_package(AgpushOpenCV REQUIRED COMPONENTS core imgproc imgcodecs ml)  # imgcodecs: tests and benchmarks only
 
 add_subdirectory(tools/base)
 add_subdirectory(tools/yaml)

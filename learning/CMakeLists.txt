@@ -16,4 +16,4 @@ agpush_add_library(learning SOURCES
 # figure_drawing.h, which figure code includes from targets that link OpenCV.
 target_link_libraries(agpush_learning
   PUBLIC agpush::base Eigen3::Eigen
-  PRIVATE agpush_opencv::ml agpush_opencv::imgcodecs agpush_opencv::imgproc agpush_opencv::core Threads::Threads)
+  PRIVATE agpush_opencv::ml agpush_opencv::imgproc agpush_opencv::core Threads::Threads)

@@ -28,4 +28,4 @@ agpush_add_library(sim SOURCES
 # catalogue is read in catalogue.cc and no public header exposes YAML.
 target_link_libraries(agpush_sim
   PUBLIC agpush::base agpush::features Eigen3::Eigen
-  PRIVATE agpush::yaml assimp::assimp PkgConfig::BULLET PkgConfig::OSMESA PkgConfig::LIBDEFLATE agpush_opencv::imgcodecs)
+  PRIVATE agpush::yaml assimp::assimp PkgConfig::BULLET PkgConfig::OSMESA PkgConfig::LIBDEFLATE)

@@ -1,10 +1,11 @@
 #include "agpush/learning/figure_drawing.h"
 
 #include "agpush/base/files.h"
+#include "agpush/base/png.h"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <cstring>
 #include <stdexcept>
 
 namespace agpush::learning::figure {
@@ -18,9 +19,12 @@ void CheckPngPath(const std::string& path) {
 }
 
 void WritePng(const std::string& path, const cv::Mat& image) {
-  std::vector<uchar> bytes;
-  if (!cv::imencode(".png", image, bytes)) throw std::runtime_error(path + ": PNG encoding failed");
-  base::WriteFileAtomically(path, std::string(bytes.begin(), bytes.end()));
+  if (image.type() != CV_8UC3) throw std::invalid_argument(path + ": a figure must be an 8-bit BGR image");
+  cv::Mat rgb;
+  cv::cvtColor(image, rgb, cv::COLOR_BGR2RGB);
+  std::vector<std::uint8_t> bytes(rgb.total() * 3);
+  for (int y = 0; y < rgb.rows; ++y) std::memcpy(bytes.data() + 3 * y * rgb.cols, rgb.ptr(y), 3 * rgb.cols);
+  base::WriteFileAtomically(path, base::EncodeRgb8Png(bytes, rgb.cols, rgb.rows));
 }
 
 cv::Size TextSize(const std::string& text, double scale, int thickness) {

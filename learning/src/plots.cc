@@ -3,7 +3,6 @@
 #include "agpush/learning/figure_drawing.h"
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>

@@ -1,10 +1,8 @@
 #include "agpush/sim/depth_image.h"
 
 #include "agpush/base/files.h"
+#include "agpush/base/png.h"
 #include "agpush/sim/png_encoder.h"
-
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include <cassert>
 #include <cmath>
@@ -97,28 +95,17 @@ std::string DepthPngEncoderName() {
 }
 
 DepthImage ReadDepthPng(const std::string& path) {
-  // The file is read here rather than by cv::imread so that a missing file is
-  // an error naming it, not an OpenCV warning on stderr.
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw std::runtime_error(path + ": no such depth PNG file");
-  std::string bytes = base::ReadTextFile(path, "the depth PNG");
-  cv::Mat mm;
-  if (!bytes.empty()) mm = cv::imdecode(cv::Mat(1, static_cast<int>(bytes.size()), CV_8U, bytes.data()), cv::IMREAD_UNCHANGED);
-  if (mm.empty()) throw std::runtime_error(path + ": not a decodable image");
-  if (mm.type() != CV_16UC1) {
+  const base::PngImage mm = base::DecodePng(base::ReadTextFile(path, "the depth PNG"), path);
+  if (mm.bit_depth != 16 || mm.channels != 1) {
     throw std::invalid_argument(path + ": a depth PNG must be 16-bit single-channel (millimetres), got " +
-                                std::to_string(mm.elemSize1() * 8) + "-bit with " + std::to_string(mm.channels()) +
+                                std::to_string(mm.bit_depth) + "-bit with " + std::to_string(mm.channels) +
                                 " channel(s)");
   }
-  DepthImage image = MakeInvalidDepthImage(mm.cols, mm.rows);
-  for (int v = 0; v < mm.rows; ++v) {
-    const auto* row = mm.ptr<std::uint16_t>(v);
-    for (int u = 0; u < mm.cols; ++u) {
-      if (row[u] != 0) {
-        image.z[static_cast<std::size_t>(v) * static_cast<std::size_t>(mm.cols) + static_cast<std::size_t>(u)] =
-            static_cast<float>(row[u] / 1000.0);
-      }
-    }
+  DepthImage image = MakeInvalidDepthImage(mm.width, mm.height);
+  for (std::size_t i = 0; i < mm.samples.size(); ++i) {
+    if (mm.samples[i] != 0) image.z[i] = static_cast<float>(mm.samples[i] / 1000.0);
   }
   return image;
 }

@@ -1,3 +1,6 @@
 foreach(name csv field_count files hash names numbers parallel)
   agpush_add_test(${name} LIBS agpush::base)
 endforeach()
+# zlib builds a PNG by hand, independently of any encoder of agpush's.
+find_package(ZLIB REQUIRED)
+agpush_add_test(png LIBS agpush::base ZLIB::ZLIB)

@@ -108,7 +108,7 @@ TEST(DepthPng, BadInputNamesTheFile) {
     ReadDepthPng(dir + "/text.png");
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), dir + "/text.png: not a decodable image");
+    EXPECT_EQ(std::string(e.what()), dir + "/text.png: not a decodable PNG (libpng: Not a PNG file)");
   }
   cv::imwrite(dir + "/gray8.png", cv::Mat(4, 4, CV_8UC1, cv::Scalar(7)));
   try {

@@ -1,6 +1,7 @@
 # agpush::base: the helpers every module may use, at the bottom of the
 # dependency graph (CSV, numbers, files, hashing and seeding, the worker pool,
-# names). It links the standard library and Threads only.
+# names, PNG reading and figure writing). It links the standard library,
+# Threads and (privately) libpng.
 agpush_add_library(base SOURCES
   src/csv.cc
   src/files.cc
@@ -8,5 +9,6 @@ agpush_add_library(base SOURCES
   src/names.cc
   src/numbers.cc
   src/parallel.cc
+  src/png.cc
 )
-target_link_libraries(agpush_base PUBLIC Threads::Threads)
+target_link_libraries(agpush_base PUBLIC Threads::Threads PRIVATE PNG::PNG)

@@ -56,7 +56,7 @@ std::string DepthPngEncoderName();
 
 /// Reads a 16-bit single-channel PNG in millimetres (0 → NaN, otherwise
 /// mm / 1000 rounded to float). Throws std::runtime_error naming the file when
-/// it is missing or not a decodable image, std::invalid_argument naming it
+/// it is missing or not a decodable PNG (base::DecodePng), std::invalid_argument naming it
 /// when it is not 16-bit single-channel.
 DepthImage ReadDepthPng(const std::string& path);
 
