@@ -84,6 +84,36 @@ int ConfusionCellSize(int n) {
   return std::max(1, std::min(by_width, by_height));
 }
 
+// A plot with its legend in a column on the right, so that the legend never
+// hides the data: where the plot area lies for these legend entries.
+struct LegendLayout {
+  int left = 100, right = 0, top = 60, bottom = kPlotHeight - 80, legend_width = 0;
+};
+constexpr double kLegendScale = 0.5;
+
+LegendLayout LayoutBesideLegend(const std::vector<std::string>& names) {
+  int text = 0;
+  for (const std::string& n : names) text = std::max(text, TextSize(n, kLegendScale, 1).width);
+  LegendLayout l;
+  l.legend_width = std::min(text, 260) + 50;
+  l.right = kPlotWidth - l.legend_width - 30;
+  return l;
+}
+
+// The legend box, one row per name; `symbol(k, x, y)` draws entry k's key
+// in the 26 px from x, centred on row height y.
+template <typename Symbol>
+void DrawLegend(cv::Mat& image, const LegendLayout& l, const std::vector<std::string>& names, Symbol symbol) {
+  const int row_height = 22;
+  const cv::Rect box(l.right + 15, l.top, l.legend_width, row_height * static_cast<int>(names.size()) + 8);
+  cv::rectangle(image, box, kAxis, 1);
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const int y = box.y + 4 + row_height * static_cast<int>(k) + row_height / 2;
+    symbol(static_cast<int>(k), box.x + 8, y);
+    PutText(image, names[k], box.x + 42, y, FitScale(names[k], kLegendScale, 1, l.legend_width - 48), kBlack);
+  }
+}
+
 }  // namespace
 
 std::vector<int> HeatmapRgb(double fraction) {
@@ -246,12 +276,10 @@ void WriteLinePlotPng(const std::string& path, const std::string& title, const s
 
   cv::Mat image(kPlotHeight, kPlotWidth, CV_8UC3, kWhite);
   PutTitle(image, title);
-  // The legend takes a column right of the plot, so it never hides a line.
-  constexpr double kLegendScale = 0.5;
-  int legend_text = 0;
-  for (const LineSeries& s : series) legend_text = std::max(legend_text, TextSize(s.name, kLegendScale, 1).width);
-  const int legend_width = std::min(legend_text, 260) + 50;
-  const int left = 100, right = kPlotWidth - legend_width - 30, top = 60, bottom = kPlotHeight - 80;
+  std::vector<std::string> names;
+  for (const LineSeries& s : series) names.push_back(s.name);
+  const LegendLayout layout = LayoutBesideLegend(names);
+  const int left = layout.left, right = layout.right, top = layout.top, bottom = layout.bottom;
   const std::vector<double> x_ticks = NiceTicks(x_lo, x_hi, 8);
   const std::vector<double> y_ticks = NiceTicks(y_lo, y_hi, 6);
   auto to_px = [&](double x, double y) {
@@ -284,17 +312,11 @@ void WriteLinePlotPng(const std::string& path, const std::string& title, const s
     for (std::size_t i = 0; i < s.x.size(); ++i) cv::circle(image, to_px(s.x[i], s.y[i]), radius, colour, cv::FILLED, cv::LINE_AA);
   }
 
-  const int row_height = 22;
-  const cv::Rect box(right + 15, top, legend_width, row_height * static_cast<int>(series.size()) + 8);
-  cv::rectangle(image, box, kAxis, 1);
-  for (std::size_t k = 0; k < series.size(); ++k) {
-    const int y = box.y + 4 + row_height * static_cast<int>(k) + row_height / 2;
-    const cv::Scalar colour = Bgr(SeriesRgb(static_cast<int>(k)));
-    cv::line(image, {box.x + 8, y}, {box.x + 34, y}, colour, 2, cv::LINE_AA);
-    cv::circle(image, {box.x + 21, y}, 4, colour, cv::FILLED, cv::LINE_AA);
-    const double scale = FitScale(series[k].name, kLegendScale, 1, legend_width - 48);
-    PutText(image, series[k].name, box.x + 42, y, scale, kBlack);
-  }
+  DrawLegend(image, layout, names, [&](int k, int x, int y) {
+    const cv::Scalar colour = Bgr(SeriesRgb(k));
+    cv::line(image, {x, y}, {x + 26, y}, colour, 2, cv::LINE_AA);
+    cv::circle(image, {x + 13, y}, 4, colour, cv::FILLED, cv::LINE_AA);
+  });
   WritePng(path, image);
 }
 
@@ -331,11 +353,10 @@ void WriteBarChartPng(const std::string& path, const std::string& title, const s
   }
   cv::Mat image(kPlotHeight, kPlotWidth, CV_8UC3, kWhite);
   PutTitle(image, title);
-  constexpr double kLegendScale = 0.5;
-  int legend_text = 0;
-  for (const BarSeries& s : series) legend_text = std::max(legend_text, TextSize(s.name, kLegendScale, 1).width);
-  const int legend_width = std::min(legend_text, 260) + 50;
-  const int left = 100, right = kPlotWidth - legend_width - 30, top = 60, bottom = kPlotHeight - 80;
+  std::vector<std::string> names;
+  for (const BarSeries& s : series) names.push_back(s.name);
+  const LegendLayout layout = LayoutBesideLegend(names);
+  const int left = layout.left, right = layout.right, top = layout.top, bottom = layout.bottom;
   auto to_y = [&](double v) { return bottom - static_cast<int>(std::lround(v / y_hi * (bottom - top))); };
   for (double t : NiceTicks(0, y_hi, 6)) {
     cv::line(image, {left, to_y(t)}, {right, to_y(t)}, kGrid, 1);
@@ -363,15 +384,9 @@ void WriteBarChartPng(const std::string& path, const std::string& title, const s
     PutText(image, groups[g], centre, bottom + 20, FitScale(groups[g], 0.5, 1, static_cast<int>(group_width) - 4),
             kBlack, 1, Align::kCenter);
   }
-  const int row_height = 22;
-  const cv::Rect box(right + 15, top, legend_width, row_height * n + 8);
-  cv::rectangle(image, box, kAxis, 1);
-  for (int k = 0; k < n; ++k) {
-    const int y = box.y + 4 + row_height * k + row_height / 2;
-    cv::rectangle(image, cv::Point(box.x + 8, y - 6), cv::Point(box.x + 34, y + 6), Bgr(SeriesRgb(k)), cv::FILLED);
-    const std::string& name = series[static_cast<std::size_t>(k)].name;
-    PutText(image, name, box.x + 42, y, FitScale(name, kLegendScale, 1, legend_width - 48), kBlack);
-  }
+  DrawLegend(image, layout, names, [&](int k, int x, int y) {
+    cv::rectangle(image, cv::Point(x, y - 6), cv::Point(x + 26, y + 6), Bgr(SeriesRgb(k)), cv::FILLED);
+  });
   WritePng(path, image);
 }
 
