@@ -91,6 +91,13 @@ struct LegendLayout {
 };
 constexpr double kLegendScale = 0.5;
 
+template <typename Series>
+std::vector<std::string> SeriesNames(const std::vector<Series>& series) {
+  std::vector<std::string> names;
+  for (const Series& s : series) names.push_back(s.name);
+  return names;
+}
+
 LegendLayout LayoutBesideLegend(const std::vector<std::string>& names) {
   int text = 0;
   for (const std::string& n : names) text = std::max(text, TextSize(n, kLegendScale, 1).width);
@@ -276,8 +283,7 @@ void WriteLinePlotPng(const std::string& path, const std::string& title, const s
 
   cv::Mat image(kPlotHeight, kPlotWidth, CV_8UC3, kWhite);
   PutTitle(image, title);
-  std::vector<std::string> names;
-  for (const LineSeries& s : series) names.push_back(s.name);
+  const std::vector<std::string> names = SeriesNames(series);
   const LegendLayout layout = LayoutBesideLegend(names);
   const int left = layout.left, right = layout.right, top = layout.top, bottom = layout.bottom;
   const std::vector<double> x_ticks = NiceTicks(x_lo, x_hi, 8);
@@ -353,8 +359,7 @@ void WriteBarChartPng(const std::string& path, const std::string& title, const s
   }
   cv::Mat image(kPlotHeight, kPlotWidth, CV_8UC3, kWhite);
   PutTitle(image, title);
-  std::vector<std::string> names;
-  for (const BarSeries& s : series) names.push_back(s.name);
+  const std::vector<std::string> names = SeriesNames(series);
   const LegendLayout layout = LayoutBesideLegend(names);
   const int left = layout.left, right = layout.right, top = layout.top, bottom = layout.bottom;
   auto to_y = [&](double v) { return bottom - static_cast<int>(std::lround(v / y_hi * (bottom - top))); };
