@@ -84,41 +84,77 @@ PhysicsWorld::PhysicsWorld(const WorldSettings& settings) : settings_(settings) 
                        btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter ^ btBroadphaseProxy::KinematicFilter);
 }
 
+struct PhysicsWorld::Body {
+  Eigen::Matrix3d R_OB = Eigen::Matrix3d::Identity();  ///< object frame to Bullet's principal body frame
+  std::vector<std::unique_ptr<btCollisionShape>> pieces;
+  std::unique_ptr<btCollisionShape> compound;  ///< set when the object has several pieces
+  std::unique_ptr<btRigidBody> body;
+
+  Eigen::Isometry3d Pose() const {
+    Eigen::Isometry3d X_BO = Eigen::Isometry3d::Identity();
+    X_BO.linear() = R_OB.transpose();
+    return FromBt(body->getWorldTransform()) * X_BO;
+  }
+};
+
 PhysicsWorld::~PhysicsWorld() {
-  for (btRigidBody* body : {fingertip_.get(), object_.get(), table_.get()})
+  for (btRigidBody* body : {fingertip_.get(), object_ ? object_->body.get() : nullptr, table_.get()})
     if (body && body->isInWorld()) world_->removeRigidBody(body);
+  for (const auto& d : distractors_)
+    if (d->body->isInWorld()) world_->removeRigidBody(d->body.get());
 }
 
-void PhysicsWorld::AddObject(const ObjectModel& model, const Eigen::Isometry3d& X_WO, const ObjectMaterial& material) {
-  if (object_) throw std::logic_error("PhysicsWorld: the object was already added");
+// The model's convex pieces (their compound for several) as one rigid body at
+// X_WO, never deactivated: settling is decided by our own speed thresholds,
+// and Bullet's sleeping would also keep a kinematic finger from waking it.
+std::unique_ptr<PhysicsWorld::Body> PhysicsWorld::MakeBody(const ObjectModel& model, const Eigen::Isometry3d& X_WO,
+                                                           const ObjectMaterial& material) {
   if (model.pieces.empty()) throw std::invalid_argument("object '" + model.name + "': the model has no collision piece");
-  R_OB_ = model.R_OB;
-  const Eigen::Matrix3d R_BO = R_OB_.transpose();
+  auto b = std::make_unique<Body>();
+  b->R_OB = model.R_OB;
+  const Eigen::Matrix3d R_BO = b->R_OB.transpose();
   btCollisionShape* shape = nullptr;
-  for (const auto& piece : model.pieces) piece_shapes_.push_back(HullShape(piece.core_O, R_BO, piece.margin));
-  if (piece_shapes_.size() == 1) {
-    shape = piece_shapes_.front().get();
+  for (const auto& piece : model.pieces) b->pieces.push_back(HullShape(piece.core_O, R_BO, piece.margin));
+  if (b->pieces.size() == 1) {
+    shape = b->pieces.front().get();
   } else {
-    auto compound = std::make_unique<btCompoundShape>(true, static_cast<int>(piece_shapes_.size()));
+    auto compound = std::make_unique<btCompoundShape>(true, static_cast<int>(b->pieces.size()));
     btTransform identity;
     identity.setIdentity();
-    for (auto& child : piece_shapes_) compound->addChildShape(identity, child.get());
+    for (auto& child : b->pieces) compound->addChildShape(identity, child.get());
     shape = compound.get();
-    compound_shape_ = std::move(compound);
+    b->compound = std::move(compound);
   }
   Eigen::Isometry3d X_OB = Eigen::Isometry3d::Identity();
-  X_OB.linear() = R_OB_;
+  X_OB.linear() = b->R_OB;
   btRigidBody::btRigidBodyConstructionInfo info(model.mass, nullptr, shape, ToBt(model.principal_inertia));
   info.m_startWorldTransform = ToBt(X_WO * X_OB);
   info.m_friction = material.friction;
   info.m_restitution = material.restitution;
   info.m_rollingFriction = material.rolling_friction;
   info.m_spinningFriction = material.spinning_friction;
-  object_ = std::make_unique<btRigidBody>(info);
-  // Settling is decided by our own speed thresholds; Bullet's sleeping would
-  // also keep a kinematic finger from waking the object reliably.
-  object_->setActivationState(DISABLE_DEACTIVATION);
-  world_->addRigidBody(object_.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
+  b->body = std::make_unique<btRigidBody>(info);
+  b->body->setActivationState(DISABLE_DEACTIVATION);
+  return b;
+}
+
+namespace {
+// Collision groups: the fingertip (KinematicFilter) meets only the pushed
+// object (DefaultFilter); distractors are a group of their own.
+constexpr int kDistractorFilter = btBroadphaseProxy::CharacterFilter;
+}  // namespace
+
+void PhysicsWorld::AddObject(const ObjectModel& model, const Eigen::Isometry3d& X_WO, const ObjectMaterial& material) {
+  if (object_) throw std::logic_error("PhysicsWorld: the object was already added");
+  object_ = MakeBody(model, X_WO, material);
+  world_->addRigidBody(object_->body.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
+}
+
+int PhysicsWorld::AddDistractor(const ObjectModel& model, const Eigen::Isometry3d& X_WO, const ObjectMaterial& material) {
+  distractors_.push_back(MakeBody(model, X_WO, material));
+  world_->addRigidBody(distractors_.back()->body.get(), kDistractorFilter,
+                       btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::KinematicFilter);
+  return static_cast<int>(distractors_.size()) - 1;
 }
 
 void PhysicsWorld::AddFingertip(double radius, double friction, const Eigen::Vector3d& p_WF) {
@@ -159,13 +195,15 @@ void PhysicsWorld::Step() {
 
 Eigen::Isometry3d PhysicsWorld::ObjectPose() const {
   assert(object_);
-  Eigen::Isometry3d X_BO = Eigen::Isometry3d::Identity();
-  X_BO.linear() = R_OB_.transpose();
-  return FromBt(object_->getWorldTransform()) * X_BO;
+  return object_->Pose();
 }
 
-Eigen::Vector3d PhysicsWorld::ObjectLinearVelocity() const { return FromBt(object_->getLinearVelocity()); }
-Eigen::Vector3d PhysicsWorld::ObjectAngularVelocity() const { return FromBt(object_->getAngularVelocity()); }
+Eigen::Isometry3d PhysicsWorld::DistractorPose(int index) const {
+  return distractors_.at(static_cast<std::size_t>(index))->Pose();
+}
+
+Eigen::Vector3d PhysicsWorld::ObjectLinearVelocity() const { return FromBt(object_->body->getLinearVelocity()); }
+Eigen::Vector3d PhysicsWorld::ObjectAngularVelocity() const { return FromBt(object_->body->getAngularVelocity()); }
 
 std::optional<Eigen::Vector3d> PhysicsWorld::FingertipContact() const {
   if (!fingertip_ || !fingertip_->isInWorld() || !object_) return std::nullopt;
@@ -176,9 +214,9 @@ std::optional<Eigen::Vector3d> PhysicsWorld::FingertipContact() const {
   double strongest = -1;
   for (int m = 0; m < dispatcher_->getNumManifolds(); ++m) {
     const btPersistentManifold* manifold = dispatcher_->getManifoldByIndexInternal(m);
-    const bool object_is_a = manifold->getBody0() == object_.get();
+    const bool object_is_a = manifold->getBody0() == object_->body.get();
     const bool pair = (object_is_a && manifold->getBody1() == fingertip_.get()) ||
-                      (manifold->getBody0() == fingertip_.get() && manifold->getBody1() == object_.get());
+                      (manifold->getBody0() == fingertip_.get() && manifold->getBody1() == object_->body.get());
     if (!pair) continue;
     for (int c = 0; c < manifold->getNumContacts(); ++c) {
       const btManifoldPoint& point = manifold->getContactPoint(c);

@@ -90,23 +90,38 @@ PoseSample Sample(double t, const Eigen::Isometry3d& X_WO) {
   return s;
 }
 
-// The object at its start pose (the pose's rotation, then the start yaw),
+// An object at its start pose (the pose's rotation, then the start yaw),
 // resting on the table.
-void AddObjectAtStart(const ObjectModel& model, const PoseGeometry& pose, const PushSetup& setup, PhysicsWorld* world) {
+Eigen::Isometry3d StartPose(const PoseGeometry& pose, const Eigen::Vector2d& xy, double yaw_deg) {
   Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
-  X_WO.linear() =
-      (Eigen::AngleAxisd(setup.start_yaw_deg * kDegToRad, Eigen::Vector3d::UnitZ()) * pose.pose.q_OP).toRotationMatrix();
-  X_WO.translation() = Eigen::Vector3d(setup.start_xy.x(), setup.start_xy.y(), -pose.box_min.z());
+  X_WO.linear() = (Eigen::AngleAxisd(yaw_deg * kDegToRad, Eigen::Vector3d::UnitZ()) * pose.pose.q_OP).toRotationMatrix();
+  X_WO.translation() = Eigen::Vector3d(xy.x(), xy.y(), -pose.box_min.z());
+  return X_WO;
+}
+
+ObjectMaterial MaterialOf(const ObjectModel& model, std::optional<double> friction) {
   ObjectMaterial material;
-  material.friction = setup.friction.value_or(model.friction);
+  material.friction = friction.value_or(model.friction);
   material.restitution = model.restitution;
   material.rolling_friction = model.rolling_friction;
   material.spinning_friction = model.spinning_friction;
-  world->AddObject(model, X_WO, material);
+  return material;
+}
+
+// The pushed object and the distractors, each in its pose at its start,
+// resting on the table.
+void AddObjectAtStart(const ObjectModel& model, const PoseGeometry& pose, const PushSetup& setup,
+                      const std::vector<Distractor>& distractors, PhysicsWorld* world) {
+  world->AddObject(model, StartPose(pose, setup.start_xy, setup.start_yaw_deg), MaterialOf(model, setup.friction));
+  for (const Distractor& d : distractors) {
+    world->AddDistractor(*d.model, StartPose(d.model->FindPose(d.pose), d.start_xy, d.start_yaw_deg),
+                         MaterialOf(*d.model, std::nullopt));
+  }
 }
 
 // Phase 1: settles at the start pose; sets X_WO_settled.
-InvalidReason SettleAtStart(const ObjectModel& model, const SimOptions& options, PhysicsWorld* world, PushOutcome* out) {
+InvalidReason SettleAtStart(const ObjectModel& model, const SimOptions& options, int distractor_count,
+                            PhysicsWorld* world, PushOutcome* out) {
   detail::Monitor settle(options, world->ObjectPose());
   const long max_steps = std::lround(options.max_settle_time / options.world.time_step);
   bool settled = false;
@@ -118,6 +133,8 @@ InvalidReason SettleAtStart(const ObjectModel& model, const SimOptions& options,
     settled = settle.Still(model, world->ObjectPose());
   }
   out->X_WO_settled = world->ObjectPose();
+  out->distractors_settled.clear();
+  for (int i = 0; i < distractor_count; ++i) out->distractors_settled.push_back(world->DistractorPose(i));
   return settled ? InvalidReason::kNone : InvalidReason::kNotSettled;
 }
 
@@ -450,22 +467,25 @@ PushSetup WithExplicitLine(const PushSetup& setup, const ExplicitLine& line) {
   return out;
 }
 
-SettledObject SettleObject(const ObjectModel& model, const PushSetup& setup, const SimOptions& options) {
+SettledObject SettleObject(const ObjectModel& model, const PushSetup& setup, const SimOptions& options,
+                           const std::vector<Distractor>& distractors) {
   const PoseGeometry& pose = CheckedStartPose(model, setup, options);
   PhysicsWorld world(options.world);
-  AddObjectAtStart(model, pose, setup, &world);
+  AddObjectAtStart(model, pose, setup, distractors, &world);
   PushOutcome out;
   SettledObject settled;
-  settled.reason = SettleAtStart(model, options, &world, &out);
+  settled.reason = SettleAtStart(model, options, static_cast<int>(distractors.size()), &world, &out);
   settled.X_WO_settled = out.X_WO_settled;
+  settled.distractors_settled = out.distractors_settled;
   return settled;
 }
 
-PushOutcome SimulatePush(const ObjectModel& model, const PushSetup& setup, const SimOptions& options) {
+PushOutcome SimulatePush(const ObjectModel& model, const PushSetup& setup, const SimOptions& options,
+                         const std::vector<Distractor>& distractors) {
   const PoseGeometry& pose = CheckedStartPose(model, setup, options);
   PushOutcome out;
   PhysicsWorld world(options.world);
-  AddObjectAtStart(model, pose, setup, &world);
+  AddObjectAtStart(model, pose, setup, distractors, &world);
   auto finish_invalid = [&](InvalidReason reason) {
     out.status = SampleStatus::kInvalid;
     out.reason = reason;
@@ -473,7 +493,8 @@ PushOutcome SimulatePush(const ObjectModel& model, const PushSetup& setup, const
     out.X_WO_final = world.ObjectPose();
     return out;
   };
-  if (const InvalidReason bad = SettleAtStart(model, options, &world, &out); bad != InvalidReason::kNone) {
+  if (const InvalidReason bad = SettleAtStart(model, options, static_cast<int>(distractors.size()), &world, &out);
+      bad != InvalidReason::kNone) {
     return finish_invalid(bad);
   }
   const FingertipPath path =

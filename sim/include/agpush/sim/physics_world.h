@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// The Bullet objects of one push scene: a static table at z = 0, one object
+/// The Bullet objects of one push scene: a static table at z = 0, the pushed
+/// object, any distractors (other objects standing near it, which it may hit)
 /// and a kinematic fingertip sphere. One PhysicsWorld per sample, never
 /// reused, so that no cached pair, warm-start impulse or pool state carries
 /// from one sample to the next (bullet3 issue #2394, PR #3099): the same
@@ -56,8 +57,12 @@ class PhysicsWorld {
   /// Adds the object (once) with its frame O at X_WO, at rest. The model is
   /// not referenced afterwards: its geometry is copied into Bullet's shapes.
   void AddObject(const ObjectModel& model, const Eigen::Isometry3d& X_WO, const ObjectMaterial& material);
+  /// Adds a distractor: another dynamic object, with its frame at X_WO. The
+  /// fingertip never touches it; the pushed object and other distractors do.
+  /// Returns its index for DistractorPose.
+  int AddDistractor(const ObjectModel& model, const Eigen::Isometry3d& X_WO, const ObjectMaterial& material);
   /// Adds the kinematic fingertip sphere (once) centred at p_WF. It collides
-  /// with the object only, never with the table.
+  /// with the pushed object only, never with the table or a distractor.
   void AddFingertip(double radius, double friction, const Eigen::Vector3d& p_WF);
   /// Where the fingertip is at the end of the next Step(); Bullet gives it the
   /// velocity of that motion, so the object feels a moving finger.
@@ -69,6 +74,7 @@ class PhysicsWorld {
   void Step();
 
   Eigen::Isometry3d ObjectPose() const;  ///< X_WO
+  Eigen::Isometry3d DistractorPose(int index) const;  ///< its X_WO
   Eigen::Vector3d ObjectLinearVelocity() const;   ///< of the centre of mass, in W [m/s]
   Eigen::Vector3d ObjectAngularVelocity() const;  ///< in W [rad/s]
   /// The fingertip–object contact of the last Step's manifolds that carried
@@ -78,7 +84,6 @@ class PhysicsWorld {
 
  private:
   WorldSettings settings_;
-  Eigen::Matrix3d R_OB_ = Eigen::Matrix3d::Identity();  ///< object frame to Bullet's principal body frame
   // Creation order; destroyed in reverse (the destructor first takes the
   // bodies out of the world, which Bullet's world destructor would touch).
   std::unique_ptr<btCollisionConfiguration> configuration_;
@@ -88,9 +93,11 @@ class PhysicsWorld {
   std::unique_ptr<btDiscreteDynamicsWorld> world_;
   std::unique_ptr<btCollisionShape> table_shape_;
   std::unique_ptr<btRigidBody> table_;
-  std::vector<std::unique_ptr<btCollisionShape>> piece_shapes_;
-  std::unique_ptr<btCollisionShape> compound_shape_;  ///< set when the object has several pieces
-  std::unique_ptr<btRigidBody> object_;
+  struct Body;  ///< one object's shapes and rigid body
+  static std::unique_ptr<Body> MakeBody(const ObjectModel& model, const Eigen::Isometry3d& X_WO,
+                                        const ObjectMaterial& material);
+  std::unique_ptr<Body> object_;
+  std::vector<std::unique_ptr<Body>> distractors_;
   std::unique_ptr<btCollisionShape> fingertip_shape_;
   std::unique_ptr<btRigidBody> fingertip_;
 };

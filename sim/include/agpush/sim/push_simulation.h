@@ -185,6 +185,7 @@ struct PushOutcome {
   Eigen::Vector3d push_direction_W = Eigen::Vector3d::UnitY();
   Eigen::Vector3d target_W = Eigen::Vector3d::Zero();  ///< the aim point: on the visible face, or the line's (lifted) point
   Eigen::Isometry3d X_WO_settled = Eigen::Isometry3d::Identity();  ///< before the push: the renderer draws this
+  std::vector<Eigen::Isometry3d> distractors_settled;  ///< the distractors at that instant (drawn too)
   Eigen::Isometry3d X_WO_final = Eigen::Isometry3d::Identity();    ///< after settling again
   Eigen::Vector3d displacement_W = Eigen::Vector3d::Zero();  ///< final − settled centre of mass [m]
   double forward_m = 0;       ///< displacement along the horizontal push direction [m]
@@ -197,10 +198,23 @@ struct PushOutcome {
   long steps = 0;             ///< Bullet steps simulated
 };
 
+/// Another object standing near the pushed one (clutter): placed like it, in
+/// one of its resting poses at start_xy and yaw, with its catalogue friction.
+/// It is physical (the pushed object can hit it and it settles with the
+/// scene) but the fingertip never touches it, and the labels and stillness
+/// checks read the pushed object alone.
+struct Distractor {
+  const ObjectModel* model = nullptr;  ///< not owned; must outlive the call
+  std::string pose;
+  Eigen::Vector2d start_xy = Eigen::Vector2d::Zero();
+  double start_yaw_deg = 0;
+};
+
 /// Simulates one push (see the file comment). Bad options, setup or pose name
 /// throw std::invalid_argument; expected per-sample failures are outcomes
 /// with a reason (a line that misses the object is `no_contact`).
-PushOutcome SimulatePush(const ObjectModel& model, const PushSetup& setup, const SimOptions& options);
+PushOutcome SimulatePush(const ObjectModel& model, const PushSetup& setup, const SimOptions& options,
+                         const std::vector<Distractor>& distractors = {});
 
 /// The same scene and push parameters (pose, start, speed, distances,
 /// friction, tracker) pushed along `line` instead of setup's category or line:
@@ -213,10 +227,12 @@ PushSetup WithExplicitLine(const PushSetup& setup, const ExplicitLine& line);
 struct SettledObject {
   InvalidReason reason = InvalidReason::kNotRun;  ///< kNone, or kBlowUp, kLeftTable, kNotSettled
   Eigen::Isometry3d X_WO_settled = Eigen::Isometry3d::Identity();
+  std::vector<Eigen::Isometry3d> distractors_settled;  ///< per distractor, at the same instant
 };
 /// Throws std::invalid_argument like SimulatePush; the push fields of setup
 /// are validated but unused.
-SettledObject SettleObject(const ObjectModel& model, const PushSetup& setup, const SimOptions& options);
+SettledObject SettleObject(const ObjectModel& model, const PushSetup& setup, const SimOptions& options,
+                           const std::vector<Distractor>& distractors = {});
 
 /// The line of a kRandom push on the object at X_WO (SimulatePush passes the
 /// settled pose): direction n = +y turned by setup.direction_jitter_deg about
