@@ -16,6 +16,7 @@ agpush_add_library(sim SOURCES
   src/primitive_meshes.cc
   src/projector_shadows.cc
   src/push_monitor.cc
+  src/clutter.cc
   src/push_simulation.cc
   src/segmentation.cc
   src/table_frame.cc

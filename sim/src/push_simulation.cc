@@ -92,13 +92,6 @@ PoseSample Sample(double t, const Eigen::Isometry3d& X_WO) {
 
 // An object at its start pose (the pose's rotation, then the start yaw),
 // resting on the table.
-Eigen::Isometry3d StartPose(const PoseGeometry& pose, const Eigen::Vector2d& xy, double yaw_deg) {
-  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
-  X_WO.linear() = (Eigen::AngleAxisd(yaw_deg * kDegToRad, Eigen::Vector3d::UnitZ()) * pose.pose.q_OP).toRotationMatrix();
-  X_WO.translation() = Eigen::Vector3d(xy.x(), xy.y(), -pose.box_min.z());
-  return X_WO;
-}
-
 ObjectMaterial MaterialOf(const ObjectModel& model, std::optional<double> friction) {
   ObjectMaterial material;
   material.friction = friction.value_or(model.friction);
@@ -112,9 +105,9 @@ ObjectMaterial MaterialOf(const ObjectModel& model, std::optional<double> fricti
 // resting on the table.
 void AddObjectAtStart(const ObjectModel& model, const PoseGeometry& pose, const PushSetup& setup,
                       const std::vector<Distractor>& distractors, PhysicsWorld* world) {
-  world->AddObject(model, StartPose(pose, setup.start_xy, setup.start_yaw_deg), MaterialOf(model, setup.friction));
+  world->AddObject(model, StartPoseOnTable(pose, setup.start_xy, setup.start_yaw_deg), MaterialOf(model, setup.friction));
   for (const Distractor& d : distractors) {
-    world->AddDistractor(*d.model, StartPose(d.model->FindPose(d.pose), d.start_xy, d.start_yaw_deg),
+    world->AddDistractor(*d.model, StartPoseOnTable(d.model->FindPose(d.pose), d.start_xy, d.start_yaw_deg),
                          MaterialOf(*d.model, std::nullopt));
   }
 }
@@ -276,6 +269,8 @@ InvalidReason SettleAfterPush(const ObjectModel& model, const SimOptions& option
     settled = st->motion->Still(model, X_WO);
   }
   out.X_WO_final = st->world->ObjectPose();
+  for (std::size_t i = 0; i < out.distractors_settled.size(); ++i)
+    out.distractors_final.push_back(st->world->DistractorPose(static_cast<int>(i)));
   Motion m = MeasureMotion(out.X_WO_settled, out.X_WO_final, out.push_direction_W);
   m.yaw_change_deg = st->motion->yaw_deg();
   m.max_tilt_deg = std::max(st->motion->max_tilt_deg(), m.tilt_deg);
@@ -458,6 +453,13 @@ const PoseGeometry& CheckedStartPose(const ObjectModel& model, const PushSetup& 
 }
 
 }  // namespace
+
+Eigen::Isometry3d StartPoseOnTable(const PoseGeometry& pose, const Eigen::Vector2d& xy, double yaw_deg) {
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  X_WO.linear() = (Eigen::AngleAxisd(yaw_deg * kDegToRad, Eigen::Vector3d::UnitZ()) * pose.pose.q_OP).toRotationMatrix();
+  X_WO.translation() = Eigen::Vector3d(xy.x(), xy.y(), -pose.box_min.z());
+  return X_WO;
+}
 
 PushSetup WithExplicitLine(const PushSetup& setup, const ExplicitLine& line) {
   PushSetup out = setup;

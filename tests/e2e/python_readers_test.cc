@@ -36,8 +36,9 @@ TEST(PythonReaders, PandasAndOpen3dReadWhatAgpushWrote) {
     const YAML::Node py = ReadWithPython(dir, sample);
     ASSERT_TRUE(py.IsMap());
     EXPECT_EQ(py["rows"].as<std::size_t>(), rows.size());
-    EXPECT_EQ(py["columns"].size(), 27u);
+    EXPECT_EQ(py["columns"].size(), 28u);
     EXPECT_EQ(py["columns"][26].as<std::string>(), "points");
+    EXPECT_EQ(py["columns"][27].as<std::string>(), "distractors");
     for (std::size_t i = 0; i < rows.size(); ++i) EXPECT_EQ(py["labels"][i].as<std::string>(), sim::ToString(rows[i].label));
     EXPECT_TRUE(py["reason_empty"].as<bool>());
     const auto& row = rows[static_cast<std::size_t>(sample)];

@@ -33,13 +33,14 @@ SampleRow Valid() {
   r.tilt_deg = 0.5;
   r.travel_m = 0.0812;
   r.points = 2048;
+  r.distractors = 2;
   return r;
 }
 
 TEST(SamplesCsv, FormatsTheDocumentedColumns) {
   EXPECT_EQ(FormatSampleRow(Valid()),
             "00000042,book,flat,left,rotate_right,valid,\"\",18446744073709551615,0.1,0.75,-12.5,1,0.5,0.4,-0.05,0.665,"
-            "0.015,0,1,0,0.01,0.08,0,-31.25,0.5,0.0812,2048");
+            "0.015,0,1,0,0.01,0.08,0,-31.25,0.5,0.0812,2048,2");
   SampleRow invalid;
   invalid.index = 7;
   invalid.object = "cup";
@@ -47,7 +48,8 @@ TEST(SamplesCsv, FormatsTheDocumentedColumns) {
   invalid.push_category = sim::PushCategory::kTop;
   invalid.reason = sim::InvalidReason::kNoContact;
   invalid.seed = 3;
-  EXPECT_EQ(FormatSampleRow(invalid), "00000007,cup,upright,top,unknown,invalid,\"no_contact\",3,,,,,,,,,,,,,,,,,,,0");
+  // distractors unknown (imported real data): an empty field.
+  EXPECT_EQ(FormatSampleRow(invalid), "00000007,cup,upright,top,unknown,invalid,\"no_contact\",3,,,,,,,,,,,,,,,,,,,0,");
 }
 
 TEST(SamplesCsv, RoundTrips) {
@@ -57,6 +59,11 @@ TEST(SamplesCsv, RoundTrips) {
   SampleRow invalid;
   invalid.reason = sim::InvalidReason::kNoContact;
   EXPECT_TRUE(std::isnan(ParseSampleRow(FormatSampleRow(invalid), "m").start_x));
+  EXPECT_EQ(ParseSampleRow(FormatSampleRow(invalid), "m").distractors, -1);
+  // A row written before the distractors column existed still reads, unknown.
+  const std::string old = FormatSampleRow(Valid()).substr(0, FormatSampleRow(Valid()).rfind(','));
+  EXPECT_EQ(ParseSampleRow(old, "old").points, 2048);
+  EXPECT_EQ(ParseSampleRow(old, "old").distractors, -1);
 }
 
 TEST(SamplesCsv, BadRowsNameTheColumn) {
@@ -69,7 +76,7 @@ TEST(SamplesCsv, BadRowsNameTheColumn) {
     return std::string();
   };
   std::string good = FormatSampleRow(Valid());
-  EXPECT_EQ(error("1,2,3"), "samples.csv:3: expected 27 columns, got 3");
+  EXPECT_EQ(error("1,2,3"), "samples.csv:3: expected 28 columns, got 3");
   std::string bad_mass = good;
   bad_mass.replace(bad_mass.find(",0.5,0.4,"), 9, ",heavy,0.4,");
   EXPECT_EQ(error(bad_mass), "samples.csv:3: mass: 'heavy' is not a finite number");

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <algorithm>
 #include <map>
 
@@ -185,11 +187,52 @@ TEST(Scenario, RollIsAClassOnlyWhereAScenarioAsksForIt) {
   EXPECT_EQ(ResolvedScenarioYaml(paper).find("roll"), std::string::npos);
 }
 
+// Clutter draws from its own stream: every pushed object, pose, start and
+// push of the clutter scenario is the paper's, and scenarios without
+// distractors have no trace of them in their resolved YAML.
+TEST(Scenario, ClutterAddsDistractorsAndChangesNothingElse) {
+  const Scenario paper = LoadScenario(test::SourcePath("scenarios/paper.yaml"));
+  const Scenario clutter = LoadScenario(test::SourcePath("scenarios/clutter.yaml"));
+  const sim::Catalogue catalogue = sim::LoadCatalogue(paper.catalogue);
+  ASSERT_EQ(clutter.count(), paper.count());
+  std::set<std::size_t> counts;
+  for (std::int64_t i = 0; i < paper.count(); ++i) {
+    const SampleSetup a = SampleSetupFor(paper, catalogue, i), b = SampleSetupFor(clutter, catalogue, i);
+    EXPECT_EQ(a.object, b.object);
+    EXPECT_EQ(a.push.start_xy, b.push.start_xy);
+    EXPECT_EQ(a.push.speed, b.push.speed);
+    EXPECT_EQ(a.depth_noise_seed, b.depth_noise_seed);
+    EXPECT_TRUE(a.distractors.empty());
+    ASSERT_GE(b.distractors.size(), 1u);
+    ASSERT_LE(b.distractors.size(), 3u);
+    counts.insert(b.distractors.size());
+    for (const sim::DistractorDraw& d : b.distractors) {
+      EXPECT_GE(d.gap, 0.025);
+      EXPECT_LE(d.gap, 0.08);
+      EXPECT_EQ(d.pose, catalogue.Find(d.object).poses.front().name);
+    }
+  }
+  EXPECT_EQ(counts.size(), 3u);  // 1, 2 and 3 all occur
+  EXPECT_EQ(ResolvedScenarioYaml(paper).find("distractors"), std::string::npos);
+  const std::string resolved = ResolvedScenarioYaml(clutter);
+  EXPECT_NE(resolved.find("distractors:"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("count: [1, 3]"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("objects: [ycb_cracker_box, ycb_gelatin_box, "), std::string::npos) << resolved;
+  EXPECT_EQ(ParseScenario(ResolvedScenarioYaml(clutter), "r", ".").samples[0].ranges.distractors.count_hi, 3);
+  const std::string groups = "samples:\n  - {object: book, pose: flat, pushes: {centre: 2}}\n";
+  EXPECT_EQ(ErrorOf(groups + "distractors: {count: [1, 2]}\n"),
+            "t.yaml:5: distractors: objects must name the distractors to draw from");
+  EXPECT_EQ(ErrorOf(groups + "distractors: {count: [0, 9], objects: [book]}\n"),
+            "t.yaml:5: distractors: count must be whole numbers in 0..8");
+  EXPECT_NE(ErrorOf(groups + "distractors: {count: 1, objects: [sofa]}\n").find("t.yaml:5: distractors: unknown object 'sofa'"),
+            std::string::npos);
+}
+
 TEST(Scenario, BadFilesAreErrorsNamingLineAndKey) {
   const std::string groups = "samples:\n  - {object: book, pose: flat, pushes: {centre: 2}}\n";
   EXPECT_EQ(ErrorOf(groups + "colour: red\n"),
             "t.yaml:5: unknown key 'colour' in the scenario (allowed: name, description, seed, catalogue, samples, mixture, "
-            "start, push, physics, labels, randomisation, camera, noise)");
+            "start, push, physics, labels, randomisation, camera, noise, distractors)");
   EXPECT_EQ(ErrorOf("samples:\n  - {object: sofa, pose: flat, pushes: {centre: 2}}\n"),
             "t.yaml:4: samples[0]: unknown object 'sofa' (known: book, marshmallow_box, cookie_pack, biscuit_box, "
             "yoghurt_bottle, coffee_cup, ycb_cracker_box, ycb_gelatin_box, ycb_mustard_bottle, ycb_tomato_soup_can, "

@@ -186,6 +186,7 @@ struct PushOutcome {
   Eigen::Vector3d target_W = Eigen::Vector3d::Zero();  ///< the aim point: on the visible face, or the line's (lifted) point
   Eigen::Isometry3d X_WO_settled = Eigen::Isometry3d::Identity();  ///< before the push: the renderer draws this
   std::vector<Eigen::Isometry3d> distractors_settled;  ///< the distractors at that instant (drawn too)
+  std::vector<Eigen::Isometry3d> distractors_final;    ///< and when the object settled again (a valid push)
   Eigen::Isometry3d X_WO_final = Eigen::Isometry3d::Identity();    ///< after settling again
   Eigen::Vector3d displacement_W = Eigen::Vector3d::Zero();  ///< final − settled centre of mass [m]
   double forward_m = 0;       ///< displacement along the horizontal push direction [m]
@@ -215,6 +216,11 @@ struct Distractor {
 /// with a reason (a line that misses the object is `no_contact`).
 PushOutcome SimulatePush(const ObjectModel& model, const PushSetup& setup, const SimOptions& options,
                          const std::vector<Distractor>& distractors = {});
+
+/// Where an object in `pose` starts, before settling: the pose's rotation,
+/// then `yaw_deg` about +z, its centre of mass above xy and its lowest point
+/// on the table.
+Eigen::Isometry3d StartPoseOnTable(const PoseGeometry& pose, const Eigen::Vector2d& xy, double yaw_deg);
 
 /// The same scene and push parameters (pose, start, speed, distances,
 /// friction, tracker) pushed along `line` instead of setup's category or line:

@@ -41,9 +41,19 @@ const std::string& SamplesCsvHeader() {
       "contact_true_x,contact_true_y,contact_true_z,"
       "push_dx,push_dy,push_dz,"
       "disp_x,disp_y,disp_z,yaw_change_deg,tilt_deg,travel_m,"
-      "points";
+      "points,distractors";
   return kHeader;
 }
+
+namespace {
+
+// The header before the distractors column, which the reader still accepts.
+const std::string& HeaderWithoutDistractors() {
+  static const std::string kOld = SamplesCsvHeader().substr(0, SamplesCsvHeader().rfind(','));
+  return kOld;
+}
+
+}  // namespace
 
 std::string FormatSampleRow(const SampleRow& r) {
   std::ostringstream o;
@@ -58,14 +68,15 @@ std::string FormatSampleRow(const SampleRow& r) {
                    r.tilt_deg, r.travel_m}) {
     o << ',' << Num(v);
   }
-  o << ',' << r.points;
+  o << ',' << r.points << ',';
+  if (r.distractors >= 0) o << r.distractors;
   return o.str();
 }
 
 SampleRow ParseSampleRow(const std::string& line, const std::string& where) {
   static const std::vector<std::string> kColumns = base::SplitCsvLine(SamplesCsvHeader());
   const std::vector<std::string> f = base::SplitCsvLine(line);
-  if (f.size() != kColumns.size()) {
+  if (f.size() != kColumns.size() && f.size() != kColumns.size() - 1) {  // without distractors: an older dataset
     throw std::invalid_argument(where + ": expected " + std::to_string(kColumns.size()) + " columns, got " +
                                 std::to_string(f.size()));
   }
@@ -86,6 +97,10 @@ SampleRow ParseSampleRow(const std::string& line, const std::string& where) {
                        &r.travel_m};
   for (std::size_t k = 0; k < std::size(doubles); ++k) *doubles[k] = ParseOptional(f[8 + k], what(8 + k));
   r.points = base::ParseInt64(f[26], what(26));
+  if (f.size() > 27 && !f[27].empty()) {
+    r.distractors = base::ParseInt64(f[27], what(27));
+    if (r.distractors < 0) throw std::invalid_argument(what(27) + ": must be >= 0, got " + f[27]);
+  }
   const bool valid = r.valid(), unknown = r.label == sim::Label::kUnknown, none = r.reason == sim::InvalidReason::kNone;
   if (valid && unknown) throw std::invalid_argument(what(4) + ": a valid row needs a label");
   if (!valid && !unknown) throw std::invalid_argument(what(4) + ": an invalid row has label unknown");
@@ -97,7 +112,7 @@ SampleRow ParseSampleRow(const std::string& line, const std::string& where) {
 std::vector<SampleRow> ReadSamplesCsv(const std::string& path) {
   std::istringstream in(base::ReadTextFile(path, "samples"));
   std::string line;
-  if (!std::getline(in, line) || line != SamplesCsvHeader()) {
+  if (!std::getline(in, line) || (line != SamplesCsvHeader() && line != HeaderWithoutDistractors())) {
     throw std::invalid_argument(path + ":1: not a samples.csv header");
   }
   std::vector<SampleRow> rows;

@@ -100,8 +100,9 @@ SampleRow MakeSample(const Context& c, std::int64_t index, ModelCache* models, s
   Stopwatch watch;
   const SampleSetup setup = SampleSetupFor(*c.scenario, *c.catalogue, index);
   const auto model = models->Get(setup.object, setup.scale, setup.mass);
+  const PlacedDistractors distractors = models->Distractors(*model, setup.push, setup.distractors);
   watch.Lap(&profile->setup);
-  const sim::PushOutcome outcome = sim::SimulatePush(*model, setup.push, c.scene.sim);
+  const sim::PushOutcome outcome = sim::SimulatePush(*model, setup.push, c.scene.sim, distractors.placed);
   watch.Lap(&profile->physics);
 
   SampleRow row;
@@ -116,6 +117,7 @@ SampleRow MakeSample(const Context& c, std::int64_t index, ModelCache* models, s
   row.scale = setup.scale;
   row.mass = setup.mass;
   row.friction = setup.friction;
+  row.distractors = static_cast<std::int64_t>(setup.distractors.size());
   if (outcome.has_contact) {
     row.contact_true_x = outcome.contact_true_W.x();
     row.contact_true_y = outcome.contact_true_W.y();
@@ -134,8 +136,9 @@ SampleRow MakeSample(const Context& c, std::int64_t index, ModelCache* models, s
 
   if (Rendered(outcome)) {
     std::mt19937_64 rng(setup.depth_noise_seed);
-    const sim::DepthImage depth =
-        sim::RenderNoisyDepth(*renderer, {{&model->visual, outcome.X_WO_settled}}, c.scene.X_WC, c.scene.noise, rng);
+    const sim::DepthImage depth = sim::RenderNoisyDepth(
+        *renderer, SceneItems(*model, outcome.X_WO_settled, distractors, outcome.distractors_settled), c.scene.X_WC,
+        c.scene.noise, rng);
     watch.Lap(&profile->render);
     if (c.options.write_depth) {
       EnsureParent(c.layout.Depth(index));

@@ -27,4 +27,25 @@ std::shared_ptr<const sim::ObjectMeshes> ModelCache::Meshes(const sim::ObjectSpe
   return slot;
 }
 
+PlacedDistractors ModelCache::Distractors(const sim::ObjectModel& object, const sim::PushSetup& push,
+                                          const std::vector<sim::DistractorDraw>& draws) {
+  PlacedDistractors out;
+  std::vector<const sim::ObjectModel*> pointers;
+  for (const sim::DistractorDraw& d : draws) {
+    out.models.push_back(Get(d.object, 1.0, catalogue_.Find(d.object).mass));
+    pointers.push_back(out.models.back().get());
+  }
+  out.placed = sim::PlaceDistractors(object, push, draws, pointers);
+  return out;
+}
+
+std::vector<sim::RenderItem> SceneItems(const sim::ObjectModel& object, const Eigen::Isometry3d& X_WO,
+                                        const PlacedDistractors& distractors,
+                                        const std::vector<Eigen::Isometry3d>& distractor_poses) {
+  std::vector<sim::RenderItem> items = {{&object.visual, X_WO}};
+  for (std::size_t i = 0; i < distractor_poses.size() && i < distractors.models.size(); ++i)
+    items.push_back({&distractors.models[i]->visual, distractor_poses[i]});
+  return items;
+}
+
 }  // namespace agpush::pipeline

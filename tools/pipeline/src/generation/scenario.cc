@@ -104,11 +104,42 @@ void ReadRandomisation(const YamlReader& r, const YAML::Node& n, const std::stri
   }
 }
 
-// Overrides of a group or mixture object: start / push / randomisation.
-void ReadOverrides(const YamlReader& r, const YAML::Node& n, const std::string& context, SampleRanges* s) {
+void ReadDistractors(const YamlReader& r, const YAML::Node& n, const std::string& context,
+                     const sim::Catalogue& catalogue, DistractorRanges* d) {
+  r.CheckKeys(n, {"count", "objects", "gap"}, context);
+  if (n["count"]) {
+    const Range c = ReadRange(r, n["count"], context, "count");
+    if (c.lo < 0 || c.hi > 8 || c.lo != std::floor(c.lo) || c.hi != std::floor(c.hi))
+      r.Fail(n["count"], context + ": count must be whole numbers in 0..8");
+    d->count_lo = static_cast<int>(c.lo);
+    d->count_hi = static_cast<int>(c.hi);
+  }
+  if (n["objects"]) {
+    if (!n["objects"].IsSequence() || n["objects"].size() == 0) r.Fail(n["objects"], context + ": objects must be a non-empty list");
+    d->objects.clear();
+    for (const YAML::Node& o : n["objects"]) {
+      d->objects.push_back(r.Scalar<std::string>(o, context, "objects"));
+      try {
+        catalogue.Find(d->objects.back());
+      } catch (const std::invalid_argument& e) {
+        r.Fail(o, context + ": " + e.what());
+      }
+    }
+  }
+  if (n["gap"]) {
+    d->gap = ReadRange(r, n["gap"], context, "gap");
+    RequirePositive(r, n["gap"], d->gap, context, "gap");
+  }
+  if (d->count_hi > 0 && d->objects.empty()) r.Fail(n, context + ": objects must name the distractors to draw from");
+}
+
+// Overrides of a group or mixture object: start / push / randomisation / distractors.
+void ReadOverrides(const YamlReader& r, const YAML::Node& n, const std::string& context,
+                   const sim::Catalogue& catalogue, SampleRanges* s) {
   if (n["start"]) ReadStart(r, n["start"], context + ": start", &s->start);
   if (n["push"]) ReadPush(r, n["push"], context + ": push", &s->push);
   if (n["randomisation"]) ReadRandomisation(r, n["randomisation"], context + ": randomisation", &s->randomisation);
+  if (n["distractors"]) ReadDistractors(r, n["distractors"], context + ": distractors", catalogue, &s->distractors);
 }
 
 const sim::RestingPose& CheckObjectPose(const YamlReader& r, const YAML::Node& at, const sim::Catalogue& catalogue,
@@ -133,7 +164,7 @@ void ReadSamples(const YamlReader& r, const YAML::Node& list, const sim::Catalog
   for (std::size_t i = 0; i < list.size(); ++i) {
     const YAML::Node n = list[i];
     const std::string context = "samples[" + std::to_string(i) + "]";
-    r.CheckKeys(n, {"object", "pose", "pushes", "start", "push", "randomisation"}, context);
+    r.CheckKeys(n, {"object", "pose", "pushes", "start", "push", "randomisation", "distractors"}, context);
     SampleGroup g;
     g.object = r.Scalar<std::string>(r.Required(n, "object", context), context, "object");
     g.pose = r.Scalar<std::string>(r.Required(n, "pose", context), context, "pose");
@@ -154,7 +185,7 @@ void ReadSamples(const YamlReader& r, const YAML::Node& list, const sim::Catalog
       if (counts.count(static_cast<int>(c)) && counts[static_cast<int>(c)] > 0) g.pushes.push_back({c, counts[static_cast<int>(c)]});
     }
     g.ranges = s->defaults;
-    ReadOverrides(r, n, context, &g.ranges);
+    ReadOverrides(r, n, context, catalogue, &g.ranges);
     s->samples.push_back(std::move(g));
   }
 }
@@ -169,7 +200,7 @@ void ReadMixture(const YamlReader& r, const YAML::Node& n, const sim::Catalogue&
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const YAML::Node o = objects[i];
     const std::string context = "mixture: objects[" + std::to_string(i) + "]";
-    r.CheckKeys(o, {"object", "weight", "poses", "start", "push", "randomisation"}, context);
+    r.CheckKeys(o, {"object", "weight", "poses", "start", "push", "randomisation", "distractors"}, context);
     MixtureObject mo;
     mo.object = r.Scalar<std::string>(r.Required(o, "object", context), context, "object");
     if (o["weight"]) mo.weight = Positive(r, o["weight"], context, "weight", false);
@@ -181,7 +212,7 @@ void ReadMixture(const YamlReader& r, const YAML::Node& n, const sim::Catalogue&
       mo.poses.push_back({pose, Positive(r, kv.second, context + ": poses", pose, false)});
     }
     mo.ranges = s->defaults;
-    ReadOverrides(r, o, context, &mo.ranges);
+    ReadOverrides(r, o, context, catalogue, &mo.ranges);
     m.objects.push_back(std::move(mo));
   }
   const YAML::Node categories = r.Required(n, "categories", "mixture");
@@ -241,6 +272,18 @@ YAML::Node RangesNode(const SampleRanges& s) {
   n["randomisation"]["friction"] = RangeNode(s.randomisation.friction);
   n["randomisation"]["mass"] = RangeNode(s.randomisation.mass);
   n["randomisation"]["scale"] = RangeNode(s.randomisation.scale);
+  if (s.distractors.count_hi > 0) {  // only then: scenarios without clutter keep their hash
+    YAML::Node count(YAML::NodeType::Sequence);
+    count.SetStyle(YAML::EmitterStyle::Flow);
+    count.push_back(s.distractors.count_lo);
+    count.push_back(s.distractors.count_hi);
+    n["distractors"]["count"] = count;
+    YAML::Node objects(YAML::NodeType::Sequence);
+    objects.SetStyle(YAML::EmitterStyle::Flow);
+    for (const std::string& o : s.distractors.objects) objects.push_back(o);
+    n["distractors"]["objects"] = objects;
+    n["distractors"]["gap"] = RangeNode(s.distractors.gap);
+  }
   return n;
 }
 
@@ -259,7 +302,7 @@ Scenario ParseScenario(const std::string& text, const std::string& source, const
   const YamlReader r(source);
   if (!root.IsMap()) throw std::invalid_argument(source + ": a scenario must be a mapping");
   r.CheckKeys(root, {"name", "description", "seed", "catalogue", "samples", "mixture", "start", "push", "physics",
-                     "labels", "randomisation", "camera", "noise"},
+                     "labels", "randomisation", "camera", "noise", "distractors"},
               "the scenario");
   Scenario s;
   s.source = source;
@@ -282,6 +325,7 @@ Scenario ParseScenario(const std::string& text, const std::string& source, const
   if (root["start"]) ReadStart(r, root["start"], "start", &s.defaults.start);
   if (root["push"]) ReadPush(r, root["push"], "push", &s.defaults.push);
   if (root["randomisation"]) ReadRandomisation(r, root["randomisation"], "randomisation", &s.defaults.randomisation);
+  if (root["distractors"]) ReadDistractors(r, root["distractors"], "distractors", catalogue, &s.defaults.distractors);
   if (root["physics"]) {
     r.CheckKeys(root["physics"], {"time_step"}, "physics");
     if (root["physics"]["time_step"]) {
@@ -496,6 +540,20 @@ SampleSetup SampleSetupFor(const Scenario& s, const sim::Catalogue& catalogue, s
     p.random_lateral_fraction = Uniform(line_rng, 0, 1);
     p.random_height_fraction = Uniform(line_rng, kRandomHeightRange.lo, kRandomHeightRange.hi);
     p.direction_jitter_deg = Uniform(line_rng, -kRandomDirectionDeg, kRandomDirectionDeg);
+  }
+  const DistractorRanges& d = ranges->distractors;
+  if (d.count_hi > 0) {
+    std::mt19937_64 clutter_rng(SubSeed(out.seed, kDistractorStream));
+    const int n = std::uniform_int_distribution<int>(d.count_lo, d.count_hi)(clutter_rng);
+    for (int k = 0; k < n; ++k) {
+      sim::DistractorDraw draw;
+      draw.object = d.objects[std::uniform_int_distribution<std::size_t>(0, d.objects.size() - 1)(clutter_rng)];
+      draw.pose = catalogue.Find(draw.object).poses.front().name;
+      draw.side = static_cast<sim::DistractorSide>(std::uniform_int_distribution<int>(0, 2)(clutter_rng));
+      draw.gap = Draw(clutter_rng, d.gap);
+      draw.yaw_deg = Uniform(clutter_rng, -180, 180);
+      out.distractors.push_back(draw);
+    }
   }
   return out;
 }

@@ -64,11 +64,11 @@ struct TrialContext {
 };
 
 // Every candidate along its own line in the trial's scene.
-void ExecuteCandidates(const sim::ObjectModel& object, const SampleSetup& setup, const sim::SimOptions& sim,
-                       PlanEvalTrial* trial) {
+void ExecuteCandidates(const sim::ObjectModel& object, const SampleSetup& setup,
+                       const std::vector<sim::Distractor>& distractors, const sim::SimOptions& sim, PlanEvalTrial* trial) {
   for (const PushCandidate& c : trial->candidates) {
     const sim::ExplicitLine line{c.contact_W, Eigen::Vector3d(c.direction_xy.x(), c.direction_xy.y(), 0)};
-    const sim::PushOutcome outcome = sim::SimulatePush(object, sim::WithExplicitLine(setup.push, line), sim);
+    const sim::PushOutcome outcome = sim::SimulatePush(object, sim::WithExplicitLine(setup.push, line), sim, distractors);
     const bool valid = outcome.status == sim::SampleStatus::kValid;
     trial->outcomes.push_back(valid ? outcome.label : sim::Label::kUnknown);
     trial->reasons.push_back(valid ? sim::InvalidReason::kNone : outcome.reason);
@@ -101,14 +101,16 @@ PlanEvalTrial RunTrial(const TrialContext& c, int t, std::int64_t scene, ModelCa
   const SampleSetup setup = SampleSetupFor(*c.scenario, *c.catalogue, scene);
   trial.object = setup.object;
   const auto object = models->Get(setup.object, setup.scale, setup.mass);
-  const sim::SettledObject settled = sim::SettleObject(*object, setup.push, c.scene.sim);
+  const PlacedDistractors distractors = models->Distractors(*object, setup.push, setup.distractors);
+  const sim::SettledObject settled = sim::SettleObject(*object, setup.push, c.scene.sim, distractors.placed);
   if (settled.reason != sim::InvalidReason::kNone) {
     trial.failure = sim::ToString(settled.reason);
     return trial;
   }
   std::mt19937_64 rng(setup.depth_noise_seed);
-  const sim::DepthImage depth =
-      sim::RenderNoisyDepth(*renderer, {{&object->visual, settled.X_WO_settled}}, c.scene.X_WC, c.scene.noise, rng);
+  const sim::DepthImage depth = sim::RenderNoisyDepth(
+      *renderer, SceneItems(*object, settled.X_WO_settled, distractors, settled.distractors_settled), c.scene.X_WC,
+      c.scene.noise, rng);
   const auto cloud_W = sim::BackProject(depth, c.scene.intrinsics, c.scene.X_WC);
   const sim::SegmentationResult seg =
       sim::SegmentObject(cloud_W, c.scene.X_WC, sim::OpticalAxisLine(c.scene.X_WC), c.scene.segmentation);
@@ -127,7 +129,7 @@ PlanEvalTrial RunTrial(const TrialContext& c, int t, std::int64_t scene, ModelCa
   }
   trial.plan_seconds = Since(start);
   start = Clock::now();
-  ExecuteCandidates(*object, setup, c.scene.sim, &trial);
+  ExecuteCandidates(*object, setup, distractors.placed, c.scene.sim, &trial);
   trial.oracle_seconds = Since(start);
   ChooseForGoals(c, setup.seed, &trial);
   return trial;

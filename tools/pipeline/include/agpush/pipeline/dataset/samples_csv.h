@@ -7,7 +7,7 @@
 ///   contact_true_x, contact_true_y, contact_true_z,
 ///   push_dx, push_dy, push_dz,
 ///   disp_x, disp_y, disp_z, yaw_change_deg, tilt_deg, travel_m,
-///   points
+///   points, distractors
 ///
 /// - id: the zero-padded 8-digit sample index (as in the file names).
 /// - push_category: top, bottom, left, right, centre or random; empty when not
@@ -19,6 +19,9 @@
 ///   no contact. push_d*: the commanded unit push direction in W.
 /// - disp_*, yaw_change_deg, tilt_deg, travel_m: the continuous outcome.
 /// - points: points in the segmented cloud (0 when none was rendered).
+/// - distractors: how many other objects stood near the pushed one (clutter);
+///   empty when not known (imported real data). Datasets written before the
+///   column existed are still read (every row then has it unknown).
 /// - Floats use %.9g; a value that does not apply is an empty field.
 
 #include "agpush/sim/labels.h"
@@ -49,6 +52,7 @@ struct SampleRow {
   double disp_x = kMissing, disp_y = kMissing, disp_z = kMissing;
   double yaw_change_deg = kMissing, tilt_deg = kMissing, travel_m = kMissing;
   std::int64_t points = 0;
+  std::int64_t distractors = -1;  ///< -1: not known (an empty field)
 
   bool valid() const { return status == sim::SampleStatus::kValid; }
 };

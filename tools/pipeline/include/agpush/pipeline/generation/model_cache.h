@@ -4,6 +4,8 @@
 /// shared read-only by the workers of `generate` and `plan-eval`.
 
 #include "agpush/sim/catalogue.h"
+#include "agpush/sim/clutter.h"
+#include "agpush/sim/depth_renderer.h"
 #include "agpush/sim/object_model.h"
 
 #include <cstddef>
@@ -11,8 +13,16 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 namespace agpush::pipeline {
+
+/// A sample's distractors placed around its object, and their models kept
+/// alive for as long as the placement is used.
+struct PlacedDistractors {
+  std::vector<std::shared_ptr<const sim::ObjectModel>> models;
+  std::vector<sim::Distractor> placed;  ///< point into `models`
+};
 
 /// Thread-safe. Models are handed out as shared_ptr because a worker may
 /// still simulate one the cache has dropped: randomised scale or mass makes
@@ -24,6 +34,11 @@ class ModelCache {
   /// Throws what sim::LoadObjectMeshes and sim::BuildObjectModel throw.
   std::shared_ptr<const sim::ObjectModel> Get(const std::string& object, double scale, double mass);
 
+  /// The draws placed around `object` (sim::PlaceDistractors), each model at
+  /// catalogue scale and mass.
+  PlacedDistractors Distractors(const sim::ObjectModel& object, const sim::PushSetup& push,
+                                const std::vector<sim::DistractorDraw>& draws);
+
  private:
   static constexpr std::size_t kMaxModels = 64;
 
@@ -34,5 +49,11 @@ class ModelCache {
   std::map<std::string, std::shared_ptr<const sim::ObjectMeshes>> meshes_;
   std::map<std::string, std::shared_ptr<const sim::ObjectModel>> models_;
 };
+
+/// What the camera sees: the object at X_WO and each distractor at its pose
+/// (poses may be fewer than the distractors when the scene never settled).
+std::vector<sim::RenderItem> SceneItems(const sim::ObjectModel& object, const Eigen::Isometry3d& X_WO,
+                                        const PlacedDistractors& distractors,
+                                        const std::vector<Eigen::Isometry3d>& distractor_poses);
 
 }  // namespace agpush::pipeline

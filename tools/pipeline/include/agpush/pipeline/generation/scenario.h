@@ -45,12 +45,16 @@
 ///   look_at_distance: 0.75         # the point on the table it looks at, along +y [m]
 ///   intrinsics: {width: 640, height: 480, fx: 570.3, fy: 570.3, cx: 319.5, cy: 239.5, near: 0.5, far: 4.0}
 /// noise: {model: kinect-v1, scale: 1.0}   # none | gaussian | kinect-v1
+/// distractors: {count: [0, 3], objects: [book, coffee_cup], gap: [0.02, 0.10]}  # clutter; none by default
 /// ```
-/// `start`, `push` and `randomisation` may also appear inside a `samples`
-/// entry or a mixture object, overriding the top-level values key by key.
+/// `start`, `push`, `randomisation` and `distractors` may also appear inside
+/// a `samples` entry or a mixture object, overriding the top-level values key
+/// by key. Distractors at their default (none) are left out of the resolved
+/// YAML, so scenarios without them keep their ScenarioHash.
 
 #include "agpush/sim/camera.h"
 #include "agpush/sim/catalogue.h"
+#include "agpush/sim/clutter.h"
 #include "agpush/sim/depth_noise.h"
 #include "agpush/sim/push_simulation.h"
 #include "agpush/sim/segmentation.h"
@@ -89,11 +93,22 @@ struct Randomisation {
   Range friction{1, 1}, mass{1, 1}, scale{1, 1};
 };
 
+/// Clutter: other catalogue objects standing near the pushed one
+/// (sim::PlaceDistractors), each in its first resting pose with a yaw
+/// uniform in ±180°, left of, right of or behind the object (one of the
+/// three uniformly), `gap` between their footprints.
+struct DistractorRanges {
+  int count_lo = 0, count_hi = 0;     ///< how many: uniform in [lo, hi], 0..8
+  std::vector<std::string> objects;   ///< drawn uniformly; required when count_hi > 0
+  Range gap{0.02, 0.10};              ///< [m], lo > 0
+};
+
 /// What one sample group or mixture object may override.
 struct SampleRanges {
   StartRanges start;
   PushRanges push;
   Randomisation randomisation;
+  DistractorRanges distractors;
 };
 
 struct SampleGroup {
@@ -193,6 +208,9 @@ struct SampleSetup {
   sim::PushSetup push;
   double scale = 1, mass = 0, friction = 0;
   std::uint64_t depth_noise_seed = 0;
+  /// Drawn from their own stream (kDistractorStream), so that a scenario
+  /// without them draws everything else as before.
+  std::vector<sim::DistractorDraw> distractors;
 };
 
 /// Throws std::invalid_argument when index is outside [0, count()) for an

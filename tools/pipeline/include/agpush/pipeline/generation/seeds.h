@@ -29,6 +29,7 @@ constexpr std::uint64_t kSetupStream = 1;       ///< object, pose, start pose, p
 constexpr std::uint64_t kTrackerStream = 2;     ///< tracker position noise
 constexpr std::uint64_t kDepthNoiseStream = 3;  ///< depth noise of the rendered image
 constexpr std::uint64_t kRandomLineStream = 4;  ///< the `random` category's line (offset, height, direction)
+constexpr std::uint64_t kDistractorStream = 6;  ///< clutter: how many, which, where
 constexpr std::uint64_t kPlanRandomStream = 5;  ///< plan-eval: the random baseline's candidate (then + goal index)
 
 }  // namespace agpush::pipeline
