@@ -1,6 +1,8 @@
 #include "agpush/pipeline/generation/generator.h"
 
 #include "agpush/base/files.h"
+#include "agpush/features/object_cloud.h"
+#include "agpush/pipeline/dataset/layout.h"
 #include "agpush/pipeline/dataset/samples_csv.h"
 #include "agpush/pipeline/generation/scenario.h"
 #include "agpush/sim/object_model.h"
@@ -133,6 +135,41 @@ TEST(Generator, RandomPushesGenerateTheSameWithAnyJobs) {
     }
   }
   EXPECT_GE(contacts, 1);
+}
+
+// With clutter the segmented cloud is still the pushed object's: for the
+// same ids, its centroid is the paper scenario's within 1 cm (the same
+// object, pose, start and depth noise; distractors only add neighbours).
+TEST(Generator, ClutterKeepsTheSegmentedObjectAndCountsItsDistractors) {
+  const std::string dir = test::MakeScratchDir();
+  GenerateOptions o = Options(dir + "/paper");
+  o.count = 8;
+  GenerateDataset(LoadScenario(test::SourcePath("scenarios/paper.yaml")), o);
+  o.out_dir = dir + "/clutter";
+  const Scenario clutter = LoadScenario(test::SourcePath("scenarios/clutter.yaml"));
+  GenerateDataset(clutter, o);
+  const auto paper_rows = ReadSamplesCsv(dir + "/paper/samples.csv");
+  const auto clutter_rows = ReadSamplesCsv(dir + "/clutter/samples.csv");
+  ASSERT_EQ(clutter_rows.size(), 8u);
+  const sim::Catalogue catalogue = sim::LoadCatalogue(clutter.catalogue);
+  const DatasetLayout paper{dir + "/paper"}, cluttered{dir + "/clutter"};
+  for (std::size_t i = 0; i < 8; ++i) {
+    EXPECT_EQ(clutter_rows[i].distractors,
+              static_cast<std::int64_t>(SampleSetupFor(clutter, catalogue, static_cast<std::int64_t>(i)).distractors.size()));
+    EXPECT_EQ(paper_rows[i].distractors, 0);
+    if (paper_rows[i].points == 0 || clutter_rows[i].points == 0) continue;
+    auto centroid = [](const std::string& path) {
+      const auto cloud = features::LoadObjectCloud(path);
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      for (const auto& p : *cloud.points) c += p.getVector3fMap().cast<double>();
+      return Eigen::Vector3d(c / static_cast<double>(cloud.points->size()));
+    };
+    EXPECT_LT((centroid(paper.Cloud(static_cast<std::int64_t>(i)).string()) -
+               centroid(cluttered.Cloud(static_cast<std::int64_t>(i)).string()))
+                  .norm(),
+              0.01)
+        << "sample " << i;
+  }
 }
 
 }  // namespace
