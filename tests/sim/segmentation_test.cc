@@ -601,7 +601,7 @@ std::vector<Eigen::Vector3d> PclClusterCentroids(const Cloud& cloud_W, const Seg
     if (table.Height(a.matrix()) >= options.object_min_height) above->push_back(p);
   }
   pcl::EuclideanClusterExtraction<pcl::PointXYZ> ece;
-  ece.setClusterTolerance(options.cluster_tolerance);
+  ece.setClusterTolerance(0.02);  // PCL's table-top recipe, the reference the issue names
   ece.setMinClusterSize(options.min_cluster_points);
   ece.setMaxClusterSize(static_cast<int>(options.max_cluster_points));
   ece.setInputCloud(above);
@@ -638,11 +638,12 @@ double WorstCentroidDistance(const std::vector<Eigen::Vector3d>& ours, const std
   return worst;
 }
 
-// Must separate: gaps wider than the 2 cm cluster tolerance, at every
-// distance. A gap of exactly the tolerance is decided by the noise on the two
-// facing edges (kinect-v1's is millimetres even at 0.7 m), so 2 cm is printed
-// but not asserted.
-bool MustSeparate(double gap) { return gap >= 0.025 - 1e-9; }
+// Must separate (issue 15): from 2.5 cm at every distance, and from 2 cm at
+// 0.7 and 1.0 m, where kinect-v1's noise on the facing edges stays under the
+// 2 mm between the gap and the 1.8 cm cluster tolerance.
+bool MustSeparate(double gap, double distance) {
+  return gap >= 0.025 - 1e-9 || (gap >= 0.02 - 1e-9 && distance <= 1.0 + 1e-9);
+}
 
 TEST(SegmentClusters, NeighbouringObjectsComeOutSeparately) {
   const SegmentationOptions options;
@@ -671,7 +672,7 @@ TEST(SegmentClusters, NeighbouringObjectsComeOutSeparately) {
                     100 * q[1].from_table, found.clusters.size(), pcl.size(), 1e3 * WorstCentroidDistance(ours, pcl));
         const std::string where = std::string(boxes ? "two boxes" : "box and cylinder") + ", gap " +
                                   std::to_string(gap) + " m at " + std::to_string(distance) + " m";
-        if (MustSeparate(gap)) {
+        if (MustSeparate(gap, distance)) {
           EXPECT_TRUE(separated) << where;
           for (int o = 0; o < 2; ++o) {
             EXPECT_GE(q[static_cast<std::size_t>(o)].kept, 0.95) << where << ", object " << o;

@@ -69,8 +69,11 @@ struct SegmentationOptions {
   /// thinnest object, the book, is 3 cm).
   double min_cluster_height = 0.015;
   /// Above-table points at most this far apart are in one cluster [m],
-  /// >= 0.001. 2 cm is PCL's table-top recipe; objects closer than this merge.
-  double cluster_tolerance = 0.02;
+  /// >= 0.001; objects closer than this merge. PCL's table-top recipe says
+  /// 2 cm; 1.8 cm keeps objects 2 cm apart separate under kinect-v1 noise at
+  /// 0.7–1.3 m (segmentation_test's gap table), and still joins the Clorox
+  /// bottle's handle (2.15 cm off) through join_floating_parts.
+  double cluster_tolerance = 0.018;
   /// Clusters whose push-line distances are within this of the nearest one's
   /// are tied [m], >= 0; the tie goes to the cluster nearer the camera (the
   /// one the fingertip, coming from the camera side, reaches first). The
