@@ -1,5 +1,7 @@
 #include "agpush/sim/clutter.h"
 
+#include "agpush/base/enum_names.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -8,14 +10,15 @@
 
 namespace agpush::sim {
 
-std::string ToString(DistractorSide side) {
-  switch (side) {
-    case DistractorSide::kLeft: return "left";
-    case DistractorSide::kRight: return "right";
-    case DistractorSide::kBehind: return "behind";
-  }
-  return "?";
-}
+namespace {
+
+constexpr base::EnumTable<DistractorSide, 3> kSideNames = {{{DistractorSide::kLeft, "left"},
+                                                           {DistractorSide::kRight, "right"},
+                                                           {DistractorSide::kBehind, "behind"}}};
+
+}  // namespace
+
+std::string ToString(DistractorSide side) { return base::EnumToString(kSideNames, side); }
 
 Footprint StartFootprint(const ObjectModel& model, const std::string& pose, const Eigen::Vector2d& start_xy,
                          double start_yaw_deg) {
