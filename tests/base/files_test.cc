@@ -59,5 +59,33 @@ TEST(TemporaryPathFor, SitsBesideTheDestination) {
   EXPECT_EQ(TemporaryPathFor("/a/b.csv"), "/a/b.csv.tmp." + std::to_string(::getpid()));
 }
 
+TEST(RemoveOrphanedTemporaries, RemovesOnlyWhatDeadProcessesLeft) {
+  const std::string dir = test::MakeScratchDir();
+  for (const std::string& name : std::vector<std::string>{"a.csv.tmp.999999999", "b.pcd.tmp.999999998.140234", "c.csv", "d.csv.tmp." + std::to_string(::getpid())}) {
+    WriteFileAtomically(dir + "/" + name, "x");
+  }
+  RemoveOrphanedTemporaries(dir);
+  int left = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    const std::string n = e.path().filename().string();
+    EXPECT_TRUE(n == "c.csv" || n == "d.csv.tmp." + std::to_string(::getpid())) << n;
+    ++left;
+  }
+  EXPECT_EQ(left, 2);
+}
+
+// The crash hook's count: the temporary file, then the rename. (The kill
+// itself is exercised end to end, tests/e2e/crash_resume_test.cc.)
+TEST(NoteFileWrite, EveryAtomicWriteCountsTwice) {
+  const std::string dir = test::MakeScratchDir();
+  const long before = FileWritesSoFar();
+  WriteFileAtomically(dir + "/a", "x");
+  EXPECT_EQ(FileWritesSoFar(), before + 2);
+  EXPECT_THROW(WriteFileAtomically(dir + "/missing/b", "x"), std::runtime_error);
+  EXPECT_EQ(FileWritesSoFar(), before + 2);  // a failed write reaches no crash point
+  NoteFileWrite();
+  EXPECT_EQ(FileWritesSoFar(), before + 3);
+}
+
 }  // namespace
 }  // namespace agpush::base

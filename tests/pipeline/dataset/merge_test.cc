@@ -55,5 +55,35 @@ TEST(DatasetMerge, RefusesIncompleteOrMixedShardsBeforeWriting) {
   EXPECT_EQ(ErrorOf(dir + "/m", {dir + "/nothing"}), "merge: " + dir + "/nothing: not a dataset (no dataset.yaml)");
 }
 
+// A merge cut short leaves OUT/.merge-in-progress (or only its temporary
+// file, if the cut came before its rename): the rerun empties OUT and merges
+// again, to the same bytes. A folder without the marker is still refused.
+TEST(DatasetMerge, AnInterruptedMergeRestartsCleanly) {
+  const std::string dir = test::MakeScratchDir();
+  test::WriteSmallDataset(dir + "/whole", Five());
+  test::WriteSmallDataset(dir + "/s0", Five(), 0, 2);
+  test::WriteSmallDataset(dir + "/s1", Five(), 1, 2);
+  for (const std::string marker : {".merge-in-progress", ".merge-in-progress.tmp.123"}) {
+    const std::string out = dir + "/m" + std::to_string(marker.size());
+    std::filesystem::create_directories(out);
+    base::WriteFileAtomically(out + "/" + marker, "s0\ns1\n");
+    if (marker == ".merge-in-progress") {
+      std::filesystem::create_directories(out + "/clouds/00000");
+      base::WriteFileAtomically(out + "/clouds/00000/00000007.pcd", "a stray file of the cut-short merge");
+      base::WriteFileAtomically(out + "/samples.csv", "torn");
+    }
+    const MergeSummary s = MergeDatasets(out, {dir + "/s0", dir + "/s1"});
+    EXPECT_EQ(s.samples, 5);
+    EXPECT_EQ(base::ReadTextFile(out + "/samples.csv", "f"), base::ReadTextFile(dir + "/whole/samples.csv", "f"));
+    EXPECT_FALSE(std::filesystem::exists(out + "/" + marker)) << marker;
+    EXPECT_FALSE(std::filesystem::exists(out + "/clouds/00000/00000007.pcd"));
+    EXPECT_TRUE(std::filesystem::exists(out + "/dataset.yaml"));
+  }
+  // Complete merges and other folders are never cleared.
+  EXPECT_EQ(ErrorOf(dir + "/m18", {dir + "/s0", dir + "/s1"}), "merge: " + dir + "/m18 exists and is not an empty directory");
+  EXPECT_EQ(ErrorOf(dir + "/whole", {dir + "/s0", dir + "/s1"}),
+            "merge: " + dir + "/whole exists and is not an empty directory");
+}
+
 }  // namespace
 }  // namespace agpush::pipeline

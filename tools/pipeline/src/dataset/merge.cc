@@ -53,9 +53,51 @@ void LinkOrCopy(const fs::path& from, const fs::path& to) {
   std::error_code ec;
   fs::create_directories(to.parent_path(), ec);
   fs::create_hard_link(from, to, ec);
-  if (!ec) return;
+  if (!ec) {
+    base::NoteFileWrite();
+    return;
+  }
   fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec);
-  if (ec) throw std::runtime_error(to.string() + ": cannot write: " + ec.message());
+  if (ec) {
+    fs::remove(to, ec);
+    throw std::runtime_error(to.string() + ": cannot write: " + ec.message());
+  }
+  base::NoteFileWrite();
+}
+
+// Written first and removed last, so that a folder holding it is a merge that
+// was cut short: a rerun may clear it and start again.
+fs::path InProgressMarker(const std::string& out_dir) { return fs::path(out_dir) / ".merge-in-progress"; }
+
+// Also true when a crash came before the marker's rename: then the folder
+// holds nothing but the marker's temporary file.
+bool WasCutShort(const std::string& out_dir) {
+  std::error_code ec;
+  if (fs::is_regular_file(InProgressMarker(out_dir), ec)) return true;
+  const std::string prefix = InProgressMarker(out_dir).filename().string() + ".tmp.";
+  for (const auto& entry : fs::directory_iterator(out_dir, ec)) {
+    if (entry.path().filename().string().rfind(prefix, 0) != 0) return false;
+  }
+  return !ec;
+}
+
+// Refuses a folder with anyone else's files in it; empties one that an
+// interrupted merge left behind (every file in it is a link, a copy or a
+// file this function writes again).
+void PrepareOutput(const std::string& out_dir, const std::vector<std::string>& shard_dirs) {
+  std::error_code ec;
+  if (fs::exists(out_dir, ec) && !(fs::is_directory(out_dir, ec) && fs::is_empty(out_dir, ec))) {
+    if (!fs::is_directory(out_dir, ec) || !WasCutShort(out_dir)) {
+      throw std::invalid_argument("merge: " + out_dir + " exists and is not an empty directory");
+    }
+    for (const auto& entry : fs::directory_iterator(out_dir)) fs::remove_all(entry.path(), ec);
+    if (ec) throw std::runtime_error(out_dir + ": cannot clear the interrupted merge: " + ec.message());
+  }
+  fs::create_directories(out_dir, ec);
+  if (ec) throw std::runtime_error(out_dir + ": cannot create: " + ec.message());
+  std::string list;
+  for (const auto& d : shard_dirs) list += d + "\n";
+  base::WriteFileAtomically(InProgressMarker(out_dir).string(), list);
 }
 
 }  // namespace
@@ -114,12 +156,8 @@ MergeSummary MergeDatasets(const std::string& out_dir, const std::vector<std::st
                                 SampleId(first_missing) + "; is every shard complete?");
   }
 
+  PrepareOutput(out_dir, shard_dirs);
   std::error_code ec;
-  if (fs::exists(out_dir, ec) && !(fs::is_directory(out_dir, ec) && fs::is_empty(out_dir, ec))) {
-    throw std::invalid_argument("merge: " + out_dir + " exists and is not an empty directory");
-  }
-  fs::create_directories(out_dir, ec);
-  if (ec) throw std::runtime_error(out_dir + ": cannot create: " + ec.message());
   const DatasetLayout out{out_dir};
   MergeSummary summary;
   summary.shards = static_cast<int>(shards.size());
@@ -140,6 +178,8 @@ MergeSummary MergeDatasets(const std::string& out_dir, const std::vector<std::st
   meta.shard_count = 1;
   meta.created = UtcTimestamp();
   WriteDatasetMeta(out.DatasetYaml().string(), meta);
+  fs::remove(InProgressMarker(out_dir), ec);
+  if (ec) throw std::runtime_error(InProgressMarker(out_dir).string() + ": cannot remove: " + ec.message());
   summary.samples = first.count;
   return summary;
 }

@@ -130,6 +130,7 @@ void SamplesWriter::AppendContiguousLocked() {
       if (before > 0 && ::ftruncate(::fileno(file_.get()), before) == 0) std::fseek(file_.get(), before, SEEK_SET);
       throw WriteError(csv, err);
     }
+    base::NoteFileWrite();
     std::error_code ec;
     fs::remove(layout_.Pending(sequence_.at(next_)), ec);
     buffer_.erase(buffer_.begin());

@@ -130,6 +130,7 @@ void WriteEvaluationOutputs(const EvaluationReport& report, const std::string& o
   for (const char* sub : {"", "confusion", "importance"}) {
     fs::create_directories(fs::path(out_dir) / sub, ec);
     if (ec) throw std::runtime_error(out_dir + "/" + sub + ": cannot create: " + ec.message());
+    base::RemoveOrphanedTemporaries((fs::path(out_dir) / sub).string());
   }
   std::string results = "descriptor,dims,f1,f1_fold_mean,accuracy,seconds\n";
   for (const auto& r : report.results) {

@@ -215,9 +215,13 @@ class FolderLock {
 };
 
 // A killed run leaves the temporary files of the samples it had in flight:
-// all of them lie in the buckets from the first sample not yet committed on.
+// all of them lie in the buckets from the first sample not yet committed on,
+// but for dataset.yaml's, which lies in the root.
 void RemoveStaleTemporaries(const DatasetLayout& layout, std::int64_t first_index) {
   std::error_code ec;
+  for (const auto& f : fs::directory_iterator(layout.root, ec)) {
+    if (f.is_regular_file(ec) && f.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(f.path(), ec);
+  }
   const std::string first_bucket = SampleBucket(first_index);
   for (const char* kind : {"clouds", "trajectories", "poses", "depth"}) {
     const fs::path dir = layout.root / kind;

@@ -16,6 +16,10 @@ struct AnyField {
   operator T() const;  // never defined: used in unevaluated context only
 };
 
+// Clang warns about the fields a shorter T{a, ...} leaves out: that is the
+// point of the probe.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 template <typename T, typename... A>
 constexpr auto BraceInitialisable(int) -> decltype(T{A{}...}, true) {
   return true;
@@ -24,6 +28,7 @@ template <typename T, typename... A>
 constexpr bool BraceInitialisable(...) {
   return false;
 }
+#pragma GCC diagnostic pop
 
 }  // namespace detail
 

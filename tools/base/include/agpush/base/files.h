@@ -21,4 +21,22 @@ std::string TemporaryPathFor(const std::string& path);
 /// `path` is left untouched.
 void WriteFileAtomically(const std::string& path, const std::string& content);
 
+/// Removes the temporary files ("<name>.tmp.<pid>[.<thread>]") directly in
+/// `dir` whose process is gone: what a killed writer left behind. Files of a
+/// live process (another agpush writing there now) are kept. Errors are
+/// ignored: the litter is harmless, only untidy.
+void RemoveOrphanedTemporaries(const std::string& dir);
+
+/// The crash-anywhere test hook. Every agpush file write calls this twice:
+/// once when the temporary file is complete, once after the rename (appends
+/// to samples.csv count once). When the environment variable
+/// AGPUSH_CRASH_AFTER_WRITES=N is set, the N-th call kills the process with
+/// SIGKILL, as a power cut or kill -9 would, leaving what is on disk exactly
+/// as it is at that point. Unset (always, outside tests), it only counts.
+void NoteFileWrite();
+
+/// The calls to NoteFileWrite so far in this process (for the tests that
+/// choose their crash points).
+long FileWritesSoFar();
+
 }  // namespace agpush::base

@@ -23,7 +23,10 @@ struct MergeSummary {
 };
 
 /// Throws std::invalid_argument naming the shard and the problem; OUT must
-/// not exist yet, or be an empty directory.
+/// not exist yet, or be an empty directory, or be a merge that was cut short
+/// (it holds OUT/.merge-in-progress, written first and removed last): that
+/// one is emptied and the merge restarts from the beginning. Restarting is as
+/// cheap as resuming, since the per-sample files are hard links.
 MergeSummary MergeDatasets(const std::string& out_dir, const std::vector<std::string>& shard_dirs);
 
 }  // namespace agpush::pipeline
