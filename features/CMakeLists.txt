@@ -8,6 +8,7 @@ agpush_add_library(features SOURCES
   src/grsd.cc
   src/object_cloud.cc
   src/octree_cells.cc
+  src/pcd_file.cc
   src/omsegi.cc
   src/pfh.cc
   src/push_action.cc

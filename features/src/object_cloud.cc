@@ -1,5 +1,8 @@
 #include "agpush/features/object_cloud.h"
 
+#include "agpush/base/files.h"
+#include "agpush/features/pcd_file.h"
+
 #include <pcl/io/pcd_io.h>
 #include <unistd.h>
 
@@ -51,34 +54,20 @@ void WriteCloudPcdAtomically(const std::string& path, const pcl::PointCloud<pcl:
     std::remove(tmp.c_str());
     throw std::runtime_error(path + ": cannot write PCD");
   }
+  base::NoteFileWrite();
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const int err = errno;
     std::remove(tmp.c_str());
     throw std::runtime_error(path + ": cannot write: " + std::strerror(err));
   }
+  base::NoteFileWrite();
 }
 
 ObjectCloud LoadObjectCloud(const std::string& pcd_path) {
-  // Checked here so the error names the file instead of PCL printing its own.
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(pcd_path, ec)) {
-    throw std::runtime_error(pcd_path + ": no such PCD file");
-  }
   pcl::PCLPointCloud2 blob;
   Eigen::Vector4f origin;
   Eigen::Quaternionf orientation;
-  int version = 0;
-  pcl::PCDReader reader;
-  if (reader.read(pcd_path, blob, origin, orientation, version) < 0) {
-    throw std::runtime_error(pcd_path + ": not a readable PCD file");
-  }
-  bool has_x = false, has_y = false, has_z = false;
-  for (const auto& f : blob.fields) {
-    has_x |= f.name == "x";
-    has_y |= f.name == "y";
-    has_z |= f.name == "z";
-  }
-  if (!(has_x && has_y && has_z)) throw std::invalid_argument(pcd_path + ": the PCD has no x, y, z fields");
+  ReadPcdFile(pcd_path, &blob, &origin, &orientation);
   pcl::PointCloud<pcl::PointXYZ> points;
   pcl::fromPCLPointCloud2(blob, points);
   ObjectCloud cloud = MakeObjectCloud(points, ViewpointToPose(origin, orientation));

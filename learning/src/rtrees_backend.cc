@@ -40,8 +40,9 @@ class ScopedTheRngSeed {
 
 class RTreesModel final : public ForestModel {
  public:
-  RTreesModel(cv::Ptr<cv::ml::RTrees> rtrees, ForestTask task, int n_classes, Eigen::VectorXf importance)
-      : rtrees_(std::move(rtrees)), task_(task), n_classes_(n_classes), importance_(std::move(importance)) {}
+  // The task is not stored: OpenCV's model knows whether it regresses.
+  RTreesModel(cv::Ptr<cv::ml::RTrees> rtrees, ForestTask /*task*/, int n_classes, Eigen::VectorXf importance)
+      : rtrees_(std::move(rtrees)), n_classes_(n_classes), importance_(std::move(importance)) {}
 
   Eigen::MatrixXd PredictProba(const Eigen::MatrixXf& X) const override {
     cv::Mat votes;
@@ -121,7 +122,6 @@ class RTreesModel final : public ForestModel {
 
  private:
   cv::Ptr<cv::ml::RTrees> rtrees_;
-  ForestTask task_;
   int n_classes_;
   Eigen::VectorXf importance_;  // empty when not computed
 };

@@ -75,17 +75,21 @@ TEST(ObjectCloud, MissingFileNamesTheFile) {
 
 TEST(ObjectCloud, CorruptFilesNameTheFile) {
   const std::string dir = test::MakeScratchDir();
-  // A header PCL accepts but no points: the cloud is empty.
+  // Refused by agpush's header check (pcd_file.h) before PCL sees them.
   base::WriteFileAtomically(dir + "/headless.pcd", "VERSION 0.7\nFIELDS x y z\nthis is not a pcd\n");
   EXPECT_THROW_MESSAGE(LoadObjectCloud(dir + "/headless.pcd"), std::invalid_argument,
-                       dir + "/headless.pcd: the cloud is empty");
-  // A binary body shorter than its header promises.
+                       dir + "/headless.pcd:3: unknown PCD header key 'this'");
   base::WriteFileAtomically(dir + "/truncated.pcd",
                       "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 100\nHEIGHT 1\n"
                       "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 100\nDATA binary\n0123456789");
-  test::AllowStderr();  // PCL's reader reports the short file on its console
-  EXPECT_THROW_MESSAGE(LoadObjectCloud(dir + "/truncated.pcd"), std::runtime_error,
-                       dir + "/truncated.pcd: not a readable PCD file");
+  EXPECT_THROW_MESSAGE(LoadObjectCloud(dir + "/truncated.pcd"), std::invalid_argument,
+                       dir + "/truncated.pcd: truncated: 100 points need 1200 bytes of binary data, the file has 10");
+  // A well-formed header with no points passes the check; the cloud is empty.
+  base::WriteFileAtomically(dir + "/empty.pcd",
+                      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 0\nHEIGHT 1\n"
+                      "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 0\nDATA ascii\n");
+  test::AllowStderr();  // PCL's reader may report the empty cloud on its console
+  EXPECT_THROW_MESSAGE(LoadObjectCloud(dir + "/empty.pcd"), std::invalid_argument, dir + "/empty.pcd: the cloud is empty");
 }
 
 TEST(ObjectCloud, RejectsEmptyAndNonFiniteClouds) {

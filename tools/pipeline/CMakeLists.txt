@@ -21,6 +21,7 @@ agpush_add_library(pipeline SOURCES
   src/evaluation/cloud_statistics.cc
   src/evaluation/compare.cc
   src/evaluation/evaluation.cc
+  src/evaluation/feature_cache.cc
   src/evaluation/feature_table.cc
   src/evaluation/paper_reference.cc
   src/evaluation/regression.cc

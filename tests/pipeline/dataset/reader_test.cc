@@ -44,5 +44,34 @@ TEST(DatasetReader, MissingPiecesAreErrorsNamingThem) {
   EXPECT_THROW(ReadDataset(dir), std::runtime_error);
 }
 
+TEST(DatasetReader, CamerasCsvGivesEachSamplesPinhole) {
+  const auto cams = ParseCamerasCsv(
+      "id,width,height,fx,fy,cx,cy\n00000000,640,480,525,524.5,319.5,239.5\n00000003,320,240,262.5,262.5,159.5,119.5\n",
+      "c.csv");
+  ASSERT_EQ(cams.size(), 2u);
+  EXPECT_EQ(cams.at(0).width, 640);
+  EXPECT_EQ(cams.at(0).fy, 524.5);
+  EXPECT_EQ(cams.at(3).height, 240);
+  EXPECT_EQ(cams.at(3).cx, 159.5);
+}
+
+TEST(DatasetReader, MalformedCamerasCsvNamesTheLineAndField) {
+  const std::string head = "id,width,height,fx,fy,cx,cy\n";
+  EXPECT_THROW_MESSAGE(ParseCamerasCsv("id,w\n", "c.csv"), std::invalid_argument,
+                       "c.csv:1: not a cameras.csv header (expected 'id,width,height,fx,fy,cx,cy')");
+  EXPECT_THROW_MESSAGE(ParseCamerasCsv(head + "1,640,480,525\n", "c.csv"), std::invalid_argument,
+                       "c.csv:2: expected 7 fields, got 4");
+  EXPECT_THROW_MESSAGE(ParseCamerasCsv(head + "1,99999999999999999999,480,525,525,1,1\n", "c.csv"),
+                       std::invalid_argument, "c.csv:2: width: '99999999999999999999' is not an integer");
+  EXPECT_THROW_MESSAGE(ParseCamerasCsv(head + "1,640,0,525,525,1,1\n", "c.csv"), std::invalid_argument,
+                       "c.csv:2: height 0 is not an image size");
+  EXPECT_THROW_MESSAGE(ParseCamerasCsv(head + "1,640,480,nan,525,1,1\n", "c.csv"), std::invalid_argument,
+                       "c.csv:2: fx: 'nan' is not a finite number");
+  EXPECT_THROW_MESSAGE(ParseCamerasCsv(head + "1,640,480,-5,525,1,1\n", "c.csv"), std::invalid_argument,
+                       "c.csv:2: focal lengths must be positive");
+  EXPECT_THROW_MESSAGE(ParseCamerasCsv(head + "1,640,480,5,5,1,1\n1,640,480,5,5,1,1\n", "c.csv"),
+                       std::invalid_argument, "c.csv:3: sample 1 appears twice");
+}
+
 }  // namespace
 }  // namespace agpush::pipeline

@@ -2,6 +2,7 @@
 
 #include "agpush/base/csv.h"
 #include "agpush/base/files.h"
+#include "agpush/base/numbers.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -63,19 +64,39 @@ Dataset ReadDataset(const std::string& dir) {
   return d;
 }
 
-std::map<std::int64_t, DatasetMeta::Pinhole> ReadSampleCameras(const Dataset& d, const DatasetMeta& meta) {
+std::map<std::int64_t, DatasetMeta::Pinhole> ParseCamerasCsv(const std::string& text, const std::string& source) {
   std::map<std::int64_t, DatasetMeta::Pinhole> out;
-  const fs::path file = d.layout.root / "cameras.csv";
-  if (fs::exists(file)) {
-    std::istringstream in(base::ReadTextFile(file.string(), "cameras"));
-    std::string line;
-    std::getline(in, line);
-    while (std::getline(in, line)) {
-      const auto f = base::SplitCsvLine(line);
-      if (f.size() != 7) continue;
-      out[std::stoll(f[0])] = {std::stoi(f[1]), std::stoi(f[2]), std::stod(f[3]), std::stod(f[4]), std::stod(f[5]), std::stod(f[6])};
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line) || line != kCamerasCsvHeader) {
+    throw std::invalid_argument(source + ":1: not a cameras.csv header (expected '" + kCamerasCsvHeader + "')");
+  }
+  for (int n = 2; std::getline(in, line); ++n) {
+    if (line.empty()) continue;
+    const std::string where = source + ":" + std::to_string(n);
+    const auto f = base::SplitCsvLine(line);
+    if (f.size() != 7) throw std::invalid_argument(where + ": expected 7 fields, got " + std::to_string(f.size()));
+    const auto size = [&](const std::string& text, const char* what) {
+      const std::int64_t v = base::ParseInt64(text, where + ": " + what);
+      if (v <= 0 || v > 100000) throw std::invalid_argument(where + ": " + what + " " + text + " is not an image size");
+      return static_cast<int>(v);
+    };
+    DatasetMeta::Pinhole p{size(f[1], "width"), size(f[2], "height"), base::ParseDouble(f[3], where + ": fx"),
+                           base::ParseDouble(f[4], where + ": fy"), base::ParseDouble(f[5], where + ": cx"),
+                           base::ParseDouble(f[6], where + ": cy")};
+    if (!(p.fx > 0 && p.fy > 0)) throw std::invalid_argument(where + ": focal lengths must be positive");
+    if (!out.emplace(base::ParseInt64(f[0], where + ": id"), p).second) {
+      throw std::invalid_argument(where + ": sample " + f[0] + " appears twice");
     }
-  } else if (meta.camera) {
+  }
+  return out;
+}
+
+std::map<std::int64_t, DatasetMeta::Pinhole> ReadSampleCameras(const Dataset& d, const DatasetMeta& meta) {
+  const fs::path file = d.layout.root / "cameras.csv";
+  if (fs::exists(file)) return ParseCamerasCsv(base::ReadTextFile(file.string(), "cameras"), file.string());
+  std::map<std::int64_t, DatasetMeta::Pinhole> out;
+  if (meta.camera) {
     for (const auto& row : d.rows) out[row.index] = *meta.camera;
   }
   return out;

@@ -1,4 +1,6 @@
 #include "agpush/pipeline/evaluation/feature_table.h"
+
+#include "agpush/pipeline/evaluation/feature_cache.h"
 #include "agpush/base/hash.h"
 #include "agpush/base/parallel.h"
 
@@ -27,56 +29,24 @@ std::string FileStamp(const fs::path& p) {
   return p.filename().string() + ":" + std::to_string(size) + ":" + std::to_string(time) + ";";
 }
 
-// One descriptor's values for every valid sample of the dataset; a failed
-// sample has an empty reason-less row marked in `failed`.
-struct CachedDescriptor {
-  Eigen::MatrixXf X;                       ///< one row per valid sample
-  std::map<std::int64_t, std::string> failed;  ///< sample index → reason
-};
-
-constexpr char kMagic[] = "AGPUSH-FEATURES 1\n";
+std::vector<std::int64_t> ValidIds(const Dataset& d) {
+  std::vector<std::int64_t> ids;
+  for (std::size_t k : d.valid) ids.push_back(d.rows[k].index);
+  return ids;
+}
 
 void WriteCache(const fs::path& path, const std::string& descriptor, const Dataset& d, const CachedDescriptor& c) {
-  std::ostringstream out;
-  out << kMagic << "descriptor " << descriptor << "\nrows " << c.X.rows() << " cols " << c.X.cols() << "\nfailed "
-      << c.failed.size() << "\n";
-  for (const auto& [index, reason] : c.failed) out << index << " " << reason << "\n";
-  std::string body = out.str();
-  for (std::size_t k : d.valid) {
-    const std::int64_t index = d.rows[k].index;
-    body.append(reinterpret_cast<const char*>(&index), sizeof(index));
-  }
-  const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rm = c.X;
-  body.append(reinterpret_cast<const char*>(rm.data()), sizeof(float) * static_cast<std::size_t>(rm.size()));
   fs::create_directories(path.parent_path());
-  base::WriteFileAtomically(path.string(), body);
+  base::RemoveOrphanedTemporaries(path.parent_path().string());
+  base::WriteFileAtomically(path.string(), FormatFeatureCache(descriptor, ValidIds(d), c));
 }
 
 bool ReadCache(const fs::path& path, const std::string& descriptor, const Dataset& d, int dims, CachedDescriptor* c) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::string line;
-  if (!std::getline(in, line) || line + "\n" != kMagic) return false;
-  if (!std::getline(in, line) || line != "descriptor " + descriptor) return false;
-  long rows = 0, cols = 0;
-  std::size_t failed = 0;
-  if (!std::getline(in, line) || std::sscanf(line.c_str(), "rows %ld cols %ld", &rows, &cols) != 2) return false;
-  if (rows != static_cast<long>(d.valid.size()) || cols != dims) return false;
-  if (!std::getline(in, line) || std::sscanf(line.c_str(), "failed %zu", &failed) != 1) return false;
-  for (std::size_t i = 0; i < failed; ++i) {
-    if (!std::getline(in, line)) return false;
-    const auto space = line.find(' ');
-    c->failed[std::stoll(line.substr(0, space))] = space == std::string::npos ? "" : line.substr(space + 1);
-  }
-  for (std::size_t k : d.valid) {
-    std::int64_t index = -1;
-    in.read(reinterpret_cast<char*>(&index), sizeof(index));
-    if (!in || index != d.rows[k].index) return false;
-  }
-  Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rm(rows, cols);
-  in.read(reinterpret_cast<char*>(rm.data()), static_cast<std::streamsize>(sizeof(float) * static_cast<std::size_t>(rm.size())));
-  if (!in) return false;
-  c->X = rm;
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return false;
+  auto parsed = ParseFeatureCache(base::ReadTextFile(path.string(), "feature cache"), descriptor, ValidIds(d), dims);
+  if (!parsed) return false;
+  *c = std::move(*parsed);
   return true;
 }
 

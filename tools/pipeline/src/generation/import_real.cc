@@ -8,6 +8,7 @@
 #include "agpush/features/trajectory.h"
 #include "agpush/pipeline/dataset/meta.h"
 #include "agpush/pipeline/dataset/reader.h"
+#include "agpush/features/pcd_file.h"
 #include "agpush/pipeline/dataset/samples_csv.h"
 #include "agpush/pipeline/generation/seeds.h"
 #include "agpush/pipeline/version.h"
@@ -77,14 +78,10 @@ struct ManifestSample {
 };
 
 pcl::PointCloud<pcl::PointXYZ> LoadCameraCloud(const std::string& path) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw std::runtime_error(path + ": no such PCD file");
   pcl::PCLPointCloud2 blob;
   Eigen::Vector4f origin;
   Eigen::Quaternionf orientation;
-  int version = 0;
-  pcl::PCDReader reader;
-  if (reader.read(path, blob, origin, orientation, version) < 0) throw std::runtime_error(path + ": not a readable PCD file");
+  features::ReadPcdFile(path, &blob, &origin, &orientation);
   pcl::PointCloud<pcl::PointXYZ> cloud;
   pcl::fromPCLPointCloud2(blob, cloud);
   if (cloud.empty()) throw std::runtime_error(path + ": the cloud is empty");
@@ -353,7 +350,7 @@ ImportSummary ImportReal(const std::string& manifest_path, const ImportOptions& 
   const DatasetLayout layout{options.out_dir};
   ImportSummary summary;
   std::string csv = SamplesCsvHeader() + "\n";
-  std::string cameras = "id,width,height,fx,fy,cx,cy\n";
+  std::string cameras = std::string(kCamerasCsvHeader) + "\n";
   for (std::size_t i = 0; i < manifest.samples.size(); ++i) {
     const SampleRow row =
         ImportSample(manifest.samples[i], static_cast<std::int64_t>(i), manifest.tracker, options, layout, &cameras);

@@ -39,6 +39,13 @@ std::vector<sim::Label> UnionOfClasses(const std::vector<sim::Label>& a, const s
 /// something is missing.
 Dataset ReadDataset(const std::string& dir);
 
+/// cameras.csv's header: imported datasets give each sample's pinhole there.
+inline constexpr const char* kCamerasCsvHeader = "id,width,height,fx,fy,cx,cy";
+
+/// Parses cameras.csv text; `source` names it in errors, which are
+/// std::invalid_argument naming the line and field.
+std::map<std::int64_t, DatasetMeta::Pinhole> ParseCamerasCsv(const std::string& text, const std::string& source);
+
 /// The pinhole of each sample's depth image: DIR/cameras.csv for imported
 /// data (recordings may come from several cameras), else dataset.yaml's one
 /// camera for every row; empty when neither is recorded.
