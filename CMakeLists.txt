@@ -6,6 +6,23 @@ project(agpush VERSION 0.1.0 LANGUAGES C CXX)
 option(AGPUSH_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(AGPUSH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
+# The checking trees of tools/test.sh: --sanitize builds build-asan
+# (address,undefined) and build-tsan (thread); --fuzz adds the libFuzzer
+# targets of tests/fuzz to build-asan (clang only). Every agpush target and
+# test gets the flags; third-party libraries stay uninstrumented.
+set(AGPUSH_SANITIZE "" CACHE STRING "Sanitizers for agpush's own code: address,undefined or thread")
+option(AGPUSH_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(AGPUSH_SANITIZE)
+  add_compile_options(-fsanitize=${AGPUSH_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${AGPUSH_SANITIZE})
+endif()
+if(AGPUSH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "AGPUSH_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()

@@ -5,7 +5,9 @@
 # tools/bench/rf_compare.sh, slurm-wlm and munge run the one-node cluster test.
 # libdeflate-dev compresses agpush's depth PNGs; libpng-dev, pngcheck and
 # python3-pil check them in the tests; zlib1g-dev and libisal-dev are the
-# other deflate libraries tests/bench/png_bench.cc compares.
+# other deflate libraries tests/bench/png_bench.cc compares. clang with its
+# sanitizer runtimes and libFuzzer builds the checking trees of
+# `tools/test.sh --sanitize` and `--fuzz`.
 # Idempotent: packages already present are skipped, and `apt-get update` runs
 # at most once, only when something is missing.
 set -euo pipefail
@@ -23,6 +25,7 @@ PACKAGES=(
   libcli11-dev
   libgtest-dev libgmock-dev
   libbenchmark-dev
+  clang libclang-rt-14-dev libfuzzer-14-dev
   python3-pandas python3-open3d
   python3-sklearn
   r-cran-ranger

@@ -1,8 +1,25 @@
 #!/usr/bin/env bash
 # The test command: installs missing dependencies, builds, and runs every test.
-# CI runs exactly this (.ci/run).
+#
+#   tools/test.sh              the normal Release build (build/) and all its tests
+#   tools/test.sh --sanitize   every test under ASan+UBSan (build-asan/, clang), and
+#                              the threaded tests under TSan (build-tsan/)
+#   tools/test.sh --fuzz       each libFuzzer target of tests/fuzz for
+#                              AGPUSH_FUZZ_SECONDS (default 45) in build-asan/
+#
+# .ci/run runs all three, in this order.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash tools/build.sh
-cd build
-ctest --output-on-failure -j"$(nproc)"
+case "${1:-}" in
+  "")
+    bash tools/build.sh
+    cd build
+    ctest --output-on-failure -j"$(nproc)"
+    ;;
+  --sanitize) bash tools/sanitize.sh ;;
+  --fuzz) bash tools/fuzz.sh ;;
+  *)
+    echo "usage: tools/test.sh [--sanitize | --fuzz]" >&2
+    exit 2
+    ;;
+esac
