@@ -40,7 +40,11 @@ Trajectory ParseTrajectoryCsv(const std::string& text, const std::string& source
     }
     trajectory.push_back(s);
   }
-  if (trajectory.empty()) throw std::invalid_argument(source + ": trajectory has no samples");
+  // One sample is a point: no direction to push along, no contact to find.
+  if (trajectory.size() < 2) {
+    throw std::invalid_argument(source + ": the trajectory has " + std::to_string(trajectory.size()) +
+                                " sample(s); a push needs at least 2");
+  }
   return trajectory;
 }
 

@@ -54,6 +54,29 @@ const PoseGeometry& ObjectModel::FindPose(const std::string& pose_name) const {
   throw std::invalid_argument("object '" + name + "': unknown pose '" + pose_name + "' (known: " + base::JoinNames(known) + ")");
 }
 
+namespace {
+
+// agpush pushes household objects: a mesh larger than this in metres was
+// almost certainly exported in millimetres (1000 times too large).
+constexpr double kLargestObjectM = 2.0;
+
+void CheckMetres(const TriangleMesh& mesh, const ObjectSpec& spec, const std::string& path) {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = Eigen::Vector3d::Constant(-INFINITY);
+  for (const auto& v : mesh.vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  const double extent = (hi - lo).maxCoeff();
+  if (extent > kLargestObjectM) {
+    throw std::invalid_argument(path + ": the mesh is " + base::FormatG9(extent) + " m across at mesh_scale " +
+                                base::FormatG9(spec.mesh_scale) + "; that looks like millimetres: set mesh_scale: " +
+                                base::FormatG9(spec.mesh_scale * 0.001) + " for object '" + spec.name +
+                                "' in the catalogue");
+  }
+}
+
+}  // namespace
+
 ObjectMeshes LoadObjectMeshes(const ObjectSpec& spec) {
   MeshLoadOptions load;
   load.scale = spec.mesh_scale;
@@ -61,6 +84,7 @@ ObjectMeshes LoadObjectMeshes(const ObjectSpec& spec) {
   meshes.collision_parts = LoadMeshParts(spec.collision_mesh, load);
   meshes.visual = spec.visual_mesh == spec.collision_mesh ? MergeMeshes(meshes.collision_parts)
                                                           : LoadMesh(spec.visual_mesh, load);
+  CheckMetres(meshes.visual, spec, spec.visual_mesh);
   return meshes;
 }
 

@@ -50,7 +50,8 @@ TEST(Trajectory, BadInputNamesFileAndLine) {
   EXPECT_EQ(ErrorOf("t,x,y,z\n0,0,0\n"), "push.csv:2: expected 4 fields t,x,y,z, got 3");
   EXPECT_EQ(ErrorOf("t,x,y,z\n0,0,0,0\n0.1,0,zz,0\n"), "push.csv:3: y: 'zz' is not a finite number");
   EXPECT_EQ(ErrorOf("t,x,y,z\n0.5,0,0,0\n0.25,0,0,0\n"), "push.csv:3: time goes backwards (0.25 after 0.5)");
-  EXPECT_EQ(ErrorOf("t,x,y,z\n"), "push.csv: trajectory has no samples");
+  EXPECT_EQ(ErrorOf("t,x,y,z\n"), "push.csv: the trajectory has 0 sample(s); a push needs at least 2");
+  EXPECT_EQ(ErrorOf("t,x,y,z\n0,0.1,0.2,0.03\n"), "push.csv: the trajectory has 1 sample(s); a push needs at least 2");
 }
 
 TEST(Trajectory, MissingFileIsARuntimeError) {

@@ -19,7 +19,8 @@ using Trajectory = std::vector<TrajectorySample>;
 
 /// Parses a `t,x,y,z` CSV. Throws std::runtime_error naming the file when it
 /// cannot be read, and std::invalid_argument naming the file and line for a
-/// wrong header, a malformed or non-finite number, or times that go backwards.
+/// wrong header, a malformed or non-finite number, times that go backwards, or
+/// fewer than 2 samples.
 Trajectory LoadTrajectoryCsv(const std::string& path);
 
 /// The same parser over in-memory text; `source` names it in errors.

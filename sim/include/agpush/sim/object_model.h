@@ -78,7 +78,8 @@ struct ObjectMeshes {
   TriangleMesh visual;
 };
 
-/// Loads both meshes of `spec` (errors name the mesh file).
+/// Loads both meshes of `spec` (errors name the mesh file). A mesh more than
+/// 2 m across after mesh_scale is refused as one exported in millimetres.
 ObjectMeshes LoadObjectMeshes(const ObjectSpec& spec);
 
 /// BuildObjectModel below, from meshes already loaded by LoadObjectMeshes.

@@ -59,8 +59,9 @@ void LinkOrCopy(const fs::path& from, const fs::path& to) {
   }
   fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec);
   if (ec) {
+    const std::string why = ec.message();
     fs::remove(to, ec);
-    throw std::runtime_error(to.string() + ": cannot write: " + ec.message());
+    throw std::runtime_error(to.string() + ": cannot write: " + why);
   }
   base::NoteFileWrite();
 }

@@ -73,6 +73,13 @@ EvaluationReport EvaluateDataset(const std::string& dataset_dir, const EvaluateO
   options.Validate();
   const auto specs = features::ParseDescriptorList(options.descriptors);
   const Dataset dataset = ReadDataset(dataset_dir);
+  // Checked before any descriptor is computed: a classifier needs two classes.
+  if (dataset.classes.size() < 2) {
+    throw std::invalid_argument(dataset.layout.SamplesCsv().string() + ": " +
+                                (dataset.classes.empty() ? std::string("no valid labelled sample")
+                                                         : "only one class (" + dataset.ClassNames()[0] + ")") +
+                                " among the valid samples; evaluation needs at least two classes");
+  }
   const auto t0 = Clock::now();
   const FeatureTable table = BuildFeatureTable(dataset, specs, options.features, feature_progress);
   EvaluationReport report;
