@@ -16,7 +16,7 @@ if [ ! -x build-asan/tests/fuzz/pcd_fuzz ]; then
     -DAGPUSH_SANITIZE=address,undefined -DAGPUSH_FUZZ=ON -DAGPUSH_BUILD_BENCHMARKS=OFF >/dev/null
 fi
 cmake --build build-asan -j"$(nproc)"
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:alloc_dealloc_mismatch=0"  # why: tools/sanitize.sh
 export LSAN_OPTIONS="suppressions=$here/tools/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$here/tools/sanitizers/ubsan.supp"
 

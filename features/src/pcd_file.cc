@@ -160,6 +160,8 @@ void ReadPcdFile(const std::string& path, pcl::PCLPointCloud2* blob, Eigen::Vect
   if (reader.read(path, *blob, *origin, *orientation, version) < 0) {
     throw std::runtime_error(path + ": not a readable PCD file");
   }
+  // pcl::fromPCLPointCloud2 takes &points[0] of an empty cloud (UBSan).
+  if (blob->width * blob->height == 0 || blob->data.empty()) throw std::invalid_argument(path + ": the cloud is empty");
 }
 
 }  // namespace agpush::features

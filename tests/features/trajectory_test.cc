@@ -39,9 +39,10 @@ TEST(Trajectory, FormatRoundTripsExactly) {
 }
 
 TEST(Trajectory, AcceptsCrLfLineEnds) {
-  const Trajectory t = ParseTrajectoryCsv("t,x,y,z\r\n0,1,2,3\r\n", "crlf.csv");
-  ASSERT_EQ(t.size(), 1u);
+  const Trajectory t = ParseTrajectoryCsv("t,x,y,z\r\n0,1,2,3\r\n0.5,1,2.5,3\r\n", "crlf.csv");
+  ASSERT_EQ(t.size(), 2u);
   EXPECT_EQ(t[0].p_WF, Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(t[1].t, 0.5);
 }
 
 TEST(Trajectory, BadInputNamesFileAndLine) {

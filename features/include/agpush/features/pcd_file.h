@@ -35,7 +35,8 @@ PcdLayout CheckPcdHeader(const std::string& bytes, const std::string& path);
 
 /// Reads a PCD file with x, y, z fields after CheckPcdHeader. Throws
 /// std::runtime_error naming the file when it is missing, unreadable or
-/// rejected by PCL, std::invalid_argument when its header is malformed.
+/// rejected by PCL, std::invalid_argument when its header is malformed or it
+/// holds no points.
 void ReadPcdFile(const std::string& path, pcl::PCLPointCloud2* blob, Eigen::Vector4f* origin,
                  Eigen::Quaternionf* orientation);
 
