@@ -100,8 +100,10 @@ std::string ThingScenario(const std::string& dir, const std::string& obj) {
 
 TEST(BadInput, MissingMeshFile) {
   const std::string dir = test::MakeScratchDir();
-  ExpectError("generate " + ThingScenario(dir, "") + " --out " + dir + "/out", dir + "/thing.obj");
-  EXPECT_FALSE(fs::exists(dir + "/out/samples.csv"));
+  ExpectError("generate " + ThingScenario(dir, "") + " --out " + dir + "/out",
+              "s.yaml:2: catalogue: " + dir + "/objects.yaml: object 'thing': visual_mesh: no such mesh file '" + dir +
+                  "/thing.obj'");
+  EXPECT_FALSE(fs::exists(dir + "/out"));  // found when the scenario loads
 }
 
 TEST(BadInput, ZeroVolumeMesh) {
