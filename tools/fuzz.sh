@@ -9,16 +9,13 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 here=$(pwd)
 seconds=${AGPUSH_FUZZ_SECONDS:-45}
+source tools/sanitizers/common.sh
 if [ ! -x build-asan/tests/fuzz/pcd_fuzz ]; then
   bash tools/install-deps.sh
-  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-    "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" \
-    -DAGPUSH_SANITIZE=address,undefined -DAGPUSH_FUZZ=ON -DAGPUSH_BUILD_BENCHMARKS=OFF >/dev/null
+  configure build-asan address,undefined -DAGPUSH_FUZZ=ON
 fi
 cmake --build build-asan -j"$(nproc)"
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:alloc_dealloc_mismatch=0"  # why: tools/sanitize.sh
-export LSAN_OPTIONS="suppressions=$here/tools/sanitizers/lsan.supp:print_suppressions=0"
-export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$here/tools/sanitizers/ubsan.supp"
+sanitizer_env "$here"  # reports stay in each target's libFuzzer log
 
 run() {  # target name: fuzzes it, prints "name executions exec/s"
   local name=$1 work=build-asan/fuzz/$1

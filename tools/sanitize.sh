@@ -12,25 +12,9 @@ bash tools/install-deps.sh
 here=$(pwd)
 jobs=$(nproc)
 
-configure() {  # build dir, sanitizers, extra flags...
-  local dir=$1 sanitize=$2
-  shift 2
-  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-    "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" \
-    -DAGPUSH_SANITIZE="$sanitize" -DAGPUSH_BUILD_BENCHMARKS=OFF "$@" >/dev/null
-}
-
-# Reports go to files: the test main captures each test's stderr, and a
-# sanitizer that halts the process would take its report with it.
-# alloc_dealloc_mismatch=0: PCL's classes allocate with Eigen's aligned
-# operator new inside the uninstrumented library (malloc, for ASan) and are
-# deleted by agpush's instrumented code (operator delete); every such pair is
-# reported, and none is a bug.
+source tools/sanitizers/common.sh
 logs=$here/build-asan/sanitizer-reports
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:alloc_dealloc_mismatch=0:log_path=$logs/asan"
-export LSAN_OPTIONS="suppressions=$here/tools/sanitizers/lsan.supp:print_suppressions=0"
-export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$here/tools/sanitizers/ubsan.supp:log_path=$logs/ubsan"
-export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$here/tools/sanitizers/tsan.supp"
+sanitizer_env "$here" "$logs"
 
 reports() {  # fails, printing them, when any sanitizer wrote a report
   if compgen -G "$logs/*" >/dev/null; then
