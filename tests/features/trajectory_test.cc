@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace agpush::features {
 namespace {
 
@@ -28,14 +30,33 @@ TEST(Trajectory, LoadsTheMilkPush) {
 }
 
 TEST(Trajectory, FormatRoundTripsExactly) {
-  Trajectory t = {{0.0, {0.1, -0.2, 0.3}}, {1.0 / 60.0, {0.125, 1e-7, 2.5}}};
-  for (auto& s : t) s.p_WF = s.p_WF.cast<float>().cast<double>();
+  // Values of at most 9 significant digits come back as the same doubles.
+  // (This used to round them through float first, which %.9g does not
+  // round-trip as a double: 1e-7f prints 1.00000001e-07. GCC 12 at -O2
+  // folded Eigen's cast<float>().cast<double>() away, so it passed there and
+  // failed under clang; the ASan tree found it.)
+  const Trajectory t = {{0.0, {0.1, -0.2, 0.3}}, {0.016666667, {0.125, 1e-7, 2.5}}};
   const std::string text = FormatTrajectoryCsv(t);
   EXPECT_EQ(text.substr(0, 8), "t,x,y,z\n");
   const Trajectory back = ParseTrajectoryCsv(text, "mem");
   ASSERT_EQ(back.size(), 2u);
   EXPECT_EQ(back[1].p_WF, t[1].p_WF);
   EXPECT_EQ(FormatTrajectoryCsv(back), text);
+}
+
+TEST(Trajectory, ValidateNamesTheSample) {
+  auto error = [](const Trajectory& t) {
+    try {
+      ValidateTrajectory(t, "trajectory");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error({{0.0, {0, 0, 0}}, {0.1, {0, 0.01, 0}}}), "");
+  EXPECT_EQ(error({{0.0, {0, 0, 0}}}), "trajectory: the trajectory has 1 sample(s); a push needs at least 2");
+  EXPECT_EQ(error({{0.0, {0, 0, 0}}, {0.1, {0, NAN, 0}}}), "trajectory: sample 1 is not finite");
+  EXPECT_EQ(error({{0.2, {0, 0, 0}}, {0.1, {0, 0, 0}}}), "trajectory: sample 1: time goes backwards (0.1 after 0.2)");
 }
 
 TEST(Trajectory, AcceptsCrLfLineEnds) {

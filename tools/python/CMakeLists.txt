@@ -1,0 +1,32 @@
+# The Python module, `import agpush`: the package tools/python/agpush (pure
+# Python) around agpush._core, a pybind11 extension over agpush::pipeline.
+# In the build tree the package is assembled in ${CMAKE_BINARY_DIR}/python;
+# `cmake --install` puts it in Debian's dist-packages of the prefix.
+set(PYBIND11_FINDPYTHON ON)
+# Debian's own interpreter, the one apt's numpy and pytest belong to (a
+# pyenv or venv python3 earlier on PATH would get a module it cannot load).
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the agpush module is built for")
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.10 CONFIG REQUIRED)
+
+set(AGPUSH_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/agpush)
+pybind11_add_module(agpush_python MODULE
+  src/arrays.cc
+  src/dataset.cc
+  src/describe.cc
+  src/model.cc
+  src/module.cc
+  src/push_input.cc
+  src/simulate.cc
+)
+agpush_set_target_defaults(agpush_python)
+target_link_libraries(agpush_python PRIVATE agpush::pipeline agpush::features agpush::sim)
+set_target_properties(agpush_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${AGPUSH_PYTHON_PACKAGE_DIR})
+configure_file(agpush/__init__.py ${AGPUSH_PYTHON_PACKAGE_DIR}/__init__.py COPYONLY)
+
+# /usr/local/lib/python3.11/dist-packages for the default prefix: on
+# Debian's sys.path (unlike lib/python3/dist-packages under /usr/local).
+set(AGPUSH_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+    CACHE STRING "Where cmake --install puts the agpush package, relative to the prefix")
+install(TARGETS agpush_python LIBRARY DESTINATION ${AGPUSH_PYTHON_INSTALL_DIR}/agpush)
+install(FILES agpush/__init__.py DESTINATION ${AGPUSH_PYTHON_INSTALL_DIR}/agpush)

@@ -1,0 +1,182 @@
+// agpush.Dataset and the per-sample writers generate uses.
+#include "arrays.h"
+#include "bindings.h"
+
+#include "agpush/base/files.h"
+#include "agpush/base/png.h"
+#include "agpush/features/object_cloud.h"
+#include "agpush/pipeline/dataset/layout.h"
+#include "agpush/pipeline/dataset/poses_csv.h"
+#include "agpush/pipeline/dataset/reader.h"
+#include "agpush/sim/depth_image.h"
+
+#include <pybind11/stl.h>
+
+#include <functional>
+#include <map>
+#include <stdexcept>
+
+namespace agpush::python {
+namespace {
+
+using namespace pybind11::literals;
+
+class PyDataset {
+ public:
+  explicit PyDataset(const std::string& path) : dataset_(pipeline::ReadDataset(path)) {
+    for (std::size_t i = 0; i < dataset_.rows.size(); ++i) position_[dataset_.rows[i].index] = i;
+  }
+
+  std::string path() const { return dataset_.layout.root.string(); }
+  std::size_t size() const { return dataset_.rows.size(); }
+
+  py::array_t<std::int64_t> Ids(bool valid_only) const {
+    std::vector<std::int64_t> ids;
+    for (const auto& r : dataset_.rows)
+      if (!valid_only || r.valid()) ids.push_back(r.index);
+    return py::array_t<std::int64_t>(static_cast<py::ssize_t>(ids.size()), ids.data());
+  }
+
+  py::dict Samples() const;
+
+  py::tuple Cloud(const py::object& id) const {
+    const auto cloud = features::LoadObjectCloud(dataset_.layout.Cloud(Row(id).index).string());
+    return py::make_tuple(PointsArray(*cloud.points), ViewpointArray(*cloud.points));
+  }
+  py::array_t<double> Trajectory(const py::object& id) const {
+    return TrajectoryArray(features::LoadTrajectoryCsv(dataset_.layout.Trajectory(Row(id).index).string()));
+  }
+  py::array_t<double> Poses(const py::object& id) const {
+    const std::string file = dataset_.layout.Poses(Row(id).index).string();
+    return PosesArray(pipeline::ParsePosesCsv(base::ReadTextFile(file, "the poses CSV"), file));
+  }
+  py::array_t<std::uint16_t> Depth(const py::object& id) const {
+    const std::string file = dataset_.layout.Depth(Row(id).index).string();
+    const base::PngImage png = base::DecodePng(base::ReadTextFile(file, "the depth PNG"), file);
+    if (png.bit_depth != 16 || png.channels != 1) {
+      throw std::invalid_argument(file + ": a depth PNG must be 16-bit single-channel (millimetres)");
+    }
+    py::array_t<std::uint16_t> a({static_cast<py::ssize_t>(png.height), static_cast<py::ssize_t>(png.width)});
+    std::copy(png.samples.begin(), png.samples.end(), a.mutable_data());
+    return a;
+  }
+  std::vector<std::string> Classes() const { return dataset_.ClassNames(); }
+
+ private:
+  // A sample id: its index, or the 8-digit id of the file names.
+  const pipeline::SampleRow& Row(const py::object& id) const {
+    std::int64_t index = -1;
+    if (py::isinstance<py::str>(id)) {
+      const std::string text = id.cast<std::string>();
+      if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 8) {
+        throw std::invalid_argument(path() + ": '" + text + "' is not a sample id (8 digits, or an integer)");
+      }
+      index = std::stoll(text);
+    } else {
+      index = id.cast<std::int64_t>();
+    }
+    const auto it = position_.find(index);
+    if (it == position_.end()) {
+      throw std::invalid_argument(path() + "/samples.csv has no sample " + std::to_string(index));
+    }
+    return dataset_.rows[it->second];
+  }
+
+  pipeline::Dataset dataset_;
+  std::map<std::int64_t, std::size_t> position_;
+};
+
+py::dict PyDataset::Samples() const {
+  const auto& rows = dataset_.rows;
+  const auto n = static_cast<py::ssize_t>(rows.size());
+  py::dict out;
+  auto numbers = [&](const char* name, const std::function<double(const pipeline::SampleRow&)>& f) {
+    py::array_t<double> a(n);
+    for (py::ssize_t i = 0; i < n; ++i) a.mutable_at(i) = f(rows[static_cast<std::size_t>(i)]);
+    out[name] = a;
+  };
+  auto integers = [&](const char* name, const std::function<std::int64_t(const pipeline::SampleRow&)>& f) {
+    py::array_t<std::int64_t> a(n);
+    for (py::ssize_t i = 0; i < n; ++i) a.mutable_at(i) = f(rows[static_cast<std::size_t>(i)]);
+    out[name] = a;
+  };
+  auto texts = [&](const char* name, const std::function<std::string(const pipeline::SampleRow&)>& f) {
+    py::list l;
+    for (const auto& r : rows) l.append(f(r));
+    out[name] = py::module_::import("numpy").attr("array")(l, "dtype"_a = "U");
+  };
+  using R = pipeline::SampleRow;
+  integers("id", [](const R& r) { return r.index; });
+  texts("object", [](const R& r) { return r.object; });
+  texts("pose", [](const R& r) { return r.pose; });
+  texts("push_category", [](const R& r) {
+    return r.push_category == sim::PushCategory::kNone ? std::string() : sim::ToString(r.push_category);
+  });
+  texts("label", [](const R& r) { return sim::ToString(r.label); });
+  texts("status", [](const R& r) { return sim::ToString(r.status); });
+  texts("reason", [](const R& r) { return r.valid() ? std::string() : sim::ToString(r.reason); });
+  {
+    py::array_t<std::uint64_t> seeds(n);
+    for (py::ssize_t i = 0; i < n; ++i) seeds.mutable_at(i) = rows[static_cast<std::size_t>(i)].seed;
+    out["seed"] = seeds;
+  }
+  const std::pair<const char*, double R::*> doubles[] = {
+      {"start_x", &R::start_x}, {"start_y", &R::start_y}, {"start_yaw_deg", &R::start_yaw_deg},
+      {"scale", &R::scale}, {"mass", &R::mass}, {"friction", &R::friction},
+      {"contact_true_x", &R::contact_true_x}, {"contact_true_y", &R::contact_true_y},
+      {"contact_true_z", &R::contact_true_z}, {"push_dx", &R::push_dx}, {"push_dy", &R::push_dy},
+      {"push_dz", &R::push_dz}, {"disp_x", &R::disp_x}, {"disp_y", &R::disp_y}, {"disp_z", &R::disp_z},
+      {"yaw_change_deg", &R::yaw_change_deg}, {"tilt_deg", &R::tilt_deg}, {"travel_m", &R::travel_m}};
+  for (const auto& [name, field] : doubles) numbers(name, [field = field](const R& r) { return r.*field; });
+  integers("points", [](const R& r) { return r.points; });
+  integers("distractors", [](const R& r) { return r.distractors; });
+  return out;
+}
+
+void WriteCloud(const std::string& path, const FloatArray& points, const DoubleArray& viewpoint) {
+  const features::ObjectCloud cloud = CloudFromArrays(points, viewpoint);
+  py::gil_scoped_release release;
+  features::WriteCloudPcdAtomically(path, *cloud.points);
+}
+
+void WriteDepth(const std::string& path, const py::array_t<std::uint16_t, py::array::c_style>& mm, int level) {
+  if (mm.ndim() != 2) throw std::invalid_argument(path + ": depth must be an (H, W) uint16 array of millimetres");
+  sim::DepthPngOptions options;
+  options.compression = level;
+  py::gil_scoped_release release;
+  sim::WriteDepthPngMillimetres(path, mm.data(), static_cast<int>(mm.shape(1)), static_cast<int>(mm.shape(0)), options);
+}
+
+}  // namespace
+
+void BindDataset(py::module_& m) {
+  py::class_<PyDataset>(m, "Dataset", "An agpush dataset folder (generate, merge or import-real).")
+      .def(py::init<const std::string&>(), py::arg("path"))
+      .def_property_readonly("path", &PyDataset::path)
+      .def_property_readonly("classes", &PyDataset::Classes, "the labels its valid samples hold")
+      .def("__len__", &PyDataset::size)
+      .def("ids", &PyDataset::Ids, py::arg("valid_only") = false, "sample ids (int64), in samples.csv order")
+      .def("samples", &PyDataset::Samples, "samples.csv as {column: numpy array}")
+      .def("cloud", &PyDataset::Cloud, py::arg("id"), "(points (N, 3) float32, viewpoint 7-vector)")
+      .def("trajectory", &PyDataset::Trajectory, py::arg("id"), "(M, 4) t, x, y, z")
+      .def("poses", &PyDataset::Poses, py::arg("id"), "(M, 8) t, x, y, z, qw, qx, qy, qz")
+      .def("depth", &PyDataset::Depth, py::arg("id"), "(H, W) uint16 millimetres, 0 = invalid");
+  m.def("write_cloud", &WriteCloud, py::arg("path"), py::arg("points"), py::arg("viewpoint"),
+        "A cloud as generate writes it: binary_compressed PCD, VIEWPOINT = viewpoint, atomically.");
+  m.def("write_depth_png", &WriteDepth, py::arg("path"), py::arg("depth"), py::arg("level") = 1,
+        "A uint16 millimetre image as generate writes it (its PNG encoder at libdeflate `level`).");
+  m.def(
+      "write_trajectory",
+      [](const std::string& path, const DoubleArray& a) {
+        base::WriteFileAtomically(path, features::FormatTrajectoryCsv(TrajectoryFromArray(a, "trajectory")));
+      },
+      py::arg("path"), py::arg("trajectory"), "An (M, 4) trajectory as generate's t,x,y,z CSV.");
+  m.def(
+      "write_poses",
+      [](const std::string& path, const DoubleArray& a) {
+        base::WriteFileAtomically(path, pipeline::FormatPosesCsv(PosesFromArray(a, "poses")));
+      },
+      py::arg("path"), py::arg("poses"), "(M, 8) object poses as generate's poses CSV.");
+}
+
+}  // namespace agpush::python

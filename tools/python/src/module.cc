@@ -1,0 +1,33 @@
+// agpush._core, the compiled part of `import agpush` (tools/python/agpush).
+#include "bindings.h"
+
+#include "agpush/pipeline/version.h"
+
+#include <stdexcept>
+
+namespace {
+
+// agpush's error contract in Python terms: a bad value (std::invalid_argument)
+// is the caller's ValueError, a file problem (std::runtime_error) an OSError,
+// each with the C++ message. Anything else is a bug: pybind11's RuntimeError.
+void TranslateErrors(std::exception_ptr p) {
+  try {
+    if (p) std::rethrow_exception(p);
+  } catch (const std::invalid_argument& e) {
+    PyErr_SetString(PyExc_ValueError, e.what());
+  } catch (const std::runtime_error& e) {
+    PyErr_SetString(PyExc_OSError, e.what());
+  }
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "agpush: push affordance descriptors, datasets, forests and simulation (C++ core)";
+  pybind11::register_exception_translator(&TranslateErrors);
+  m.attr("__version__") = agpush::pipeline::AgpushVersion();
+  agpush::python::BindDescribe(m);
+  agpush::python::BindDataset(m);
+  agpush::python::BindModel(m);
+  agpush::python::BindSimulate(m);
+}
