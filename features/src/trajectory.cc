@@ -40,12 +40,26 @@ Trajectory ParseTrajectoryCsv(const std::string& text, const std::string& source
     }
     trajectory.push_back(s);
   }
+  ValidateTrajectory(trajectory, source);
+  return trajectory;
+}
+
+void ValidateTrajectory(const Trajectory& trajectory, const std::string& what) {
+  for (std::size_t i = 0; i < trajectory.size(); ++i) {
+    const TrajectorySample& s = trajectory[i];
+    if (!std::isfinite(s.t) || !s.p_WF.allFinite()) {
+      throw std::invalid_argument(what + ": sample " + std::to_string(i) + " is not finite");
+    }
+    if (i > 0 && s.t < trajectory[i - 1].t) {
+      throw std::invalid_argument(what + ": sample " + std::to_string(i) + ": time goes backwards (" +
+                                  base::FormatG9(s.t) + " after " + base::FormatG9(trajectory[i - 1].t) + ")");
+    }
+  }
   // One sample is a point: no direction to push along, no contact to find.
   if (trajectory.size() < 2) {
-    throw std::invalid_argument(source + ": the trajectory has " + std::to_string(trajectory.size()) +
+    throw std::invalid_argument(what + ": the trajectory has " + std::to_string(trajectory.size()) +
                                 " sample(s); a push needs at least 2");
   }
-  return trajectory;
 }
 
 Trajectory LoadTrajectoryCsv(const std::string& path) {

@@ -66,11 +66,10 @@ void DepthPngOptions::Validate() const {
   }
 }
 
-void WriteDepthPng(const std::string& path, const DepthImage& image, const DepthPngOptions& options) {
-  options.Validate();
+std::vector<std::uint16_t> DepthMillimetres(const DepthImage& image, const std::string& what) {
   if (image.width <= 0 || image.height <= 0 ||
       image.z.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height)) {
-    throw std::invalid_argument(path + ": depth image is " + std::to_string(image.width) + "x" +
+    throw std::invalid_argument(what + ": depth image is " + std::to_string(image.width) + "x" +
                                 std::to_string(image.height) + " with " + std::to_string(image.z.size()) +
                                 " values; it must be non-empty and hold width * height values");
   }
@@ -81,13 +80,29 @@ void WriteDepthPng(const std::string& path, const DepthImage& image, const Depth
     const float z = image.z[i];
     if (std::isnan(z) || mm[i] != 0) continue;
     const std::size_t u = i % static_cast<std::size_t>(image.width), v = i / static_cast<std::size_t>(image.width);
-    throw std::invalid_argument(path + ": depth " + std::to_string(z) + " m at pixel (" + std::to_string(u) + ", " +
+    throw std::invalid_argument(what + ": depth " + std::to_string(z) + " m at pixel (" + std::to_string(u) + ", " +
                                 std::to_string(v) + ") is not representable in a 16-bit millimetre PNG (1..65535 mm)");
+  }
+  return mm;
+}
+
+void WriteDepthPngMillimetres(const std::string& path, const std::uint16_t* mm, int width, int height,
+                              const DepthPngOptions& options) {
+  options.Validate();
+  if (width <= 0 || height <= 0) {
+    throw std::invalid_argument(path + ": depth image is " + std::to_string(width) + "x" + std::to_string(height) +
+                                "; it must be non-empty");
   }
   Gray16PngOptions encoder;
   encoder.level = options.compression;
   encoder.filter = kDepthPngFilter;
-  base::WriteFileAtomically(path, EncodeGray16Png(mm.data(), image.width, image.height, encoder));
+  base::WriteFileAtomically(path, EncodeGray16Png(mm, width, height, encoder));
+}
+
+void WriteDepthPng(const std::string& path, const DepthImage& image, const DepthPngOptions& options) {
+  options.Validate();
+  const std::vector<std::uint16_t> mm = DepthMillimetres(image, path);
+  WriteDepthPngMillimetres(path, mm.data(), image.width, image.height, options);
 }
 
 std::string DepthPngEncoderName() {

@@ -58,6 +58,24 @@ TEST(DepthPng, StoresMillimetresWithZeroForInvalid) {
   for (int i = 0; i < 8; ++i) EXPECT_EQ(mm.at<std::uint16_t>(i / 4, i % 4), expected[i]) << i;
 }
 
+TEST(DepthPng, MillimetrePixelsWriteTheSameFile) {
+  DepthImage image = MakeInvalidDepthImage(4, 2);
+  image.z = {1.0f, 1.2344f, 1.2346f, NAN, 0.5f, 4.0f, 65.535f, NAN};
+  const std::vector<std::uint16_t> mm = DepthMillimetres(image, "frame");
+  EXPECT_EQ(mm, (std::vector<std::uint16_t>{1000, 1234, 1235, 0, 500, 4000, 65535, 0}));
+  const std::string dir = test::MakeScratchDir();
+  WriteDepthPng(dir + "/a.png", image, {3});
+  WriteDepthPngMillimetres(dir + "/b.png", mm.data(), 4, 2, {3});
+  EXPECT_EQ(ReadBytes(dir + "/a.png"), ReadBytes(dir + "/b.png"));
+  image.z[1] = 70.0f;
+  try {
+    DepthMillimetres(image, "frame");
+    ADD_FAILURE() << "70 m was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "frame: depth 70.000000 m at pixel (1, 0) is not representable in a 16-bit millimetre PNG (1..65535 mm)");
+  }
+}
+
 TEST(DepthPng, RoundTripIsBitExactInMillimetres) {
   const DepthImage image = MillimetreImage();
   const std::string dir = test::MakeScratchDir();

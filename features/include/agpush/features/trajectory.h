@@ -26,6 +26,10 @@ Trajectory LoadTrajectoryCsv(const std::string& path);
 /// The same parser over in-memory text; `source` names it in errors.
 Trajectory ParseTrajectoryCsv(const std::string& text, const std::string& source);
 
+/// Throws std::invalid_argument, `what` first, for a non-finite sample, times
+/// that go backwards, or fewer than 2 samples (what the parser checks).
+void ValidateTrajectory(const Trajectory& trajectory, const std::string& what);
+
 /// Formats a trajectory as `t,x,y,z` CSV text, every number with %.9g.
 std::string FormatTrajectoryCsv(const Trajectory& trajectory);
 

@@ -11,6 +11,7 @@
 /// PNG files follow real Kinect datasets: one 16-bit unsigned channel holding
 /// millimetres, 0 for an invalid pixel.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,16 @@ struct DepthPngOptions {
 /// representable), and std::runtime_error naming the file when it cannot be
 /// written.
 void WriteDepthPng(const std::string& path, const DepthImage& image, const DepthPngOptions& options = {});
+
+/// The pixels WriteDepthPng stores: millimetres rounded to nearest, 0 for
+/// NaN. Throws std::invalid_argument as WriteDepthPng does, `what` naming the
+/// image.
+std::vector<std::uint16_t> DepthMillimetres(const DepthImage& image, const std::string& what);
+
+/// WriteDepthPng's file from its pixels (width * height millimetres, row
+/// major): the same bytes for DepthMillimetres' pixels.
+void WriteDepthPngMillimetres(const std::string& path, const std::uint16_t* mm, int width, int height,
+                              const DepthPngOptions& options = {});
 
 /// What, besides DepthPngOptions::compression, decides the bytes of
 /// WriteDepthPng's files: the encoder, its deflate library's version and the

@@ -1,22 +1,15 @@
 #include "agpush/pipeline/generation/generator.h"
 
 #include "agpush/base/files.h"
-#include "agpush/base/numbers.h"
 #include "agpush/base/parallel.h"
-#include "agpush/features/object_cloud.h"
 #include "agpush/pipeline/dataset/layout.h"
 #include "agpush/pipeline/dataset/meta.h"
 #include "agpush/pipeline/dataset/reader.h"
-#include "agpush/pipeline/dataset/poses_csv.h"
 #include "agpush/pipeline/dataset/samples_writer.h"
 #include "agpush/pipeline/generation/model_cache.h"
+#include "agpush/pipeline/generation/sample.h"
 #include "agpush/pipeline/version.h"
-#include "agpush/sim/back_projection.h"
-#include "agpush/sim/camera.h"
-#include "agpush/sim/depth_noise.h"
 #include "agpush/sim/depth_renderer.h"
-#include "agpush/sim/object_model.h"
-#include "agpush/sim/segmentation.h"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -35,7 +28,6 @@
 
 namespace agpush::pipeline {
 namespace fs = std::filesystem;
-using base::FormatG9;
 
 namespace {
 
@@ -45,133 +37,8 @@ struct Context {
   DatasetLayout layout;
   GenerateOptions options;
   SceneSettings scene;
-  sim::DepthPngOptions png;
+  std::optional<sim::DepthPngOptions> depth_png;  ///< unset: no depth images
 };
-
-void EnsureParent(const fs::path& path) {
-  std::error_code ec;
-  fs::create_directories(path.parent_path(), ec);
-  if (ec) throw std::runtime_error(path.parent_path().string() + ": cannot create: " + ec.message());
-}
-
-void WritePcd(const fs::path& path, const pcl::PointCloud<pcl::PointXYZ>& cloud) {
-  EnsureParent(path);
-  features::WriteCloudPcdAtomically(path.string(), cloud);
-}
-
-void WriteText(const fs::path& path, const std::string& text) {
-  EnsureParent(path);
-  base::WriteFileAtomically(path.string(), text);
-}
-
-// The line a tabletop pipeline would keep the nearest cluster to: the tracked
-// fingertip's, from its first sample along its net motion.
-sim::PushLine FingertipLine(const sim::PushOutcome& outcome) {
-  sim::PushLine line;
-  line.direction_W = outcome.push_direction_W;
-  if (outcome.fingertip.empty()) return line;
-  line.point_W = outcome.fingertip.front().p_WF;
-  const Eigen::Vector3d net = outcome.fingertip.back().p_WF - outcome.fingertip.front().p_WF;
-  if (net.norm() > 1e-6) line.direction_W = net.normalized();
-  return line;
-}
-
-bool Rendered(const sim::PushOutcome& outcome) {
-  // Without a settled pose there is no scene to photograph before the push.
-  return !(outcome.reason == sim::InvalidReason::kNotSettled && outcome.object_poses.empty()) &&
-         outcome.reason != sim::InvalidReason::kBlowUp;
-}
-
-// Adds the time since the last Lap() to a profile slot.
-class Stopwatch {
- public:
-  void Lap(double* slot) {
-    const auto now = std::chrono::steady_clock::now();
-    *slot += std::chrono::duration<double>(now - last_).count();
-    last_ = now;
-  }
-
- private:
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
-};
-
-SampleRow MakeSample(const Context& c, std::int64_t index, ModelCache* models, sim::DepthRenderer* renderer,
-                     GenerateProfile* profile) {
-  Stopwatch watch;
-  const SampleSetup setup = SampleSetupFor(*c.scenario, *c.catalogue, index);
-  const auto model = models->Get(setup.object, setup.scale, setup.mass);
-  const PlacedDistractors distractors = models->Distractors(*model, setup.push, setup.distractors);
-  watch.Lap(&profile->setup);
-  const sim::PushOutcome outcome = sim::SimulatePush(*model, setup.push, c.scene.sim, distractors.placed);
-  watch.Lap(&profile->physics);
-
-  SampleRow row;
-  row.index = index;
-  row.object = setup.object;
-  row.pose = setup.pose;
-  row.push_category = setup.push.category;
-  row.seed = setup.seed;
-  row.start_x = setup.push.start_xy.x();
-  row.start_y = setup.push.start_xy.y();
-  row.start_yaw_deg = setup.push.start_yaw_deg;
-  row.scale = setup.scale;
-  row.mass = setup.mass;
-  row.friction = setup.friction;
-  row.distractors = static_cast<std::int64_t>(setup.distractors.size());
-  if (outcome.has_contact) {
-    row.contact_true_x = outcome.contact_true_W.x();
-    row.contact_true_y = outcome.contact_true_W.y();
-    row.contact_true_z = outcome.contact_true_W.z();
-  }
-  row.push_dx = outcome.push_direction_W.x();
-  row.push_dy = outcome.push_direction_W.y();
-  row.push_dz = outcome.push_direction_W.z();
-  row.disp_x = outcome.displacement_W.x();
-  row.disp_y = outcome.displacement_W.y();
-  row.disp_z = outcome.displacement_W.z();
-  row.yaw_change_deg = outcome.yaw_change_deg;
-  row.tilt_deg = outcome.tilt_deg;
-  row.travel_m = outcome.travel_m;
-  sim::InvalidReason reason = outcome.status == sim::SampleStatus::kValid ? sim::InvalidReason::kNone : outcome.reason;
-
-  if (Rendered(outcome)) {
-    std::mt19937_64 rng(setup.depth_noise_seed);
-    const sim::DepthImage depth = sim::RenderNoisyDepth(
-        *renderer, SceneItems(*model, outcome.X_WO_settled, distractors, outcome.distractors_settled), c.scene.X_WC,
-        c.scene.noise, rng);
-    watch.Lap(&profile->render);
-    if (c.options.write_depth) {
-      EnsureParent(c.layout.Depth(index));
-      sim::WriteDepthPng(c.layout.Depth(index).string(), depth, c.png);
-    }
-    watch.Lap(&profile->depth_png);
-    const auto cloud_W = sim::BackProject(depth, c.scene.intrinsics, c.scene.X_WC);
-    watch.Lap(&profile->back_project);
-    const sim::SegmentationResult seg = sim::SegmentObject(cloud_W, c.scene.X_WC, FingertipLine(outcome), c.scene.segmentation);
-    watch.Lap(&profile->segment);
-    if (seg.ok) {
-      WritePcd(c.layout.Cloud(index), *seg.object.points);
-      watch.Lap(&profile->cloud_pcd);
-      row.points = static_cast<std::int64_t>(seg.object.points->size());
-    } else if (reason == sim::InvalidReason::kNone) {
-      reason = seg.reason;
-    }
-  } else if (reason == sim::InvalidReason::kNone) {
-    reason = sim::InvalidReason::kNotRendered;
-  }
-  WriteText(c.layout.Trajectory(index), features::FormatTrajectoryCsv(outcome.fingertip));
-  WriteText(c.layout.Poses(index), FormatPosesCsv(outcome.object_poses));
-  watch.Lap(&profile->csv);
-  if (reason == sim::InvalidReason::kNone) {
-    row.status = sim::SampleStatus::kValid;
-    row.label = outcome.label;
-  } else {
-    row.status = sim::SampleStatus::kInvalid;
-    row.label = sim::Label::kUnknown;
-    row.reason = reason;
-  }
-  return row;
-}
 
 DatasetMeta MetaFor(const Scenario& s, const GenerateOptions& o, std::int64_t total) {
   DatasetMeta m;
@@ -300,7 +167,7 @@ Context MakeContext(const Scenario& scenario, const sim::Catalogue& catalogue, c
   c.layout.root = options.out_dir;
   c.options = options;
   c.scene = SceneSettingsFor(scenario);
-  c.png.compression = options.png_compression;
+  if (options.write_depth) c.depth_png = sim::DepthPngOptions{options.png_compression};
   return c;
 }
 
@@ -348,10 +215,13 @@ void GenerateSamples(const Context& c, const IndexSequence& sequence, const sim:
     auto& renderer = renderers[static_cast<std::size_t>(worker)];
     if (!renderer) renderer = std::make_unique<sim::DepthRenderer>(c.scene.intrinsics);
     GenerateProfile profile;
-    const SampleRow row = MakeSample(c, sequence.at(k), &models, renderer.get(), &profile);
-    Stopwatch commit;
+    const SimulatedSample sample =
+        SimulateSample(*c.scenario, *c.catalogue, c.scene, sequence.at(k), &models, renderer.get(), &profile);
+    WriteSampleFiles(c.layout, sample, c.depth_png, &profile);
+    const SampleRow& row = sample.row;
+    const auto commit = std::chrono::steady_clock::now();
     writer->Complete(row);
-    commit.Lap(&profile.csv);
+    profile.csv += std::chrono::duration<double>(std::chrono::steady_clock::now() - commit).count();
     std::lock_guard<std::mutex> lock(summary_mutex);
     summary->profile.Add(profile);
     CountRow(row, &summary->progress);
