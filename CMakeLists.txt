@@ -5,6 +5,7 @@ project(agpush VERSION 0.1.0 LANGUAGES C CXX)
 
 option(AGPUSH_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(AGPUSH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(AGPUSH_BUILD_PYTHON "Build the Python module (tools/python, pybind11)" ON)
 
 # The checking trees of tools/test.sh: --sanitize builds build-asan
 # (address,undefined) and build-tsan (thread); --fuzz adds the libFuzzer

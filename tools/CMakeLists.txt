@@ -1,4 +1,7 @@
 add_subdirectory(pipeline)
+if(AGPUSH_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # The CLI: main.cc dispatches to one thin file per subcommand.
 add_library(agpush_cli STATIC

@@ -7,7 +7,8 @@
 # python3-pil check them in the tests; zlib1g-dev and libisal-dev are the
 # other deflate libraries tests/bench/png_bench.cc compares. clang with its
 # sanitizer runtimes and libFuzzer builds the checking trees of
-# `tools/test.sh --sanitize` and `--fuzz`.
+# `tools/test.sh --sanitize` and `--fuzz`. pybind11-dev, python3-dev and
+# python3-numpy build the Python module (tools/python), python3-pytest tests it.
 # Idempotent: packages already present are skipped, and `apt-get update` runs
 # at most once, only when something is missing.
 set -euo pipefail
@@ -26,6 +27,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev
   libbenchmark-dev
   clang libclang-rt-14-dev libfuzzer-14-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest
   python3-pandas python3-open3d
   python3-sklearn
   r-cran-ranger
