@@ -8,7 +8,7 @@ configure() {
   shift 2
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
     "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" \
-    -DAGPUSH_SANITIZE="$sanitize" -DAGPUSH_BUILD_BENCHMARKS=OFF "$@" >/dev/null
+    -DAGPUSH_SANITIZE="$sanitize" -DAGPUSH_BUILD_BENCHMARKS=OFF -DAGPUSH_BUILD_PYTHON=OFF "$@" >/dev/null
 }
 
 # sanitizer_env ROOT [REPORT_DIR]: exports the options. With REPORT_DIR the
