@@ -2,6 +2,8 @@
 # Builds <name>_test.cc in the current directory into one GoogleTest binary
 # and registers each test case with ctest. Test data locations reach the code
 # as compile definitions, never as paths guessed from the working directory.
+# Every test is labelled with its binary's name (ctest -L, as in
+# tools/sanitize.sh --quick).
 function(agpush_add_test name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "LIBS;SOURCES;LABELS" ${ARGN})
   set(target ${name}_test)
@@ -16,6 +18,6 @@ function(agpush_add_test name)
   endif()
   gtest_discover_tests(${target}
     DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}"
+    PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${target};${ARG_LABELS}"
                ENVIRONMENT "DISPLAY=")
 endfunction()

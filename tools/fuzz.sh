@@ -14,7 +14,9 @@ if [ ! -x build-asan/tests/fuzz/pcd_fuzz ]; then
   bash tools/install-deps.sh
   configure build-asan address,undefined -DAGPUSH_FUZZ=ON
 fi
-cmake --build build-asan -j"$(nproc)"
+# Only the targets: the tests of the tree are tools/sanitize.sh's.
+# shellcheck disable=SC2046
+cmake --build build-asan -j"$(nproc)" --target $(cd tests/fuzz && ls ./*_fuzz.cc | sed 's|^\./||; s|\.cc$||')
 sanitizer_env "$here"  # reports stay in each target's libFuzzer log
 
 run() {  # target name: fuzzes it, prints "name executions exec/s"

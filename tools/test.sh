@@ -3,11 +3,14 @@
 #
 #   tools/test.sh              the normal Release build (build/) and all its tests
 #   tools/test.sh --sanitize   every test under ASan+UBSan (build-asan/, clang), and
-#                              the threaded tests under TSan (build-tsan/)
+#                              the threaded tests under TSan (build-tsan/);
+#                              --sanitize --quick: the parsers', threads' and
+#                              fuzz replays' tests only (tools/sanitize.sh)
 #   tools/test.sh --fuzz       each libFuzzer target of tests/fuzz for
 #                              AGPUSH_FUZZ_SECONDS (default 45) in build-asan/
 #
-# .ci/run runs all three, in this order.
+# .ci/run runs all three, in this order (--sanitize --quick, and fuzzing for
+# 20 s per target, to stay inside CI's time).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 case "${1:-}" in
@@ -16,7 +19,7 @@ case "${1:-}" in
     cd build
     ctest --output-on-failure -j"$(nproc)"
     ;;
-  --sanitize) bash tools/sanitize.sh ;;
+  --sanitize) bash tools/sanitize.sh "${2:-}" ;;
   --fuzz) bash tools/fuzz.sh ;;
   *)
     echo "usage: tools/test.sh [--sanitize | --fuzz]" >&2

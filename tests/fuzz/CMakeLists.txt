@@ -28,7 +28,7 @@ function(agpush_add_fuzzer name)
   file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/${name}.seeds" "${lines}\n")
   add_test(NAME fuzz.${name}.seeds_and_regressions
            COMMAND ${target} -runs=0 -rss_limit_mb=4096 ${seeds} ${regressions})
-  set_tests_properties(fuzz.${name}.seeds_and_regressions PROPERTIES TIMEOUT 300 ENVIRONMENT "DISPLAY=")
+  set_tests_properties(fuzz.${name}.seeds_and_regressions PROPERTIES TIMEOUT 300 LABELS fuzz ENVIRONMENT "DISPLAY=")
 endfunction()
 
 set(real tests/data/real/dataset)
