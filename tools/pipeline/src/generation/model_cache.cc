@@ -2,29 +2,52 @@
 
 #include "agpush/base/numbers.h"
 
+#include <limits>
+
 namespace agpush::pipeline {
+
+template <typename T>
+std::shared_ptr<const T> ModelCache::Once(Slots<T>& slots, const std::string& key, std::size_t max_slots,
+                                          const std::function<T()>& build) {
+  std::promise<std::shared_ptr<const T>> promise;
+  std::shared_future<std::shared_ptr<const T>> slot;
+  bool first = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = slots.find(key);
+    if (it != slots.end()) {
+      slot = it->second;
+    } else {
+      if (slots.size() >= max_slots) slots.clear();
+      slot = promise.get_future().share();
+      slots.emplace(key, slot);
+      first = true;
+    }
+  }
+  if (first) {
+    try {
+      promise.set_value(std::make_shared<const T>(build()));
+    } catch (...) {
+      // Every worker waiting on this key gets the same error, and so does a
+      // later one: the inputs are fixed, so a retry would fail alike.
+      promise.set_exception(std::current_exception());
+    }
+  }
+  return slot.get();
+}
 
 std::shared_ptr<const sim::ObjectModel> ModelCache::Get(const std::string& object, double scale, double mass) {
   const std::string key = object + "|" + base::FormatG9(scale) + "|" + base::FormatG9(mass);
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    const auto it = models_.find(key);
-    if (it != models_.end()) return it->second;
-  }
-  const sim::ObjectSpec& spec = catalogue_.Find(object);
-  std::shared_ptr<const sim::ObjectMeshes> meshes = Meshes(spec);
-  auto model = std::make_shared<const sim::ObjectModel>(sim::BuildObjectModel(spec, *meshes, scale, mass));
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (models_.size() >= kMaxModels) models_.clear();
-  models_.emplace(key, model);
-  return model;
+  return Once<sim::ObjectModel>(models_, key, kMaxModels, [&] {
+    const sim::ObjectSpec& spec = catalogue_.Find(object);
+    const std::shared_ptr<const sim::ObjectMeshes> meshes = Meshes(spec);
+    return sim::BuildObjectModel(spec, *meshes, scale, mass);
+  });
 }
 
 std::shared_ptr<const sim::ObjectMeshes> ModelCache::Meshes(const sim::ObjectSpec& spec) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  auto& slot = meshes_[spec.name];
-  if (!slot) slot = std::make_shared<const sim::ObjectMeshes>(sim::LoadObjectMeshes(spec));
-  return slot;
+  return Once<sim::ObjectMeshes>(meshes_, spec.name, std::numeric_limits<std::size_t>::max(),
+                                 [&] { return sim::LoadObjectMeshes(spec); });
 }
 
 PlacedDistractors ModelCache::Distractors(const sim::ObjectModel& object, const sim::PushSetup& push,

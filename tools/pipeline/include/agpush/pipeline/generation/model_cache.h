@@ -9,6 +9,8 @@
 #include "agpush/sim/object_model.h"
 
 #include <cstddef>
+#include <functional>
+#include <future>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -27,6 +29,9 @@ struct PlacedDistractors {
 /// Thread-safe. Models are handed out as shared_ptr because a worker may
 /// still simulate one the cache has dropped: randomised scale or mass makes
 /// nearly every key new, so the cache forgets every model past kMaxModels.
+/// Each mesh and model is built once, by the first worker to ask, outside
+/// the lock: the others wait for that one only, so workers starting on
+/// different objects load them in parallel.
 class ModelCache {
  public:
   explicit ModelCache(const sim::Catalogue& catalogue) : catalogue_(catalogue) {}
@@ -44,10 +49,18 @@ class ModelCache {
 
   std::shared_ptr<const sim::ObjectMeshes> Meshes(const sim::ObjectSpec& spec);
 
+  template <typename T>
+  using Slots = std::map<std::string, std::shared_future<std::shared_ptr<const T>>>;
+
+  /// slots[key], built by `build` if this call is the first to ask for it.
+  template <typename T>
+  std::shared_ptr<const T> Once(Slots<T>& slots, const std::string& key, std::size_t max_slots,
+                                const std::function<T()>& build);
+
   const sim::Catalogue& catalogue_;
   std::mutex mutex_;
-  std::map<std::string, std::shared_ptr<const sim::ObjectMeshes>> meshes_;
-  std::map<std::string, std::shared_ptr<const sim::ObjectModel>> models_;
+  Slots<sim::ObjectMeshes> meshes_;
+  Slots<sim::ObjectModel> models_;
 };
 
 /// What the camera sees: the object at X_WO and each distractor at its pose
