@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 
@@ -18,7 +19,6 @@ namespace {
 
 using detail::Require;
 
-bool Finite(const pcl::PointXYZ& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
 SegmentationResult Fail(SegmentationResult r, InvalidReason reason) {
   r.ok = false;
@@ -159,14 +159,26 @@ TableClusters SegmentClusters(const pcl::PointCloud<pcl::PointXYZ>& cloud_W, con
   // 1. Crop to the workspace.
   const Eigen::Array3f lo = options.workspace_min_W.cast<float>().array();
   const Eigen::Array3f hi = options.workspace_max_W.cast<float>().array();
-  std::vector<int> workspace;
-  workspace.reserve(cloud_W.size());
-  for (std::size_t i = 0; i < cloud_W.size(); ++i) {
-    const auto& p = cloud_W[i];
-    if (!Finite(p)) continue;
-    const Eigen::Array3f a = p.getArray3fMap();
-    if ((a >= lo).all() && (a <= hi).all()) workspace.push_back(static_cast<int>(i));
+  // In blocks: a pass the compiler vectorises, then the compaction. A NaN
+  // or infinite coordinate fails its comparison with the finite bounds, so
+  // the box test alone excludes them.
+  std::vector<int> workspace(cloud_W.size());
+  std::size_t inside = 0;
+  constexpr std::size_t kBlock = 256;
+  alignas(16) std::uint8_t in_box[kBlock];
+  for (std::size_t start = 0; start < cloud_W.size(); start += kBlock) {
+    const std::size_t m = std::min(kBlock, cloud_W.size() - start);
+    const pcl::PointXYZ* p = &cloud_W[start];
+    for (std::size_t k = 0; k < m; ++k) {
+      in_box[k] = static_cast<std::uint8_t>((p[k].x >= lo[0]) & (p[k].x <= hi[0]) & (p[k].y >= lo[1]) &
+                                            (p[k].y <= hi[1]) & (p[k].z >= lo[2]) & (p[k].z <= hi[2]));
+    }
+    for (std::size_t k = 0; k < m; ++k) {
+      workspace[inside] = static_cast<int>(start + k);
+      inside += in_box[k];
+    }
   }
+  workspace.resize(inside);
   if (workspace.size() < 3) {
     result.reason = InvalidReason::kEmptyWorkspace;
     return result;
@@ -189,25 +201,13 @@ TableClusters SegmentClusters(const pcl::PointCloud<pcl::PointXYZ>& cloud_W, con
   result.table_plane_W = n;
 
   // 3. Points above the table: above the plane plus its local correction.
-  // The correction lies within [min_offset, max_offset], so only points
-  // whose plane height is within that of object_min_height need it.
   if (options.local_table_surface) {
     result.table_surface = FitTableSurface(cloud_W, workspace, n, options.table_surface);
   } else {
     result.table_surface.plane_W = n;
   }
   const TableSurface& table = result.table_surface;
-  const double surely_below = options.object_min_height + table.min_offset;
-  const double surely_above = options.object_min_height + table.max_offset;
-  std::vector<int> above;
-  above.reserve(workspace.size() / 4);
-  for (int i : workspace) {
-    const auto& p = cloud_W[static_cast<std::size_t>(i)];
-    const double h = n[0] * p.x + n[1] * p.y + n[2] * p.z + n[3];
-    if (h < surely_below) continue;
-    if (h >= surely_above || h - table.Offset(p.getVector3fMap().cast<double>()) >= options.object_min_height)
-      above.push_back(i);
-  }
+  const std::vector<int> above = PointsAboveSurface(table, n, cloud_W, workspace, options.object_min_height);
 
   // 4. Euclidean clusters of the points, then the size filter and the
   // flat-patch filter. `above` is ascending, so each cluster is too and the

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -103,6 +104,123 @@ double TableSurface::Offset(const Eigen::Vector3d& p_W) const {
 
 double TableSurface::Height(const Eigen::Vector3d& p_W) const {
   return plane_W.head<3>().dot(p_W) + plane_W[3] - Offset(p_W);
+}
+
+namespace {
+
+// Per cell (r, c) as Offset picks its bilinear patch (nodes r..r+1,
+// c..c+1), the bounds of `offset` over nodes r-1..r+2, c-1..c+2: the patch
+// grown by one node each way, so that a cell index computed in float, off
+// by at most one from Offset's, still finds bounds that hold its patch.
+struct PatchBounds {
+  std::vector<float> lo, hi;
+};
+
+PatchBounds GrownPatchBounds(const TableSurface& s) {
+  const int rows = s.rows, cols = s.cols;
+  auto at = [cols](int r, int c) { return static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(c); };
+  PatchBounds across{std::vector<float>(s.offset.size()), std::vector<float>(s.offset.size())};
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      float lo = s.offset[at(r, c)], hi = lo;
+      for (int k = std::max(0, c - 1); k <= std::min(cols - 1, c + 2); ++k) {
+        lo = std::min(lo, s.offset[at(r, k)]);
+        hi = std::max(hi, s.offset[at(r, k)]);
+      }
+      across.lo[at(r, c)] = lo;
+      across.hi[at(r, c)] = hi;
+    }
+  }
+  PatchBounds out = across;
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      for (int k = std::max(0, r - 1); k <= std::min(rows - 1, r + 2); ++k) {
+        out.lo[at(r, c)] = std::min(out.lo[at(r, c)], across.lo[at(k, c)]);
+        out.hi[at(r, c)] = std::max(out.hi[at(r, c)], across.hi[at(k, c)]);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<int> PointsAboveSurface(const TableSurface& surface, const Eigen::Vector4d& plane_W,
+                                    const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<int>& indices,
+                                    double min_height) {
+  if (surface.offset.size() != static_cast<std::size_t>(surface.rows) * static_cast<std::size_t>(surface.cols)) {
+    throw std::invalid_argument("table surface: " + std::to_string(surface.offset.size()) + " offsets for " +
+                                std::to_string(surface.rows) + " x " + std::to_string(surface.cols) + " cells");
+  }
+  // The exact test, in double as the callers always wrote it: below the
+  // band's floor, out; at or above its ceiling, in; between, the offset
+  // under the point decides.
+  const double surely_below = min_height + surface.min_offset;
+  const double surely_above = min_height + surface.max_offset;
+  auto exact = [&](int i) {
+    const pcl::PointXYZ& p = cloud[static_cast<std::size_t>(i)];
+    const double h = plane_W[0] * p.x + plane_W[1] * p.y + plane_W[2] * p.z + plane_W[3];
+    if (h < surely_below) return false;
+    return h >= surely_above || h - surface.Offset(p.getVector3fMap().cast<double>()) >= min_height;
+  };
+
+  // The fast test, in float, settles a point only when the margin covers
+  // float's rounding: |h_float - h| <= 6 · 2^-24 · (|x| + |y| + |z| + |d|)
+  // for a unit normal, and the margin takes 1e-6 times that sum, ~3 times
+  // more. The cell it finds is within one of Offset's for any point within
+  // 10^4 m, and the grown bounds allow for that.
+  const PatchBounds bounds = GrownPatchBounds(surface);
+  const float n0 = static_cast<float>(plane_W[0]), n1 = static_cast<float>(plane_W[1]),
+              n2 = static_cast<float>(plane_W[2]), n3 = static_cast<float>(plane_W[3]);
+  const float abs_d = std::abs(n3);
+  // And the thresholds' own rounding to float.
+  const auto fixed_margin =
+      static_cast<float>(1e-9 + 1e-7 * (std::abs(surely_below) + std::abs(surely_above) + std::abs(min_height)));
+  const Eigen::Vector3f e1 = surface.e1_W.cast<float>(), e2 = surface.e2_W.cast<float>();
+  const auto s0 = static_cast<float>(surface.first_centre[0]), t0 = static_cast<float>(surface.first_centre[1]);
+  const auto inverse_cell = static_cast<float>(1 / surface.cell_size);
+  const auto max_c0 = static_cast<float>(std::max(surface.cols - 2, 0));
+  const auto max_r0 = static_cast<float>(std::max(surface.rows - 2, 0));
+  const auto floor_f = static_cast<float>(surely_below), ceiling_f = static_cast<float>(surely_above);
+  const auto min_height_f = static_cast<float>(min_height);
+
+  // Blocks small enough for L1: a gather, a pass the compiler vectorises
+  // (height, margin, cell), a branch-free verdict (under Kinect noise table
+  // points fall on either side at random), then the rare doubtful points.
+  constexpr int kBlock = 256;
+  alignas(16) float x[kBlock], y[kBlock], z[kBlock], h[kBlock], margin[kBlock];
+  alignas(16) int cell[kBlock];
+  alignas(16) std::uint8_t verdict[kBlock];  // 0 below, 1 above, 2 doubtful
+  std::vector<int> above;
+  above.reserve(indices.size() / 16);
+  for (std::size_t start = 0; start < indices.size(); start += kBlock) {
+    const int m = static_cast<int>(std::min<std::size_t>(kBlock, indices.size() - start));
+    const int* block = indices.data() + start;
+    for (int k = 0; k < m; ++k) {
+      const pcl::PointXYZ& p = cloud[static_cast<std::size_t>(block[k])];
+      x[k] = p.x;
+      y[k] = p.y;
+      z[k] = p.z;
+    }
+    for (int k = 0; k < m; ++k) {
+      h[k] = n0 * x[k] + n1 * y[k] + n2 * z[k] + n3;
+      margin[k] = 1e-6f * (std::abs(x[k]) + std::abs(y[k]) + std::abs(z[k]) + abs_d) + fixed_margin;
+      const float s = std::min(std::max((e1.x() * x[k] + e1.y() * y[k] + e1.z() * z[k] - s0) * inverse_cell, 0.0f), max_c0);
+      const float t = std::min(std::max((e2.x() * x[k] + e2.y() * y[k] + e2.z() * z[k] - t0) * inverse_cell, 0.0f), max_r0);
+      cell[k] = static_cast<int>(t) * surface.cols + static_cast<int>(s);
+    }
+    for (int k = 0; k < m; ++k) {
+      const float room = h[k] - min_height_f;  // above iff the offset under the point <= room
+      const float lo = bounds.lo[static_cast<std::size_t>(cell[k])], hi = bounds.hi[static_cast<std::size_t>(cell[k])];
+      const bool in = (h[k] >= ceiling_f + margin[k]) | ((h[k] >= floor_f + margin[k]) & (room >= hi + margin[k]));
+      const bool out = (h[k] < floor_f - margin[k]) | (room < lo - margin[k]);
+      verdict[k] = static_cast<std::uint8_t>(in | ((!in & !out) << 1));
+    }
+    for (int k = 0; k < m; ++k) {
+      if (verdict[k] == 1 || (verdict[k] == 2 && exact(block[k]))) above.push_back(block[k]);
+    }
+  }
+  return above;
 }
 
 TableSurface FitTableSurface(const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<int>& indices,

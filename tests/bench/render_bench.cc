@@ -221,6 +221,39 @@ void SegmentKinectOnly(benchmark::State& state) {
   }
 }
 
+// The above-the-table test of the kinect-v1 box scene: Arg(0) tests every
+// workspace point against TableSurface::Offset (what segmentation did
+// before), Arg(1) is PointsAboveSurface, which must return the same points.
+void AboveTable(benchmark::State& state) {
+  const auto& cloud = KinectBoxCloud();
+  const sim::SegmentationOptions options;
+  const sim::TableClusters found = sim::SegmentClusters(cloud, options);
+  std::vector<int> workspace;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const Eigen::Array3d p = cloud[i].getArray3fMap().cast<double>();
+    if (p.isFinite().all() && (p >= options.workspace_min_W.array()).all() && (p <= options.workspace_max_W.array()).all())
+      workspace.push_back(static_cast<int>(i));
+  }
+  const sim::TableSurface& table = found.table_surface;
+  const Eigen::Vector4d n = found.table_plane_W;
+  auto per_point = [&] {
+    std::vector<int> above;
+    for (int i : workspace) {
+      const auto& p = cloud[static_cast<std::size_t>(i)];
+      const double h = n[0] * p.x + n[1] * p.y + n[2] * p.z + n[3];
+      if (h - table.Offset(p.getVector3fMap().cast<double>()) >= options.object_min_height) above.push_back(i);
+    }
+    return above;
+  };
+  if (per_point() != sim::PointsAboveSurface(table, n, cloud, workspace, options.object_min_height))
+    state.SkipWithError("PointsAboveSurface differs from the per-point test");
+  for (auto _ : state) {
+    const std::vector<int> above =
+        state.range(0) == 0 ? per_point() : sim::PointsAboveSurface(table, n, cloud, workspace, options.object_min_height);
+    benchmark::DoNotOptimize(above.data());
+  }
+}
+
 // PCL's real 640×480 Kinect scene with a milk carton and two bottles, carried
 // into its fitted table frame.
 struct RealScene {
@@ -401,6 +434,7 @@ BENCHMARK(ShadowsRowSweep)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(ShadowsProjectorRender)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(SegmentOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(SegmentKinectOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(AboveTable)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(SegmentRealOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(ClusterPoints)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(ClusterVoxelCentroids)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -485,7 +519,9 @@ int main(int argc, char** argv) {
       {"shadows: row sweep / projector render + test (box)", "ShadowsRowSweep/real_time",
        "ShadowsProjectorRender/real_time", 0},
       {"kinect-v1 noise: calibrated / uncalibrated (box)", "NoiseOnly/2/real_time", "NoiseOnly/3/real_time", 0},
-            {"PNG write level 1 (default) / level 3", "WritePng/1/real_time", "WritePng/3/real_time", 0},
+      {"above-the-table test: PointsAboveSurface / per-point Offset (kinect-v1 box)", "AboveTable/1/real_time",
+       "AboveTable/0/real_time", 0},
+      {"PNG write level 1 (default) / level 3", "WritePng/1/real_time", "WritePng/3/real_time", 0},
   });
   benchmark::RunSpecifiedBenchmarks(&reporter);
   reporter.PrintRatios();

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -116,6 +117,81 @@ TEST(FitTableSurface, HeightsAreAlongTheUnitNormalOfATiltedPlane) {
   EXPECT_NEAR(table.min_offset, 0.001 * n.z(), 2e-5);
   EXPECT_NEAR(table.max_offset, 0.001 * n.z(), 2e-5);
   EXPECT_NEAR(table.Height(Eigen::Vector3d(0.1, 0.1, -0.01 + 0.001) + 0.03 * n), 0.03, 2e-5);
+}
+
+// Every point tested on its own: plane height, then the offset under it.
+std::vector<int> AbovePerPoint(const TableSurface& table, const Eigen::Vector4d& plane, const Cloud& cloud,
+                               const std::vector<int>& indices, double min_height) {
+  std::vector<int> above;
+  for (int i : indices) {
+    const auto& p = cloud[static_cast<std::size_t>(i)];
+    const double h = plane[0] * p.x + plane[1] * p.y + plane[2] * p.z + plane[3];
+    if (h - table.Offset(p.getVector3fMap().cast<double>()) >= min_height) above.push_back(i);
+  }
+  return above;
+}
+
+// The rippled table with Kinect-like scatter (σ 2 mm), a tilted plane and
+// a box standing on it, plus points placed on the threshold itself: at the
+// offset under them plus min_height, and a float step either side, which
+// only the exact test settles.
+TEST(PointsAboveSurface, EqualsTheTestOfEveryPointOnItsOwn) {
+  const Eigen::Vector4d plane = Eigen::Vector4d(0.02, -0.01, 1, -0.7).normalized();
+  const Eigen::Vector3d n = plane.head<3>();
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> scatter(0, 0.002);
+  Cloud cloud;
+  auto add = [&](double x, double y, double height) {
+    const Eigen::Vector3d foot(x, y, (-plane[3] - plane[0] * x - plane[1] * y) / plane[2]);
+    const Eigen::Vector3d p = foot + height * n;
+    cloud.push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+  };
+  for (double x = -0.3; x <= 0.3; x += 0.003)
+    for (double y = 0.4; y <= 0.8; y += 0.003) add(x, y, Ripple(x, y) + scatter(rng));
+  for (double x = 0.0; x <= 0.06; x += 0.004)
+    for (double h = 0.0; h <= 0.1; h += 0.004) add(x, 0.6, h);
+  const TableSurface table = FitTableSurface(cloud, All(cloud), plane, {});
+  ASSERT_GT(table.max_offset - table.min_offset, 0.003);
+  const double min_height = 0.005;
+  const std::size_t table_points = cloud.size();
+  for (std::size_t i = 0; i < table_points; i += 97) {
+    const Eigen::Vector3d p = cloud[i].getVector3fMap().cast<double>();
+    const double h = plane.head<3>().dot(p) + plane[3];
+    const Eigen::Vector3d on = p + (table.Offset(p) + min_height - h) * n;
+    for (const float step : {-1.0f, 0.0f, 1.0f}) {
+      pcl::PointXYZ q(static_cast<float>(on.x()), static_cast<float>(on.y()), static_cast<float>(on.z()));
+      q.z = std::nextafter(q.z, q.z + step);
+      cloud.push_back(q);
+    }
+  }
+  const std::vector<int> all = All(cloud);
+  const std::vector<int> expected = AbovePerPoint(table, plane, cloud, all, min_height);
+  EXPECT_EQ(PointsAboveSurface(table, plane, cloud, all, min_height), expected);
+  // Some on-threshold points land on each side, and the box is in.
+  const auto on_threshold = std::count_if(expected.begin(), expected.end(),
+                                          [&](int i) { return static_cast<std::size_t>(i) >= table_points; });
+  EXPECT_GT(on_threshold, 0);
+  EXPECT_LT(on_threshold, static_cast<long>(cloud.size() - table_points));
+  // A subset in another order keeps that order.
+  std::vector<int> some;
+  for (int i = static_cast<int>(cloud.size()) - 1; i >= 0; i -= 7) some.push_back(i);
+  EXPECT_EQ(PointsAboveSurface(table, plane, cloud, some, min_height), AbovePerPoint(table, plane, cloud, some, min_height));
+}
+
+// With no correction (one cell, offset 0) it is the plane test.
+TEST(PointsAboveSurface, WithoutACorrectionIsThePlaneTest) {
+  const Cloud cloud = RippledTable();
+  TableSurface flat;
+  const Eigen::Vector4d plane(0, 0, 1, 0);
+  const std::vector<int> above = PointsAboveSurface(flat, plane, cloud, All(cloud), 0.002);
+  std::vector<int> expected;
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (static_cast<double>(cloud[i].z) >= 0.002) expected.push_back(static_cast<int>(i));
+  EXPECT_EQ(above, expected);
+  EXPECT_FALSE(expected.empty());
+  flat.offset.clear();
+  EXPECT_THROW_MESSAGE(PointsAboveSurface(flat, plane, cloud, All(cloud), 0.002), std::invalid_argument,
+                       testing::HasSubstr("0 offsets for 1 x 1 cells"));
 }
 
 TEST(FitTableSurface, BadInputNamesTheFieldOrTheIndex) {

@@ -65,6 +65,17 @@ struct TableSurface {
   double Offset(const Eigen::Vector3d& p_W) const;  ///< the correction at p_W's foot point [m]
 };
 
+/// The points of cloud[indices], in their order, that stand at least
+/// `min_height` above the table: whose n·p + d under `plane_W` (the caller's
+/// coefficients, in double as written) minus surface.Offset(p) is >=
+/// min_height. The same set as testing every point so; faster because the
+/// offset's bounds near each cell, found in float, settle all but the points
+/// within a nanometre of the threshold, and only those pay for Offset.
+/// `indices` must hold finite points inside the cloud.
+std::vector<int> PointsAboveSurface(const TableSurface& surface, const Eigen::Vector4d& plane_W,
+                                    const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<int>& indices,
+                                    double min_height);
+
 /// Fits the correction to the points cloud[indices] near `plane_W` (n up).
 /// NaN points are not allowed in `indices`. With no cell measured, the offset
 /// is 0 everywhere (the plane itself). Throws std::invalid_argument for bad
