@@ -186,30 +186,66 @@ void Dilate(int width, int height, int radius, std::vector<std::uint8_t>* mask) 
   }
 }
 
+// Marks both pixels of every 4-neighbour pair across a disparity edge: a
+// jump larger than `jump`, or a valid pixel beside an invalid (NaN) one.
+// Branch-free, in passes the compiler vectorises: the NaN-ness of each side
+// and a NaN difference (which fails the comparison) need no tests.
+void MarkDisparityEdges(const float* disparity, int w, int h, float jump, std::uint8_t* band) {
+  std::vector<std::uint8_t> across(static_cast<std::size_t>(w), 0);  // across[u]: edge between u and u + 1
+  for (int v = 0; v < h; ++v) {
+    const float* a = disparity + Index(0, v, w);
+    std::uint8_t* m = band + Index(0, v, w);
+    for (int u = 0; u + 1 < w; ++u) {
+      const float x = a[u], y = a[u + 1];
+      across[static_cast<std::size_t>(u)] =
+          static_cast<std::uint8_t>(((x != x) != (y != y)) | (std::abs(x - y) > jump));
+    }
+    m[0] |= across[0];
+    for (int u = 1; u + 1 < w; ++u)
+      m[u] |= across[static_cast<std::size_t>(u)] | across[static_cast<std::size_t>(u - 1)];
+    if (w > 1) m[w - 1] |= across[static_cast<std::size_t>(w - 2)];
+    if (v + 1 == h) continue;
+    const float* b = a + w;
+    std::uint8_t* mb = m + w;
+    for (int u = 0; u < w; ++u) {
+      const float x = a[u], y = b[u];
+      const auto e = static_cast<std::uint8_t>(((x != x) != (y != y)) | (std::abs(x - y) > jump));
+      m[u] |= e;
+      mb[u] |= e;
+    }
+  }
+}
+
 // The gradient magnitude of the clean disparity [px per px] along row v,
 // from the neighbours on the same surface: a step larger than `jump` is an
 // edge, not a slope. Central differences where both neighbours qualify,
 // one-sided where one does, 0 where none does (and at invalid pixels).
 // `above` and `below` are rows v - 1 and v + 1 (null outside the image).
 void DisparitySlopeRow(const float* above, const float* row, const float* below, int w, float jump, float* slope) {
+  // A NaN neighbour fails its |step| <= jump, so it needs no test of its own;
+  // written with selects only, so that the compiler vectorises the row.
   auto derivative = [jump](float before, float at, float after) {
-    const bool b = !std::isnan(before) && std::abs(at - before) <= jump;
-    const bool a = !std::isnan(after) && std::abs(after - at) <= jump;
-    if (a && b) return 0.5f * (after - before);
-    if (a) return after - at;
-    if (b) return at - before;
-    return 0.0f;
+    const float forward = after - at, backward = at - before;
+    const bool a = std::abs(forward) <= jump, b = std::abs(backward) <= jump;
+    return a ? (b ? 0.5f * (after - before) : forward) : (b ? backward : 0.0f);
   };
-  for (int u = 0; u < w; ++u) {
+  std::vector<float> nan_row;
+  if (!above || !below) nan_row.assign(static_cast<std::size_t>(w), kNaN);
+  const float* up = above ? above : nan_row.data();
+  const float* down = below ? below : nan_row.data();
+  auto at = [&](int u, float left, float right) {
     const float d = row[u];
-    if (std::isnan(d)) {
-      slope[u] = 0.0f;
-      continue;
-    }
-    const float du = derivative(u > 0 ? row[u - 1] : kNaN, d, u + 1 < w ? row[u + 1] : kNaN);
-    const float dv = derivative(above ? above[u] : kNaN, d, below ? below[u] : kNaN);
-    slope[u] = std::sqrt(du * du + dv * dv);
+    const float du = derivative(left, d, right), dv = derivative(up[u], d, down[u]);
+    const float magnitude = std::sqrt(du * du + dv * dv);
+    slope[u] = d != d ? 0.0f : magnitude;
+  };
+  if (w == 1) {
+    at(0, kNaN, kNaN);
+    return;
   }
+  at(0, kNaN, row[1]);
+  for (int u = 1; u + 1 < w; ++u) at(u, row[u - 1], row[u + 1]);
+  at(w - 1, row[w - 2], kNaN);
 }
 
 // The weights of the uniform cubic B-spline at fraction t in [0, 1) between
@@ -329,18 +365,7 @@ void DropOutAndQuantise(const CameraIntrinsics& camera, const NoiseOptions& o, D
   const auto jump = static_cast<float>(o.edge_disparity_jump_px);
   if (p > 0) {
     band.assign(disparity.size(), 0);
-    auto is_edge = [&](float a, float b) {
-      if (std::isnan(a) || std::isnan(b)) return std::isnan(a) != std::isnan(b);
-      return std::abs(a - b) > jump;
-    };
-    const auto stride = static_cast<std::size_t>(w);
-    for (int v = 0; v < h; ++v) {
-      for (int u = 0; u < w; ++u) {
-        const std::size_t i = Index(u, v, w);
-        if (u + 1 < w && is_edge(disparity[i], disparity[i + 1])) band[i] = band[i + 1] = 1;
-        if (v + 1 < h && is_edge(disparity[i], disparity[i + stride])) band[i] = band[i + stride] = 1;
-      }
-    }
+    MarkDisparityEdges(disparity.data(), w, h, jump, band.data());
     Dilate(w, h, o.edge_window_px, &band);
   }
 
