@@ -22,6 +22,14 @@ agpush_add_library(sim SOURCES
   src/table_frame.cc
   src/table_surface.cc
 )
+# The per-pixel and per-point loops select with ?: between values the
+# compiler must otherwise assume could trap (a float conversion of a NaN's
+# product), which keeps them scalar. agpush never reads the floating-point
+# exception flags, and the option changes no computed value, only whether a
+# loop may evaluate both sides and vectorise.
+set_source_files_properties(src/back_projection.cc src/depth_image.cc src/depth_noise.cc src/projector_shadows.cc
+                            src/segmentation.cc src/table_surface.cc
+                            PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 # Bullet stays PRIVATE: BT_USE_DOUBLE_PRECISION (from bullet-float64's
 # pkg-config) must reach only the files that include Bullet, so public headers
 # name Bullet types only by forward declaration (physics_world.h) and hold

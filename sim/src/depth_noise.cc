@@ -154,23 +154,21 @@ DepthImage Gaussian(const DepthImage& clean, const CameraIntrinsics& camera, con
 }
 
 // Marks every pixel within `radius` (Chebyshev distance) of a marked pixel:
-// a square dilation done as two running-window passes, both along rows so
-// that memory is read in order.
+// a square dilation done as two passes, both along rows so that memory is
+// read in order and the compiler vectorises them: along each row, the OR of
+// the row shifted by -radius ... radius; down the image, a running count of
+// the marked rows in the window.
 void Dilate(int width, int height, int radius, std::vector<std::uint8_t>* mask) {
   if (radius <= 0) return;
-  std::vector<std::uint8_t> rows(mask->size(), 0);
+  std::vector<std::uint8_t> rows(*mask);
   for (int v = 0; v < height; ++v) {
     const std::uint8_t* in = mask->data() + Index(0, v, width);
     std::uint8_t* out = rows.data() + Index(0, v, width);
-    int last = -radius - 1;  // column of the latest mark seen so far
-    for (int u = 0; u < width + radius; ++u) {
-      if (u < width && in[u]) last = u;
-      const int target = u - radius;  // its window [target - r, target + r] ends at u
-      if (target >= 0 && last >= target - radius) out[target] = 1;
+    for (int d = 1; d <= std::min(radius, width - 1); ++d) {
+      for (int u = d; u < width; ++u) out[u] |= in[u - d];
+      for (int u = 0; u + d < width; ++u) out[u] |= in[u + d];
     }
   }
-  // Vertical pass: count the marked rows in the window [v - r, v + r] of
-  // every column as the window slides down.
   std::vector<int> count(static_cast<std::size_t>(width), 0);
   auto add_row = [&](int v, int sign) {
     if (v < 0 || v >= height) return;
@@ -310,9 +308,13 @@ class SmoothRandomField {
     const KnotSpan& s = down_[static_cast<std::size_t>(v)];
     const float* r[4];
     for (int k = 0; k < 4; ++k) r[k] = KnotRow(s.first + k);
-    for (int u = 0; u < w_; ++u) {
-      const float f = s.weight[0] * r[0][u] + s.weight[1] * r[1][u] + s.weight[2] * r[2][u] + s.weight[3] * r[3][u];
-      out[u] += gain ? f * gain[u] : f;
+    auto at = [&](int u) {
+      return s.weight[0] * r[0][u] + s.weight[1] * r[1][u] + s.weight[2] * r[2][u] + s.weight[3] * r[3][u];
+    };
+    if (gain) {
+      for (int u = 0; u < w_; ++u) out[u] += at(u) * gain[u];
+    } else {
+      for (int u = 0; u < w_; ++u) out[u] += at(u);
     }
   }
 
