@@ -119,6 +119,37 @@ class Linker {
   std::vector<std::size_t> near_b_;  // scratch
 };
 
+// Sorts `keyed` by (key, position). When the cube coordinates and the
+// position fit in 64 bits together (a table-top scene needs ~40), as one
+// integer each: the same order, at a fraction of the cost of comparing pairs.
+void SortKeyed(const std::vector<Eigen::Array3i>& cube_at, std::vector<std::pair<std::int64_t, int>>* keyed) {
+  auto bits_for = [](std::uint64_t n) {
+    int b = 0;
+    while (b < 64 && (n >> b) != 0) ++b;
+    return b;
+  };
+  Eigen::Array3i top = Eigen::Array3i::Zero();
+  for (const Eigen::Array3i& c : cube_at) top = top.max(c);
+  const int bi = bits_for(static_cast<std::uint64_t>(top[0])), bj = bits_for(static_cast<std::uint64_t>(top[1])),
+            bk = bits_for(static_cast<std::uint64_t>(top[2])), bn = bits_for(keyed->size());
+  if (bi + bj + bk + bn > 64) {
+    std::sort(keyed->begin(), keyed->end());
+    return;
+  }
+  std::vector<std::uint64_t> packed(keyed->size());
+  for (std::size_t n = 0; n < packed.size(); ++n) {
+    const Eigen::Array3i& c = cube_at[n];
+    packed[n] = (((static_cast<std::uint64_t>(c[0]) << bj | static_cast<std::uint64_t>(c[1])) << bk |
+                  static_cast<std::uint64_t>(c[2]))
+                 << bn) |
+                n;
+  }
+  std::sort(packed.begin(), packed.end());
+  const std::vector<std::pair<std::int64_t, int>> unsorted = *keyed;
+  const std::uint64_t position_mask = bn == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << bn) - 1;
+  for (std::size_t s = 0; s < packed.size(); ++s) (*keyed)[s] = unsorted[packed[s] & position_mask];
+}
+
 }  // namespace
 
 void EuclideanClusterOptions::Validate() const {
@@ -154,14 +185,15 @@ std::vector<std::vector<int>> EuclideanClusters(const pcl::PointCloud<pcl::Point
 
   // Cube keys, sorted; ties keep the order of `indices`.
   std::vector<std::pair<std::int64_t, int>> keyed(indices.size());
+  std::vector<Eigen::Array3i> cube_at(indices.size());
   for (std::size_t n = 0; n < indices.size(); ++n) {
     const Eigen::Array3d p = cloud[static_cast<std::size_t>(indices[n])].getArray3fMap().cast<double>();
-    const Eigen::Array3d c = ((p - lo) / side).floor();
-    const auto i = static_cast<std::int64_t>(c[0]) + kMargin, j = static_cast<std::int64_t>(c[1]) + kMargin,
-               k = static_cast<std::int64_t>(c[2]) + kMargin;
+    cube_at[n] = ((p - lo) / side).floor().cast<int>();
+    const auto i = static_cast<std::int64_t>(cube_at[n][0]) + kMargin, j = static_cast<std::int64_t>(cube_at[n][1]) + kMargin,
+               k = static_cast<std::int64_t>(cube_at[n][2]) + kMargin;
     keyed[n] = {(i << (2 * kBits)) | (j << kBits) | k, static_cast<int>(n)};
   }
-  std::sort(keyed.begin(), keyed.end());
+  SortKeyed(cube_at, &keyed);
 
   Sorted points;
   points.x.resize(keyed.size());

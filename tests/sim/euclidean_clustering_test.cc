@@ -105,6 +105,21 @@ TEST(EuclideanClusters, MatchesBruteForceOnRandomScenes) {
   }
 }
 
+// Cube coordinates that fill all 63 key bits (points hundreds of metres
+// apart at a 1 mm tolerance) leave no room to sort keys and positions as one
+// integer; the pair sort then gives the same clusters as brute force.
+TEST(EuclideanClusters, SpansTooWideToPackSortTheSame) {
+  std::mt19937_64 rng(5);
+  Cloud cloud = RandomScene(rng, 3, 40, 20);
+  for (float far : {600.0f, 1200.0f}) {
+    cloud.push_back(pcl::PointXYZ(far, far, far));
+    cloud.push_back(pcl::PointXYZ(far + 0.0005f, far, far));  // within 1 mm of the last
+  }
+  std::vector<int> indices = All(cloud);
+  std::shuffle(indices.begin(), indices.end(), rng);
+  EXPECT_EQ(EuclideanClusters(cloud, indices, Tolerance(0.001)), BruteForce(cloud, indices, 0.001));
+}
+
 TEST(EuclideanClusters, LinksWithinTheToleranceAndChains) {
   // x = 0, 0.019, 0.038: neighbours 1.9 cm apart chain into one cluster
   // although the ends are 3.8 cm apart; the point at 0.0595 is 2.15 cm away.
