@@ -28,12 +28,21 @@ rate() {  # jobs, repeat, extra flags; prints samples/s
   rm -rf "$out"
   awk -v n="$samples" -v a="$start" -v b="$end" 'BEGIN { printf "%.1f", n / (b - a) }'
 }
+reference() {  # the machine's own 2-vs-1 ratio: a CPU-bound loop, once serially twice, then as 2 processes
+  local loop='awk "BEGIN { for (i = 0; i < 2e7; i++) s += i % 7; print s }" >/dev/null'
+  local a b c
+  a=$(date +%s.%N); eval "$loop"; eval "$loop"; b=$(date +%s.%N)
+  eval "$loop" & eval "$loop" & wait
+  c=$(date +%s.%N)
+  awk -v a="$a" -v b="$b" -v c="$c" 'BEGIN { printf "%.2f", (b - a) / (c - b) }'
+}
 median() { tr ' ' '\n' | grep . | sort -g | awk '{ v[NR] = $1 } END { printf "%.1f", NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 declare -A runs
 for r in $(seq 1 "$repeats"); do
   for flags in "" "--no-depth"; do
     for jobs in 1 2; do runs["$jobs$flags"]+="$(rate "$jobs" "$r" "$flags") "; done
   done
+  runs[reference]+="$(reference) "
 done
 echo "agpush: $agpush ($samples samples, median of $repeats runs)"
 printf '%-10s %6s %12s %16s %12s   %s\n' "depth" "jobs" "samples/s" "samples/s/core" "2 jobs / 1" "runs"
@@ -45,6 +54,8 @@ for flags in "" "--no-depth"; do
   printf '%-10s %6d %12s %16s %12s   %s\n' "$label" 2 "$two" "$(awk -v r="$two" 'BEGIN { printf "%.1f", r / 2 }')" \
     "$(awk -v a="$two" -v b="$one" 'BEGIN { printf "%.2fx", a / b }')" "${runs[2$flags]}"
 done
+echo "machine: 2 copies of a CPU-bound loop at once run $(echo "${runs[reference]}" | median)x as fast as one after" \
+  "the other (runs: ${runs[reference]}): the ceiling for a CPU-bound program on this machine"
 echo
 echo "profile, 1 job with depth ($samples samples, first run):"
 sed -n '/^profile/,$p' "$work/profile.log" | tail -n +2
