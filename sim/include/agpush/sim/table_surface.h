@@ -69,8 +69,9 @@ struct TableSurface {
 /// `min_height` above the table: whose n·p + d under `plane_W` (the caller's
 /// coefficients, in double as written) minus surface.Offset(p) is >=
 /// min_height. The same set as testing every point so; faster because the
-/// offset's bounds near each cell, found in float, settle all but the points
-/// within a nanometre of the threshold, and only those pay for Offset.
+/// offset's bounds near each cell, found in float, settle every point that
+/// clears them by more than float's rounding (micrometres), and only the
+/// rest (~4 % of a kinect-v1 view) pay for Offset.
 /// `indices` must hold finite points inside the cloud.
 std::vector<int> PointsAboveSurface(const TableSurface& surface, const Eigen::Vector4d& plane_W,
                                     const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<int>& indices,
