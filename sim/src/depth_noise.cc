@@ -184,19 +184,24 @@ void Dilate(int width, int height, int radius, std::vector<std::uint8_t>* mask) 
   }
 }
 
-// Marks both pixels of every 4-neighbour pair across a disparity edge: a
-// jump larger than `jump`, or a valid pixel beside an invalid (NaN) one.
-// Branch-free, in passes the compiler vectorises: the NaN-ness of each side
+// 1 across a disparity edge: a jump larger than `jump`, or a valid pixel
+// beside an invalid (NaN) one. Without branches: the NaN-ness of each side
 // and a NaN difference (which fails the comparison) need no tests.
+inline std::uint8_t IsDisparityEdge(float x, float y, float jump) {
+  const int one_invalid = static_cast<int>(x != x) ^ static_cast<int>(y != y);
+  const int jumped = static_cast<int>(std::abs(x - y) > jump);  // false when either is NaN
+  return static_cast<std::uint8_t>(one_invalid | jumped);
+}
+
+// Marks both pixels of every 4-neighbour pair across a disparity edge, in
+// passes the compiler vectorises.
 void MarkDisparityEdges(const float* disparity, int w, int h, float jump, std::uint8_t* band) {
   std::vector<std::uint8_t> across(static_cast<std::size_t>(w), 0);  // across[u]: edge between u and u + 1
   for (int v = 0; v < h; ++v) {
     const float* a = disparity + Index(0, v, w);
     std::uint8_t* m = band + Index(0, v, w);
     for (int u = 0; u + 1 < w; ++u) {
-      const float x = a[u], y = a[u + 1];
-      across[static_cast<std::size_t>(u)] =
-          static_cast<std::uint8_t>(((x != x) != (y != y)) | (std::abs(x - y) > jump));
+      across[static_cast<std::size_t>(u)] = IsDisparityEdge(a[u], a[u + 1], jump);
     }
     m[0] |= across[0];
     for (int u = 1; u + 1 < w; ++u)
@@ -206,8 +211,7 @@ void MarkDisparityEdges(const float* disparity, int w, int h, float jump, std::u
     const float* b = a + w;
     std::uint8_t* mb = m + w;
     for (int u = 0; u < w; ++u) {
-      const float x = a[u], y = b[u];
-      const auto e = static_cast<std::uint8_t>(((x != x) != (y != y)) | (std::abs(x - y) > jump));
+      const std::uint8_t e = IsDisparityEdge(a[u], b[u], jump);
       m[u] |= e;
       mb[u] |= e;
     }

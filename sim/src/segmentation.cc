@@ -166,12 +166,15 @@ TableClusters SegmentClusters(const pcl::PointCloud<pcl::PointXYZ>& cloud_W, con
   std::size_t inside = 0;
   constexpr std::size_t kBlock = 256;
   alignas(16) std::uint8_t in_box[kBlock];
+  const float x0 = lo[0], x1 = hi[0], y0 = lo[1], y1 = hi[1], z0 = lo[2], z1 = hi[2];
   for (std::size_t start = 0; start < cloud_W.size(); start += kBlock) {
     const std::size_t m = std::min(kBlock, cloud_W.size() - start);
     const pcl::PointXYZ* p = &cloud_W[start];
     for (std::size_t k = 0; k < m; ++k) {
-      in_box[k] = static_cast<std::uint8_t>((p[k].x >= lo[0]) & (p[k].x <= hi[0]) & (p[k].y >= lo[1]) &
-                                            (p[k].y <= hi[1]) & (p[k].z >= lo[2]) & (p[k].z <= hi[2]));
+      const int x = static_cast<int>(p[k].x >= x0) & static_cast<int>(p[k].x <= x1);
+      const int y = static_cast<int>(p[k].y >= y0) & static_cast<int>(p[k].y <= y1);
+      const int z = static_cast<int>(p[k].z >= z0) & static_cast<int>(p[k].z <= z1);
+      in_box[k] = static_cast<std::uint8_t>(x & y & z);
     }
     for (std::size_t k = 0; k < m; ++k) {
       workspace[inside] = static_cast<int>(start + k);

@@ -212,9 +212,11 @@ std::vector<int> PointsAboveSurface(const TableSurface& surface, const Eigen::Ve
     for (int k = 0; k < m; ++k) {
       const float room = h[k] - min_height_f;  // above iff the offset under the point <= room
       const float lo = bounds.lo[static_cast<std::size_t>(cell[k])], hi = bounds.hi[static_cast<std::size_t>(cell[k])];
-      const bool in = (h[k] >= ceiling_f + margin[k]) | ((h[k] >= floor_f + margin[k]) & (room >= hi + margin[k]));
-      const bool out = (h[k] < floor_f - margin[k]) | (room < lo - margin[k]);
-      verdict[k] = static_cast<std::uint8_t>(in | ((!in & !out) << 1));
+      const int clears_band = static_cast<int>(h[k] >= ceiling_f + margin[k]);
+      const int clears_patch = static_cast<int>(h[k] >= floor_f + margin[k]) & static_cast<int>(room >= hi + margin[k]);
+      const int in = clears_band | clears_patch;
+      const int out = static_cast<int>(h[k] < floor_f - margin[k]) | static_cast<int>(room < lo - margin[k]);
+      verdict[k] = static_cast<std::uint8_t>(in | (((in | out) ^ 1) << 1));
     }
     for (int k = 0; k < m; ++k) {
       if (verdict[k] == 1 || (verdict[k] == 2 && exact(block[k]))) above.push_back(block[k]);
