@@ -60,16 +60,37 @@ TEST(ParseDouble, AcceptsNumbersAndNamesTheFieldOtherwise) {
 TEST(ParseInt64, AcceptsWholeNumbersOnly) {
   EXPECT_EQ(ParseInt64("-42", "n"), -42);
   EXPECT_EQ(ParseInt64("9223372036854775807", "n"), std::numeric_limits<std::int64_t>::max());
-  EXPECT_THROW_MESSAGE(ParseInt64("4.5", "--jobs"), std::invalid_argument, "--jobs: '4.5' is not an integer");
-  EXPECT_THROW_MESSAGE(ParseInt64("", "--jobs"), std::invalid_argument, "--jobs: '' is not an integer");
+  EXPECT_EQ(ParseInt64("-9223372036854775808", "n"), std::numeric_limits<std::int64_t>::min());
+  for (const char* bad : {"4.5", "", "-", "+3", " 3", "3 ", "0x10", "1e3", "--1"}) {
+    EXPECT_THROW_MESSAGE(ParseInt64(bad, "--jobs"), std::invalid_argument,
+                         std::string("--jobs: '") + bad + "' is not an integer");
+  }
   EXPECT_THROW_MESSAGE(ParseInt64("99999999999999999999", "n"), std::invalid_argument,
-                       "n: '99999999999999999999' is not an integer");
+                       "n: '99999999999999999999' is out of range [-9223372036854775808, 9223372036854775807]");
 }
 
-TEST(ParseUint64, RejectsNegativeNumbers) {
+TEST(ParseUint64, NegativeAndTooLargeAreOutOfRange) {
   EXPECT_EQ(ParseUint64("18446744073709551615", "seed"), std::numeric_limits<std::uint64_t>::max());
-  EXPECT_THROW_MESSAGE(ParseUint64("-1", "seed"), std::invalid_argument, "seed: '-1' is not a non-negative integer");
-  EXPECT_THROW_MESSAGE(ParseUint64("1x", "seed"), std::invalid_argument, "seed: '1x' is not a non-negative integer");
+  EXPECT_EQ(ParseUint64("0", "seed"), 0u);
+  EXPECT_THROW_MESSAGE(ParseUint64("-1", "--seed"), std::invalid_argument,
+                       "--seed: '-1' is out of range [0, 18446744073709551615]");
+  EXPECT_THROW_MESSAGE(ParseUint64("18446744073709551616", "--seed"), std::invalid_argument,
+                       "--seed: '18446744073709551616' is out of range [0, 18446744073709551615]");
+  EXPECT_THROW_MESSAGE(ParseUint64("1x", "seed"), std::invalid_argument, "seed: '1x' is not an integer");
+  EXPECT_THROW_MESSAGE(ParseUint64("1.0", "seed"), std::invalid_argument, "seed: '1.0' is not an integer");
+}
+
+TEST(ParseInteger, NarrowTypesNameTheirOwnRange) {
+  EXPECT_EQ(ParseInteger<int>("-2147483648", "--trees"), std::numeric_limits<int>::min());
+  EXPECT_THROW_MESSAGE(ParseInteger<int>("2147483648", "--trees"), std::invalid_argument,
+                       "--trees: '2147483648' is out of range [-2147483648, 2147483647]");
+  EXPECT_EQ(ParseInteger<unsigned>("-0", "k"), 0u);
+  EXPECT_THROW_MESSAGE(ParseInteger<unsigned>("-3", "k"), std::invalid_argument, "k: '-3' is out of range [0, 4294967295]");
+}
+
+TEST(OutOfRangeMessage, NamesTheBound) {
+  EXPECT_EQ(OutOfRangeMessage("--candidates", "1000000000", 1, 100000),
+            "--candidates: '1000000000' is out of range [1, 100000]");
 }
 
 }  // namespace

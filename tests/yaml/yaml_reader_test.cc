@@ -31,6 +31,19 @@ TEST(YamlReader, ErrorsNameFileAndLine) {
   EXPECT_EQ(r.Number(n["a"], "", "a"), 1.0);
 }
 
+TEST(YamlReader, WholeNumbersAreDecimalAndInRange) {
+  const YamlReader r("s.yaml");
+  const auto seed = [&](const char* text) { return r.Scalar<std::uint64_t>(ParseYaml(text, "s.yaml"), "the scenario", "seed"); };
+  EXPECT_EQ(seed("18446744073709551615"), 18446744073709551615u);
+  EXPECT_EQ(ErrorOf([&] { seed("-1"); }), "s.yaml:1: the scenario: seed: '-1' is out of range [0, 18446744073709551615]");
+  EXPECT_EQ(ErrorOf([&] { seed("18446744073709551616"); }),
+            "s.yaml:1: the scenario: seed: '18446744073709551616' is out of range [0, 18446744073709551615]");
+  EXPECT_EQ(ErrorOf([&] { seed("0x10"); }), "s.yaml:1: the scenario: seed: '0x10' is not an integer");
+  EXPECT_EQ(ErrorOf([&] { seed("7.0"); }), "s.yaml:1: the scenario: seed: '7.0' is not an integer");
+  EXPECT_EQ(ErrorOf([&] { r.Scalar<int>(ParseYaml("3000000000", "s.yaml"), "evaluate", "trees"); }),
+            "s.yaml:1: evaluate: trees: '3000000000' is out of range [-2147483648, 2147483647]");
+}
+
 TEST(YamlReader, SyntaxErrorsNameTheLine) {
   EXPECT_EQ(ErrorOf([] { ParseYaml("a: [1, 2\nb: 3\n", "bad.yaml"); }).rfind("bad.yaml:", 0), 0u);
   EXPECT_NE(ErrorOf([] { ParseYaml("a: [1, 2\nb: 3\n", "bad.yaml"); }).find("YAML syntax error"), std::string::npos);

@@ -250,7 +250,7 @@ TEST(Scenario, BadFilesAreErrorsNamingLineAndKey) {
   EXPECT_EQ(ErrorOf(groups + "mixture: {count: 3}\n"), "t.yaml:1: the scenario needs exactly one of 'samples' and 'mixture'");
   EXPECT_EQ(ErrorOf("samples:\n  - {object: book, pose: flat, pushes: {centre: 0}}\n"),
             "t.yaml:1: the scenario generates no sample");
-  EXPECT_EQ(ErrorOf(groups + "seed: -3\n"), "t.yaml:5: the scenario: seed: '-3' is not an integer");
+  EXPECT_EQ(ErrorOf(groups + "seed: -3\n"), "t.yaml:5: the scenario: seed: '-3' is out of range [0, 18446744073709551615]");
   EXPECT_EQ(ErrorOf(groups + "labels: {topple_tilt_deg: 45}\n"), std::string("t.yaml:5: ") + kRetiredToppleTilt);
   EXPECT_EQ(ErrorOf(groups + "labels: {classes: [topple, translate, rotate_left, rotate_right, spin]}\n"),
             "t.yaml:5: labels: classes: unknown label 'spin' (known: topple, translate, rotate_left, rotate_right, "

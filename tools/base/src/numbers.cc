@@ -1,6 +1,9 @@
 #include "agpush/base/numbers.h"
 
 #include <cerrno>
+#include <charconv>
+#include <limits>
+#include <type_traits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -48,22 +51,50 @@ double ParseDouble(const std::string& text, const std::string& what) {
   return v;
 }
 
-std::int64_t ParseInt64(const std::string& text, const std::string& what) {
-  char* end = nullptr;
-  errno = 0;
-  const long long v = std::strtoll(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || errno == ERANGE) throw std::invalid_argument(what + ": '" + text + "' is not an integer");
-  return v;
+bool IsDecimalInteger(const std::string& text) {
+  const std::size_t digits_from = !text.empty() && text[0] == '-' ? 1 : 0;
+  if (text.size() == digits_from) return false;
+  for (std::size_t i = digits_from; i < text.size(); ++i) {
+    if (text[i] < '0' || text[i] > '9') return false;
+  }
+  return true;
 }
 
-std::uint64_t ParseUint64(const std::string& text, const std::string& what) {
-  char* end = nullptr;
-  errno = 0;
-  const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
-  if (text.empty() || text[0] == '-' || *end != '\0' || errno == ERANGE) {
-    throw std::invalid_argument(what + ": '" + text + "' is not a non-negative integer");
-  }
-  return v;
+namespace {
+
+std::string IntegerText(long double v) {
+  char buf[48];
+  std::snprintf(buf, sizeof(buf), "%.0Lf", v);
+  return buf;
 }
+
+}  // namespace
+
+std::string OutOfRangeMessage(const std::string& what, const std::string& text, long double min, long double max) {
+  return what + ": '" + text + "' is out of range [" + IntegerText(min) + ", " + IntegerText(max) + "]";
+}
+
+template <typename T>
+T ParseInteger(const std::string& text, const std::string& what) {
+  static_assert(std::is_integral_v<T>);
+  if (!IsDecimalInteger(text)) throw std::invalid_argument(what + ": '" + text + "' is not an integer");
+  if (std::is_unsigned_v<T> && text[0] == '-' && text.find_first_not_of('0', 1) == std::string::npos) return 0;
+  T value{};
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  // from_chars refuses '-' for an unsigned T: that, too, is a whole number
+  // out of T's range.
+  if (error != std::errc() || end != text.data() + text.size()) {
+    throw std::invalid_argument(OutOfRangeMessage(what, text, std::numeric_limits<T>::min(),
+                                                  std::numeric_limits<T>::max()));
+  }
+  return value;
+}
+
+template int ParseInteger<int>(const std::string&, const std::string&);
+template long ParseInteger<long>(const std::string&, const std::string&);
+template long long ParseInteger<long long>(const std::string&, const std::string&);
+template unsigned ParseInteger<unsigned>(const std::string&, const std::string&);
+template unsigned long ParseInteger<unsigned long>(const std::string&, const std::string&);
+template unsigned long long ParseInteger<unsigned long long>(const std::string&, const std::string&);
 
 }  // namespace agpush::base

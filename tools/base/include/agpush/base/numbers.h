@@ -4,6 +4,7 @@
 /// strict parsers that read them back.
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 
 namespace agpush::base {
@@ -24,9 +25,48 @@ std::string FormatFixed4(double value);
 /// Parses a finite double; throws std::invalid_argument "<what>: '<text>' is not a finite number".
 double ParseDouble(const std::string& text, const std::string& what);
 
-/// Whole numbers; throw std::invalid_argument "<what>: '<text>' is not an integer"
-/// ("... is not a non-negative integer" for ParseUint64).
-std::int64_t ParseInt64(const std::string& text, const std::string& what);
-std::uint64_t ParseUint64(const std::string& text, const std::string& what);
+/// A decimal whole number of type T (an optional '-' and digits: no '+',
+/// spaces, fraction, exponent or hex). Throws std::invalid_argument
+/// "<what>: '<text>' is not an integer", or "<what>: '<text>' is out of range
+/// [<min>, <max>]" for a whole number T cannot hold (-1 for an unsigned type).
+template <typename T>
+T ParseInteger(const std::string& text, const std::string& what);
+
+extern template int ParseInteger<int>(const std::string&, const std::string&);
+extern template long ParseInteger<long>(const std::string&, const std::string&);
+extern template long long ParseInteger<long long>(const std::string&, const std::string&);
+extern template unsigned ParseInteger<unsigned>(const std::string&, const std::string&);
+extern template unsigned long ParseInteger<unsigned long>(const std::string&, const std::string&);
+extern template unsigned long long ParseInteger<unsigned long long>(const std::string&, const std::string&);
+
+inline std::int64_t ParseInt64(const std::string& text, const std::string& what) {
+  return ParseInteger<std::int64_t>(text, what);
+}
+inline std::uint64_t ParseUint64(const std::string& text, const std::string& what) {
+  return ParseInteger<std::uint64_t>(text, what);
+}
+
+/// An optional '-' and at least one decimal digit, nothing else.
+bool IsDecimalInteger(const std::string& text);
+
+/// "<what>: '<text>' is out of range [<min>, <max>]" for a whole number
+/// outside a documented bound (or the type's), the wording ParseInteger uses.
+std::string OutOfRangeMessage(const std::string& what, const std::string& text, long double min, long double max);
+
+/// ParseInteger within [min, max]: a whole number outside them, or outside
+/// T's range, is "<what>: '<text>' is out of range [<min>, <max>]".
+template <typename T>
+T ParseIntegerIn(const std::string& text, const std::string& what, T min, T max) {
+  T value{};
+  try {
+    value = ParseInteger<T>(text, what);
+  } catch (const std::invalid_argument&) {
+    if (!IsDecimalInteger(text)) throw;
+    throw std::invalid_argument(OutOfRangeMessage(what, text, min, max));
+  }
+  if (value < min || value > max) throw std::invalid_argument(OutOfRangeMessage(what, text, min, max));
+  return value;
+}
+
 
 }  // namespace agpush::base

@@ -7,6 +7,8 @@
 #include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
 
+#include "agpush/base/numbers.h"
+
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -36,10 +38,31 @@ class YamlReader {
   template <typename T>
   T Scalar(const YAML::Node& n, const std::string& context, const std::string& what) const {
     if (!n.IsScalar()) Fail(n, context + ": " + what + " must be a scalar");
+    // yaml-cpp reads 0x10 and 010 as integers and wraps or saturates some
+    // out-of-range values: whole numbers are agpush's decimal grammar.
+    if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+      try {
+        return base::ParseInteger<T>(n.Scalar(), what);
+      } catch (const std::invalid_argument& e) {
+        Fail(n, context + ": " + e.what());
+      }
+    }
     try {
       return n.as<T>();
     } catch (const YAML::Exception&) {
       Fail(n, context + ": " + what + ": '" + n.Scalar() + "' is not " + Kind<T>());
+    }
+  }
+
+  /// A whole number in [min, max]: "<context>: <what>: '<text>' is out of
+  /// range [min, max]" otherwise, the CLI's wording of the same bound.
+  template <typename T>
+  T Integer(const YAML::Node& n, const std::string& context, const std::string& what, T min, T max) const {
+    if (!n.IsScalar()) Fail(n, context + ": " + what + " must be a scalar");
+    try {
+      return base::ParseIntegerIn<T>(n.Scalar(), what, min, max);
+    } catch (const std::invalid_argument& e) {
+      Fail(n, context + ": " + e.what());
     }
   }
 
