@@ -167,8 +167,14 @@ ImportanceMode ImportanceModeFromString(const std::string& name) {
 }
 
 void CvOptions::Validate() const {
-  if (trials < 1) throw std::invalid_argument("cross-validation: trials must be >= 1, got " + std::to_string(trials));
-  if (folds < 2) throw std::invalid_argument("cross-validation: folds must be >= 2, got " + std::to_string(folds));
+  if (trials < 1 || trials > kMaxTrials) {
+    throw std::invalid_argument("cross-validation: trials must be in [1, " + std::to_string(kMaxTrials) + "], got " +
+                                std::to_string(trials));
+  }
+  if (folds < 2 || folds > kMaxFolds) {
+    throw std::invalid_argument("cross-validation: folds must be in [2, " + std::to_string(kMaxFolds) + "], got " +
+                                std::to_string(folds));
+  }
   if (jobs < 0) {
     throw std::invalid_argument("cross-validation: jobs must be >= 0 (0 = hardware threads), got " +
                                 std::to_string(jobs));

@@ -60,7 +60,10 @@ ImportanceKind ImportanceKindFromString(const std::string& name) {
 
 void ForestOptions::Validate() const {
   ToString(backend);  // rejects a value outside the enum
-  if (trees < 1) throw std::invalid_argument("forest: trees must be >= 1, got " + std::to_string(trees));
+  if (trees < 1 || trees > kMaxTrees) {
+    throw std::invalid_argument("forest: trees must be in [1, " + std::to_string(kMaxTrees) + "], got " +
+                                std::to_string(trees));
+  }
   if (backend == ForestBackend::kOpenCvRTrees && (max_depth < 0 || max_depth > kRTreesMaxDepth)) {
     throw std::invalid_argument("forest: max_depth must be 0 (as deep as allowed) or 1.." +
                                 std::to_string(kRTreesMaxDepth) + " (OpenCV RTrees' limit), got " +

@@ -202,9 +202,9 @@ TEST(RunRepeatedCv, RejectsBadInputNamingIt) {
   EXPECT_EQ(ErrorOf([&] { RunRepeatedCv(data.X, short_y, 4, forest, cv); }),
             "dataset: the feature matrix has 134 rows but there are 133 labels");
   EXPECT_EQ(ErrorOf([&] { RunRepeatedCv(data.X, data.y, 4, forest, Cv(0, 10, 1)); }),
-            "cross-validation: trials must be >= 1, got 0");
+            "cross-validation: trials must be in [1, 1000], got 0");
   EXPECT_EQ(ErrorOf([&] { RunRepeatedCv(data.X, data.y, 4, forest, Cv(1, 1, 1)); }),
-            "cross-validation: folds must be >= 2, got 1");
+            "cross-validation: folds must be in [2, 1000], got 1");
   EXPECT_EQ(ErrorOf([&] { RunRepeatedCv(data.X, data.y, 4, forest, Cv(1, 10, -1)); }),
             "cross-validation: jobs must be >= 0 (0 = hardware threads), got -1");
 }

@@ -228,7 +228,7 @@ TEST(ForestFile, ReportsEveryKindOfBadFileNamingIt) {
   SetU32(&options, 28, 0);  // trees
   FixChecksum(&options);
   WriteBytes(bad, options);
-  EXPECT_EQ(LoadError(bad), bad + ": corrupt options: forest: trees must be >= 1, got 0");
+  EXPECT_EQ(LoadError(bad), bad + ": corrupt options: forest: trees must be in [1, 100000], got 0");
 
   std::string wrong_node = bytes;
   SetU32(&wrong_node, internal::kForestFileHeaderBytes + 4 + 4 + 4, 99);  // tree 0, node 0: feature 99

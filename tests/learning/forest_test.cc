@@ -70,7 +70,7 @@ TEST(ForestOptions, ValidateNamesTheBadField) {
   auto message = [](ForestOptions options) { return ErrorOf([&] { options.Validate(); }); };
   ForestOptions o;
   o.trees = 0;
-  EXPECT_EQ(message(o), "forest: trees must be >= 1, got 0");
+  EXPECT_EQ(message(o), "forest: trees must be in [1, 100000], got 0");
   o = ForestOptions();
   o.max_depth = -1;
   EXPECT_EQ(message(o), "forest: max_depth must be 0 (unlimited) or >= 1, got -1");
@@ -266,7 +266,7 @@ TEST_P(ForestBackends, RejectBadInputNamingIt) {
   EXPECT_EQ(message(data.X, data.y, wide), "forest: mtry 4 exceeds the 3 features");
   ForestOptions no_trees = options;
   no_trees.trees = 0;
-  EXPECT_EQ(message(data.X, data.y, no_trees), "forest: trees must be >= 1, got 0");
+  EXPECT_EQ(message(data.X, data.y, no_trees), "forest: trees must be in [1, 100000], got 0");
 }
 
 TEST_P(ForestBackends, PredictChecksColumnsFinitenessAndTask) {

@@ -33,9 +33,13 @@ enum class ImportanceMode {
 std::string ToString(ImportanceMode mode);                    ///< "none", "full", "all"
 ImportanceMode ImportanceModeFromString(const std::string& name);  ///< throws std::invalid_argument
 
+/// Bounds of the counts a user types (README, "Bounded counts").
+constexpr int kMaxTrials = 1000;
+constexpr int kMaxFolds = 1000;
+
 struct CvOptions {
-  int trials = 10;          ///< repetitions with fresh folds and forests, >= 1
-  int folds = 10;           ///< k, >= 2; every class with samples needs >= k of them
+  int trials = 10;          ///< repetitions with fresh folds and forests, 1..kMaxTrials
+  int folds = 10;           ///< k, 2..kMaxFolds; every class with samples needs >= k of them
   std::uint64_t seed = 1;   ///< master seed of folds and forests
   int jobs = 0;             ///< worker threads; 0 = std::thread::hardware_concurrency()
   ImportanceMode importance = ImportanceMode::kFullFit;

@@ -78,9 +78,13 @@ ImportanceKind ImportanceKindFromString(const std::string& name);  ///< throws s
 /// OpenCV limits the tree depth to this (DTrees::setMaxDepth clamps to it).
 constexpr int kRTreesMaxDepth = 25;
 
+/// The most trees a forest may have, wherever a user types the count (CLI,
+/// sweep files, Python): each tree costs memory before any is grown.
+constexpr int kMaxTrees = 100000;
+
 struct ForestOptions {
   ForestBackend backend = ForestBackend::kAgpush;
-  int trees = 500;                 ///< exactly this many trees, >= 1
+  int trees = 500;                 ///< exactly this many trees, 1..kMaxTrees
   /// 0 = as deep as the data allows (RTrees: its cap, 25); else >= 1
   /// (RTrees: 1..25).
   int max_depth = 0;
