@@ -14,6 +14,27 @@ void NormalOptions::Validate() const {
   if (k < 3) throw std::invalid_argument("normal options: k must be >= 3, got " + std::to_string(k));
 }
 
+namespace {
+
+// Why a plane fit gave no normal: all neighbours at one place, or squares of
+// coordinates beyond float's range; anything else left is a line of points
+// that PCL's solver could not resolve.
+std::string WhyDegenerate(const pcl::PointCloud<pcl::PointXYZ>& points, const pcl::Indices& chosen) {
+  const auto p0 = points[static_cast<std::size_t>(chosen.front())].getVector3fMap();
+  bool coincide = true;
+  float largest = 0;
+  for (const auto j : chosen) {
+    const auto p = points[static_cast<std::size_t>(j)].getVector3fMap();
+    coincide = coincide && p == p0;
+    largest = std::max(largest, p.cwiseAbs().maxCoeff());
+  }
+  if (coincide) return "its neighbours coincide (duplicate points)";
+  if (largest > 1e18f) return "its coordinates overflow the plane fit (above 1e18)";
+  return "its neighbours are collinear";
+}
+
+}  // namespace
+
 pcl::PointCloud<pcl::Normal>::Ptr EstimateNormals(const ObjectCloud& cloud,
                                                   const pcl::search::KdTree<pcl::PointXYZ>::Ptr& tree,
                                                   const NormalOptions& options) {
@@ -64,13 +85,11 @@ pcl::PointCloud<pcl::Normal>::Ptr EstimateNormals(const ObjectCloud& cloud,
     out.normal_y = plane[1];
     out.normal_z = plane[2];
     pcl::flipNormalTowardsViewpoint(points[i], vx, vy, vz, out.normal_x, out.normal_y, out.normal_z);
-  }
-  for (std::size_t i = 0; i < normals->size(); ++i) {
-    const auto& n = (*normals)[i];
-    if (!std::isfinite(n.normal_x) || !std::isfinite(n.normal_y) || !std::isfinite(n.normal_z) ||
-        !std::isfinite(n.curvature)) {
-      throw std::invalid_argument("normals: point " + std::to_string(i) + " has a degenerate " +
-                                  std::to_string(options.k) + "-neighbourhood (coincident points); no normal exists");
+    if (!std::isfinite(out.normal_x) || !std::isfinite(out.normal_y) || !std::isfinite(out.normal_z) ||
+        !std::isfinite(out.curvature)) {
+      throw std::invalid_argument((cloud.source.empty() ? "" : cloud.source + ": ") + "normals: point " + std::to_string(i) + " has a degenerate " +
+                                  std::to_string(options.k) + "-neighbourhood: " + WhyDegenerate(points, chosen) +
+                                  "; no normal exists");
     }
   }
   return normals;

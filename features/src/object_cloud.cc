@@ -1,6 +1,7 @@
 #include "agpush/features/object_cloud.h"
 
 #include "agpush/base/files.h"
+#include "agpush/base/numbers.h"
 #include "agpush/features/pcd_file.h"
 
 #include <pcl/io/pcd_io.h>
@@ -33,6 +34,30 @@ void ValidateObjectCloud(const ObjectCloud& cloud, const std::string& what) {
       throw std::invalid_argument(what + ": point " + std::to_string(i) +
                                   " is not finite (NaN or Inf); segmented object clouds must be dense");
     }
+    if (std::abs(p.x) > kMaxCoordinate || std::abs(p.y) > kMaxCoordinate || std::abs(p.z) > kMaxCoordinate) {
+      throw std::invalid_argument(what + ": point " + std::to_string(i) + " (" + base::FormatG9(p.x) + ", " +
+                                  base::FormatG9(p.y) + ", " + base::FormatG9(p.z) + ") lies beyond " +
+                                  base::FormatG9(kMaxCoordinate) + " m of the table frame's origin; "
+                                  "object clouds are in metres, in the table frame");
+    }
+  }
+}
+
+void ValidateViewpoint(const Eigen::Vector4f& o, const Eigen::Quaternionf& q, const std::string& what) {
+  const std::string numbers = base::FormatG9(o.x()) + " " + base::FormatG9(o.y()) + " " + base::FormatG9(o.z()) + " " +
+                              base::FormatG9(q.w()) + " " + base::FormatG9(q.x()) + " " + base::FormatG9(q.y()) + " " +
+                              base::FormatG9(q.z());
+  if (!o.head<3>().allFinite() || !q.coeffs().allFinite()) {
+    throw std::invalid_argument(what + ": VIEWPOINT " + numbers + " is not finite (NaN or Inf); it is the camera "
+                                "pose x y z qw qx qy qz, which orients the normals");
+  }
+  if (o.head<3>().cwiseAbs().maxCoeff() > kMaxCoordinate) {
+    throw std::invalid_argument(what + ": VIEWPOINT " + numbers + ": the camera lies beyond " +
+                                base::FormatG9(kMaxCoordinate) + " m of the table frame's origin");
+  }
+  if (q.norm() < 0.5f) {
+    throw std::invalid_argument(what + ": VIEWPOINT " + numbers + ": the quaternion qw qx qy qz has norm " +
+                                base::FormatG9(q.norm()) + "; it must be a unit quaternion");
   }
 }
 
@@ -68,10 +93,12 @@ ObjectCloud LoadObjectCloud(const std::string& pcd_path) {
   Eigen::Vector4f origin;
   Eigen::Quaternionf orientation;
   ReadPcdFile(pcd_path, &blob, &origin, &orientation);
+  ValidateViewpoint(origin, orientation, pcd_path);
   pcl::PointCloud<pcl::PointXYZ> points;
   pcl::fromPCLPointCloud2(blob, points);
   ObjectCloud cloud = MakeObjectCloud(points, ViewpointToPose(origin, orientation));
   ValidateObjectCloud(cloud, pcd_path);
+  cloud.source = pcd_path;
   return cloud;
 }
 

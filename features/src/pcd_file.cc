@@ -4,6 +4,7 @@
 
 #include <pcl/io/pcd_io.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <sstream>
@@ -69,7 +70,18 @@ std::size_t ReadHeaderLines(const std::string& bytes, const std::string& path, H
       (key == "WIDTH" ? h->width : key == "HEIGHT" ? h->height : h->points) = Integer(rest[0], where + ": " + key);
     } else if (key == "VIEWPOINT") {
       if (rest.size() != 7) throw std::invalid_argument(where + ": VIEWPOINT takes 7 numbers (x y z qw qx qy qz)");
-      for (const auto& v : rest) CheckNumber(v, where + ": VIEWPOINT");
+      std::string text;
+      bool finite = true;
+      for (const auto& v : rest) {
+        CheckNumber(v, where + ": VIEWPOINT");
+        finite = finite && std::isfinite(std::strtod(v.c_str(), nullptr));
+        text += (text.empty() ? "" : " ") + v;
+      }
+      // PCL's reader leaves the pose uninitialised on "nan", so it is refused here.
+      if (!finite) {
+        throw std::invalid_argument(where + ": VIEWPOINT " + text + " is not finite (NaN or Inf); it is the camera "
+                                    "pose x y z qw qx qy qz, which orients the normals");
+      }
     } else if (key == "DATA") {
       if (rest.size() != 1 || (rest[0] != "ascii" && rest[0] != "binary" && rest[0] != "binary_compressed")) {
         throw std::invalid_argument(where + ": DATA must be ascii, binary or binary_compressed");

@@ -20,6 +20,7 @@ namespace agpush::features {
 struct ObjectCloud {
   pcl::PointCloud<pcl::PointXYZ>::ConstPtr points;  ///< non-empty, all finite
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();  ///< camera pose in W (PCD VIEWPOINT)
+  std::string source;  ///< the file it was read from, "" otherwise: later errors about the cloud name it
 };
 
 /// Reads a PCD file (any point type with x, y, z fields) into an ObjectCloud.
@@ -38,9 +39,23 @@ void WriteCloudPcdAtomically(const std::string& path, const pcl::PointCloud<pcl:
 /// stores X_WC in the cloud's sensor origin/orientation as well).
 ObjectCloud MakeObjectCloud(const pcl::PointCloud<pcl::PointXYZ>& points, const Eigen::Isometry3d& X_WC);
 
-/// Throws std::invalid_argument when the cloud is null, empty or holds a
-/// non-finite point; `what` prefixes the message (e.g. the file name).
+/// No coordinate of a cloud agpush describes lies farther than this from the
+/// table frame's origin [m]. Far beyond any tabletop, and far below the
+/// magnitudes (about 1e19 and up) at which FLANN's kd-tree distances overflow
+/// to Inf and its search aborts.
+constexpr double kMaxCoordinate = 1e4;
+
+/// Throws std::invalid_argument when the cloud is null, empty, or holds a
+/// non-finite point or one with a coordinate beyond ±kMaxCoordinate (the
+/// first such point is named); `what` prefixes the message (the file name).
 void ValidateObjectCloud(const ObjectCloud& cloud, const std::string& what = "object cloud");
+
+/// Throws std::invalid_argument unless a PCD VIEWPOINT is usable: all seven
+/// numbers finite, the position within kMaxCoordinate, and the quaternion's
+/// norm at least 0.5 (it is normalised; a zero quaternion has no rotation).
+/// `what` prefixes the message.
+void ValidateViewpoint(const Eigen::Vector4f& sensor_origin, const Eigen::Quaternionf& sensor_orientation,
+                       const std::string& what);
 
 /// The camera pose a PCD VIEWPOINT (sensor origin + orientation) stands for.
 Eigen::Isometry3d ViewpointToPose(const Eigen::Vector4f& sensor_origin, const Eigen::Quaternionf& sensor_orientation);
