@@ -1,6 +1,7 @@
 #include "agpush/pipeline/model/model_file.h"
 
 #include "agpush/base/files.h"
+#include "agpush/base/hash.h"
 #include "support/expect_throws_message.h"
 #include "support/test_data.h"
 
@@ -54,9 +55,13 @@ TEST(ModelFile, RoundTripsTheHeaderAndTheForestExactly) {
   // The file is the documented header, an empty line, then the forest bytes.
   const std::string bytes = base::ReadTextFile(path, "model");
   const std::string forest = model.forest.ToBytes();
-  EXPECT_EQ(bytes.substr(0, 32), "agpush-model: 2\nagpush_version: ");
-  EXPECT_NE(bytes.find("\nsamples: 8\nobjects: book,coffee_cup\nfeatures: 2\na.x\na.y\nforest_bytes: " + std::to_string(forest.size()) + "\n\n"),
-            std::string::npos);
+  EXPECT_EQ(bytes.substr(0, 32), "agpush-model: 3\nagpush_version: ");
+  const std::string tail = "\nsamples: 8\nobjects: book,coffee_cup\nfeatures: 2\na.x\na.y\nforest_bytes: " +
+                           std::to_string(forest.size()) + "\n";
+  const std::size_t covered = bytes.find(tail) + tail.size();
+  ASSERT_NE(bytes.find(tail), std::string::npos);
+  // The checksum covers every byte before its line.
+  EXPECT_EQ(bytes.substr(covered, 17 + 16 + 2), "header_checksum: " + base::ContentHash(bytes.substr(0, covered)) + "\n\n");
   EXPECT_EQ(bytes.substr(bytes.size() - forest.size()), forest);
   // The fingerprint is the descriptor version and a 16-hex-digit hash.
   EXPECT_EQ(model.header.descriptor_fingerprint.substr(0, 3), "v1-");
@@ -79,12 +84,18 @@ TEST(ModelFile, BadFilesAreErrorsNamingTheFileAndTheProblem) {
   const std::string bare = dir + "/bare";
   model.forest.Save(bare);
   EXPECT_THROW_MESSAGE(LoadModel(bare), std::runtime_error, testing::HasSubstr("bare: not an agpush model file"));
-  EXPECT_THROW_MESSAGE(LoadModel(write("newer", "agpush-model: 3" + bytes.substr(15))), std::runtime_error,
-                       testing::HasSubstr("newer: model header version 3 is newer than this build reads (2)"));
-  // Version 1 had no objects line: it still loads, with no objects known.
+  EXPECT_THROW_MESSAGE(LoadModel(write("newer", "agpush-model: 4" + bytes.substr(15))), std::runtime_error,
+                       testing::HasSubstr("newer: model header version 4 is newer than this build reads (3)"));
+  // Version 1 had no objects line and no checksum: it still loads, with no
+  // objects known and a warning.
   std::string v1 = "agpush-model: 1" + bytes.substr(15);
   v1.erase(v1.find("objects: book,coffee_cup\n"), 25);
+  v1.erase(v1.find("header_checksum: "), 17 + 16 + 1);
+  testing::internal::CaptureStderr();
   const Model old = LoadModel(write("v1", v1));
+  EXPECT_EQ(testing::internal::GetCapturedStderr(),
+            "agpush: warning: " + dir + "/v1: model header version 1 has no checksum, so a damaged class name or class "
+            "order would go unnoticed; save it again (agpush.load_model(path).save(path)) or retrain to protect it\n");
   EXPECT_TRUE(old.header.objects.empty());
   EXPECT_EQ(old.header.samples, 8);
   EXPECT_THROW_MESSAGE(LoadModel(write("cut", bytes.substr(0, bytes.size() - 10))), std::runtime_error,

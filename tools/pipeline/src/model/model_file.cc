@@ -5,6 +5,7 @@
 #include "agpush/base/numbers.h"
 
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <map>
 #include <sstream>
@@ -80,8 +81,9 @@ void SaveModel(const std::string& path, const Model& model) {
       << "\nseed: " << h.seed << "\nsamples: " << h.samples << "\nobjects: " << Join(h.objects) << "\nfeatures: " << h.features.size() << "\n";
   for (const std::string& f : h.features) out << f << "\n";
   const std::string forest = model.forest.ToBytes();
-  out << "forest_bytes: " << forest.size() << "\n\n";
-  base::WriteFileAtomically(path, out.str() + forest);
+  out << "forest_bytes: " << forest.size() << "\n";
+  const std::string header = out.str();
+  base::WriteFileAtomically(path, header + "header_checksum: " + base::ContentHash(header) + "\n\n" + forest);
 }
 
 Model LoadModel(const std::string& path) {
@@ -116,6 +118,19 @@ Model LoadModel(const std::string& path) {
   }
   for (std::int64_t i = 0; i < n_features; ++i) h.features.push_back(r.Line());
   const std::int64_t forest_bytes = r.Number("forest_bytes", base::ParseInt64);
+  if (version >= 3) {
+    const std::string covered = bytes.substr(0, r.position());
+    const std::string stored = r.Value("header_checksum");
+    if (stored != base::ContentHash(covered)) {
+      throw std::runtime_error(path + ": corrupt model header: header_checksum is " + stored.substr(0, 20) +
+                               ", its bytes give " + base::ContentHash(covered) +
+                               " (the header was edited or damaged; retrain or restore the file)");
+    }
+  } else {
+    std::cerr << "agpush: warning: " << path << ": model header version " << version
+              << " has no checksum, so a damaged class name or class order would go unnoticed; save it again "
+                 "(agpush.load_model(path).save(path)) or retrain to protect it\n";
+  }
   if (!r.Line().empty()) throw std::runtime_error(path + ": corrupt model header: no empty line before the forest");
   if (forest_bytes < 0 || bytes.size() - r.position() != static_cast<std::size_t>(forest_bytes)) {
     throw std::runtime_error(path + ": truncated or corrupt: the header announces a forest of " +

@@ -4,7 +4,8 @@
 /// `plan-eval` read: what the forest was trained on, then the forest itself.
 ///
 /// Layout (README, "Model files"): a text header of `key: value` lines,
-///   agpush-model: 2                  (this header's format version; 1 had no objects line)
+///   agpush-model: 3                  (this header's format version; 1 had no objects line,
+///                                       1 and 2 no header_checksum)
 ///   agpush_version: 0.1.0
 ///   descriptor: agosf-3
 ///   descriptor_fingerprint: v1-1b2c…  (kDescriptorVersion and the FNV-1a of
@@ -17,8 +18,12 @@
 ///   objects: book,cookie_pack,…       (the catalogue objects trained on, sorted)
 ///   features: <n>                     (then n lines, one feature name each)
 ///   forest_bytes: <m>
+///   header_checksum: <16 hex digits>  (FNV-1a of every byte before this line)
 /// an empty line, then the m bytes of TrainedForest::ToBytes (the forest's
-/// own versioned, checksummed format). Written atomically.
+/// own versioned, checksummed format). Written atomically. A flipped byte of
+/// a class name or a swapped class order would otherwise make predict print
+/// the wrong label with exit 0; versions 1 and 2 still load, with a warning
+/// on stderr that their header is unprotected.
 
 #include "agpush/features/registry.h"
 #include "agpush/learning/forest.h"
@@ -29,7 +34,7 @@
 
 namespace agpush::pipeline {
 
-constexpr int kModelFileVersion = 2;
+constexpr int kModelFileVersion = 3;
 
 struct ModelHeader {
   std::string agpush_version;
@@ -60,8 +65,9 @@ void SaveModel(const std::string& path, const Model& model);
 
 /// Reads a model SaveModel wrote. Throws std::runtime_error naming the file
 /// and the problem: unreadable, not a model file, a newer header version, a
-/// missing or malformed key, a feature count that differs from the forest's,
-/// or the forest's own errors (truncated, corrupt, ...).
+/// missing or malformed key, a header whose checksum does not match its
+/// bytes, a feature count that differs from the forest's, or the forest's own
+/// errors (truncated, corrupt, ...).
 Model LoadModel(const std::string& path);
 
 /// Throws std::invalid_argument when the model's descriptor fingerprint is
