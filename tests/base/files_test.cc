@@ -52,7 +52,14 @@ TEST(WriteFileAtomically, FailedWriteKeepsTheExistingFile) {
 
 TEST(ReadTextFile, NamesAMissingFile) {
   EXPECT_THROW_MESSAGE(ReadTextFile("/nonexistent/file.csv", "trajectory"), std::runtime_error,
-                       "/nonexistent/file.csv: cannot read trajectory file");
+                       "/nonexistent/file.csv: cannot read trajectory file: No such file or directory");
+}
+
+TEST(ReadTextFile, SaysAFolderIsNotAFile) {
+  const std::string dir = ::testing::TempDir() + "/read_text_folder";
+  std::filesystem::create_directories(dir);
+  EXPECT_THROW_MESSAGE(ReadTextFile(dir, "trajectory"), std::runtime_error,
+                       dir + ": is a folder, expected a trajectory file");
 }
 
 TEST(TemporaryPathFor, SitsBesideTheDestination) {

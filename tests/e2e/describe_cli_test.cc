@@ -81,7 +81,7 @@ TEST(DescribeCli, BadInputExitsOneWithAClearErrorAndKeepsOldOutput) {
       {Milk() + " --descriptors agvfh --contact 0,0.3,0.1", "agpush: error: push: the given contact (0, 0.3, 0.1) is "},
       {" --cloud /nonexistent.pcd --trajectory x.csv --descriptors agvfh", "agpush: error: /nonexistent.pcd: no such PCD file"},
       {" --cloud " + test::SharedDataPath("kinect/milk_world.pcd") + " --trajectory /nonexistent.csv --descriptors agvfh",
-       "agpush: error: /nonexistent.csv: cannot read trajectory file"},
+       "agpush: error: /nonexistent.csv: cannot read trajectory file: No such file or directory"},
       {Milk(), "agpush: error: missing required --descriptors"},
       {Milk() + " --descriptors agvfh --bogus 1", "agpush: error: describe: unknown option --bogus"},
   };

@@ -167,7 +167,7 @@ TEST(Catalogue, BadValuesNameObjectAndField) {
   path = WriteCatalogue("objects:\n  - name: cup\n    mass: [1\n");
   EXPECT_EQ(ErrorOf(path).rfind(path + ":", 0), 0u);
   EXPECT_NE(ErrorOf(path).find("YAML syntax error"), std::string::npos) << ErrorOf(path);
-  EXPECT_EQ(ErrorOf("/nonexistent/objects.yaml"), "/nonexistent/objects.yaml: cannot read catalogue file");
+  EXPECT_EQ(ErrorOf("/nonexistent/objects.yaml"), "/nonexistent/objects.yaml: cannot read catalogue file: No such file or directory");
 }
 
 TEST(Catalogue, OptionalKeysAndOrigins) {

@@ -17,8 +17,11 @@
 namespace agpush::base {
 
 std::string ReadTextFile(const std::string& path, const std::string& kind) {
+  // An ifstream opens a directory and then reads nothing: say what it is.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw std::runtime_error(path + ": is a folder, expected a " + kind + " file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot read " + kind + " file");
+  if (!in) throw std::runtime_error(path + ": cannot read " + kind + " file: " + std::strerror(errno));
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
