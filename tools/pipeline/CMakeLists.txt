@@ -8,6 +8,7 @@ set(AGPUSH_SCENARIOS_DIR ${PROJECT_SOURCE_DIR}/scenarios)
 configure_file(src/generation/embedded_scenarios.cc.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cc @ONLY)
 
 agpush_add_library(pipeline SOURCES
+  src/dataset/consistency.cc
   src/dataset/inspect.cc
   src/dataset/layout.cc
   src/dataset/merge.cc

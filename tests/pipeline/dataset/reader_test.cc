@@ -62,9 +62,9 @@ TEST(DatasetReader, MalformedCamerasCsvNamesTheLineAndField) {
   EXPECT_THROW_MESSAGE(ParseCamerasCsv(head + "1,640,480,525\n", "c.csv"), std::invalid_argument,
                        "c.csv:2: expected 7 fields, got 4");
   EXPECT_THROW_MESSAGE(ParseCamerasCsv(head + "1,99999999999999999999,480,525,525,1,1\n", "c.csv"),
-                       std::invalid_argument, "c.csv:2: width: '99999999999999999999' is not an integer");
+                       std::invalid_argument, "c.csv:2: width: '99999999999999999999' is out of range [1, 100000]");
   EXPECT_THROW_MESSAGE(ParseCamerasCsv(head + "1,640,0,525,525,1,1\n", "c.csv"), std::invalid_argument,
-                       "c.csv:2: height 0 is not an image size");
+                       "c.csv:2: height: '0' is out of range [1, 100000]");
   EXPECT_THROW_MESSAGE(ParseCamerasCsv(head + "1,640,480,nan,525,1,1\n", "c.csv"), std::invalid_argument,
                        "c.csv:2: fx: 'nan' is not a finite number");
   EXPECT_THROW_MESSAGE(ParseCamerasCsv(head + "1,640,480,-5,525,1,1\n", "c.csv"), std::invalid_argument,

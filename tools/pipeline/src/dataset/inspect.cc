@@ -3,6 +3,7 @@
 #include "agpush/base/files.h"
 #include "agpush/features/object_cloud.h"
 #include "agpush/features/trajectory.h"
+#include "agpush/pipeline/dataset/consistency.h"
 #include "agpush/pipeline/dataset/layout.h"
 #include "agpush/pipeline/dataset/meta.h"
 #include "agpush/pipeline/dataset/reader.h"
@@ -51,6 +52,13 @@ InspectReport InspectDataset(const std::string& dir) {
   });
   std::vector<SampleRow> rows;
   Check(&r, [&] { rows = ReadSamplesCsv(layout.SamplesCsv().string()); });
+  if (have_meta) {
+    Check(&r, [&] {
+      ConsistencyReport c = CheckDatasetConsistency(layout, meta, rows);
+      for (const auto& p : c.problems) Problem(&r, p);
+      r.notes = std::move(c.notes);
+    });
+  }
   std::set<std::int64_t> seen;
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const SampleRow& row = rows[k];
@@ -58,10 +66,6 @@ InspectReport InspectDataset(const std::string& dir) {
     ++r.rows;
     if (!seen.insert(row.index).second) Problem(&r, "sample " + id + " appears twice in samples.csv");
     if (k > 0 && row.index < rows[k - 1].index) Problem(&r, "samples.csv is not in id order at " + id);
-    if (have_meta && (row.index >= meta.count || row.index % meta.shard_count != meta.shard_index)) {
-      Problem(&r, "sample " + id + " does not belong to this dataset (count " + std::to_string(meta.count) + ", shard " +
-                      std::to_string(meta.shard_index) + "/" + std::to_string(meta.shard_count) + ")");
-    }
     if (!r.matrix.count(row.object)) {
       r.objects.push_back(row.object);
       r.matrix[row.object].assign(sim::ClassLabels().size(), 0);
@@ -168,6 +172,7 @@ std::string FormatInspectReport(const InspectReport& r) {
     std::snprintf(line, sizeof(line), "  %-20s %lld\n", reason.c_str(), static_cast<long long>(count));
     out += line;
   }
+  for (const auto& note : r.notes) out += "note: " + note + "\n";
   if (r.ok()) {
     out += "dataset OK\n";
   } else {

@@ -1,9 +1,11 @@
 #include "agpush/pipeline/dataset/meta.h"
 
 #include "agpush/base/files.h"
+#include "agpush/pipeline/dataset/reader.h"
 #include "agpush/yaml/yaml_reader.h"
 
 #include <ctime>
+#include <limits>
 #include <stdexcept>
 
 namespace agpush::pipeline {
@@ -95,7 +97,7 @@ DatasetMeta ReadDatasetMeta(const std::string& path) {
   m.scenario_file = r.Scalar<std::string>(r.Required(root, "scenario_file", c), c, "scenario_file");
   m.scenario_hash = r.Scalar<std::string>(r.Required(root, "scenario_hash", c), c, "scenario_hash");
   m.seed = r.Scalar<std::uint64_t>(r.Required(root, "seed", c), c, "seed");
-  m.count = r.Scalar<std::int64_t>(r.Required(root, "count", c), c, "count");
+  m.count = r.Integer<std::int64_t>(r.Required(root, "count", c), c, "count", 0, std::numeric_limits<std::int64_t>::max());
   const YAML::Node shard = r.Required(root, "shard", c);
   r.CheckKeys(shard, {"index", "count"}, "shard");
   m.shard_index = r.Scalar<int>(r.Required(shard, "index", "shard"), "shard", "index");
@@ -110,12 +112,14 @@ DatasetMeta ReadDatasetMeta(const std::string& path) {
   if (const YAML::Node cam = root["camera"]) {
     r.CheckKeys(cam, {"width", "height", "fx", "fy", "cx", "cy"}, "camera");
     DatasetMeta::Pinhole p;
-    p.width = r.Scalar<int>(r.Required(cam, "width", "camera"), "camera", "width");
-    p.height = r.Scalar<int>(r.Required(cam, "height", "camera"), "camera", "height");
+    p.width = r.Integer<int>(r.Required(cam, "width", "camera"), "camera", "width", 1, kMaxImageSize);
+    p.height = r.Integer<int>(r.Required(cam, "height", "camera"), "camera", "height", 1, kMaxImageSize);
     p.fx = r.Number(r.Required(cam, "fx", "camera"), "camera", "fx");
     p.fy = r.Number(r.Required(cam, "fy", "camera"), "camera", "fy");
     p.cx = r.Number(r.Required(cam, "cx", "camera"), "camera", "cx");
     p.cy = r.Number(r.Required(cam, "cy", "camera"), "camera", "cy");
+    if (!(p.fx > 0)) r.Fail(cam["fx"], "camera: fx must be > 0");
+    if (!(p.fy > 0)) r.Fail(cam["fy"], "camera: fy must be > 0");
     m.camera = p;
   }
   if (root["scenario"] && !root["scenario"].IsNull()) {

@@ -3,6 +3,7 @@
 #include "agpush/base/csv.h"
 #include "agpush/base/files.h"
 #include "agpush/base/numbers.h"
+#include "agpush/pipeline/dataset/consistency.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -42,6 +43,7 @@ Dataset ReadDataset(const std::string& dir) {
     throw std::runtime_error(dir + ": not an agpush dataset (no samples.csv)");
   }
   d.rows = pipeline::ReadSamplesCsv(d.layout.SamplesCsv().string());
+  RequireConsistentDataset(d.layout, d.rows);
   for (std::size_t k = 0; k < d.rows.size(); ++k) {
     const auto& r = d.rows[k];
     if (k > 0 && r.index <= d.rows[k - 1].index) {
@@ -77,9 +79,7 @@ std::map<std::int64_t, DatasetMeta::Pinhole> ParseCamerasCsv(const std::string& 
     const auto f = base::SplitCsvLine(line);
     if (f.size() != 7) throw std::invalid_argument(where + ": expected 7 fields, got " + std::to_string(f.size()));
     const auto size = [&](const std::string& text, const char* what) {
-      const std::int64_t v = base::ParseInt64(text, where + ": " + what);
-      if (v <= 0 || v > 100000) throw std::invalid_argument(where + ": " + what + " " + text + " is not an image size");
-      return static_cast<int>(v);
+      return base::ParseIntegerIn<int>(text, where + ": " + what, 1, kMaxImageSize);
     };
     DatasetMeta::Pinhole p{size(f[1], "width"), size(f[2], "height"), base::ParseDouble(f[3], where + ": fx"),
                            base::ParseDouble(f[4], where + ": fy"), base::ParseDouble(f[5], where + ": cx"),

@@ -53,6 +53,27 @@ const std::string& HeaderWithoutDistractors() {
   return kOld;
 }
 
+// What is wrong with a header that is neither the current one nor the one
+// without distractors, by column name.
+std::string HeaderProblem(const std::string& line) {
+  const std::vector<std::string> expected = base::SplitCsvLine(SamplesCsvHeader());
+  const std::vector<std::string> found = base::SplitCsvLine(line);
+  for (const auto& name : expected) {
+    if (name != expected.back() && std::find(found.begin(), found.end(), name) == found.end()) {
+      return "missing column '" + name + "'";
+    }
+  }
+  for (const auto& name : found) {
+    if (std::find(expected.begin(), expected.end(), name) == expected.end()) return "unexpected column '" + name + "'";
+  }
+  for (std::size_t c = 0; c < found.size() && c < expected.size(); ++c) {
+    if (found[c] != expected[c]) {
+      return "column " + std::to_string(c + 1) + " is '" + found[c] + "', expected '" + expected[c] + "'";
+    }
+  }
+  return "a column appears twice";
+}
+
 }  // namespace
 
 std::string FormatSampleRow(const SampleRow& r) {
@@ -112,8 +133,9 @@ SampleRow ParseSampleRow(const std::string& line, const std::string& where) {
 std::vector<SampleRow> ReadSamplesCsv(const std::string& path) {
   std::istringstream in(base::ReadTextFile(path, "samples"));
   std::string line;
-  if (!std::getline(in, line) || (line != SamplesCsvHeader() && line != HeaderWithoutDistractors())) {
-    throw std::invalid_argument(path + ":1: not a samples.csv header");
+  if (!std::getline(in, line)) throw std::invalid_argument(path + ":1: empty file, expected a samples.csv header");
+  if (line != SamplesCsvHeader() && line != HeaderWithoutDistractors()) {
+    throw std::invalid_argument(path + ":1: not a samples.csv header: " + HeaderProblem(line));
   }
   std::vector<SampleRow> rows;
   int line_no = 1;

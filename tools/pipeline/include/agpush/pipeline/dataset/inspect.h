@@ -3,8 +3,9 @@
 /// `agpush inspect DIR`: validates a dataset folder and summarises it as the
 /// paper's Table I (object × label), then the invalid samples' reasons.
 ///
-/// Validation: dataset.yaml and samples.csv parse; ids are unique, increasing
-/// and belong to the folder's shard; every row has its trajectory and pose
+/// Validation: dataset.yaml and samples.csv parse and agree
+/// (dataset/consistency.h: row count, scenario hash, cameras.csv); ids are
+/// unique and increasing; every row has its trajectory and pose
 /// files and they parse; every row with points > 0 has its cloud, which loads
 /// with exactly that many points; with depth on, every rendered sample's
 /// depth PNG decodes.
@@ -25,6 +26,7 @@ struct InspectReport {
   std::map<std::string, std::vector<std::int64_t>> matrix;  ///< object → counts, in sim::ClassLabels() order
   std::map<std::string, std::int64_t> invalid_reasons;
   std::vector<std::string> problems;  ///< empty for a valid dataset
+  std::vector<std::string> notes;     ///< what could not be checked, an incomplete folder
 
   bool ok() const { return problems.empty(); }
 };

@@ -39,6 +39,9 @@ std::vector<sim::Label> UnionOfClasses(const std::vector<sim::Label>& a, const s
 /// something is missing.
 Dataset ReadDataset(const std::string& dir);
 
+/// The largest width or height of a depth image agpush reads back.
+inline constexpr int kMaxImageSize = 100000;
+
 /// cameras.csv's header: imported datasets give each sample's pinhole there.
 inline constexpr const char* kCamerasCsvHeader = "id,width,height,fx,fy,cx,cy";
 
