@@ -2,6 +2,7 @@
 
 #include "agpush/base/files.h"
 #include "agpush/base/parallel.h"
+#include "agpush/pipeline/dataset/consistency.h"
 #include "agpush/pipeline/dataset/layout.h"
 #include "agpush/pipeline/dataset/meta.h"
 #include "agpush/pipeline/dataset/reader.h"
@@ -198,8 +199,49 @@ IndexSequence ShardSequence(const GenerateOptions& o, std::int64_t total) {
   IndexSequence sequence;
   sequence.first = o.shard_index;
   sequence.stride = o.shard_count;
-  sequence.count = total > o.shard_index ? (total - o.shard_index + o.shard_count - 1) / o.shard_count : 0;
+  sequence.count = ShardRowCount(total, o.shard_index, o.shard_count);
   return sequence;
+}
+
+// A committed row whose files were lost (deleted, a disk restored from an
+// older copy) would leave a dataset that resumes as complete but fails
+// inspect: the files a row promises are the trajectory and poses always, the
+// cloud when it has points, the depth PNG when the dataset has depth and the
+// sample a cloud (what inspect checks).
+bool HasItsFiles(const DatasetLayout& layout, const SampleRow& row, bool depth) {
+  std::error_code ec;
+  const auto present = [&](const fs::path& p) { return fs::is_regular_file(p, ec); };
+  return present(layout.Trajectory(row.index)) && present(layout.Poses(row.index)) &&
+         (row.points == 0 || present(layout.Cloud(row.index))) &&
+         (!depth || row.points == 0 || present(layout.Depth(row.index)));
+}
+
+// Simulates the committed samples that lack files again and writes all their
+// files: a sample depends only on (scenario, seed, index), so the restored
+// files are the bytes first written. Returns how many samples it restored.
+std::int64_t RestoreMissingFiles(const Context& c, const std::vector<SampleRow>& committed) {
+  std::vector<const SampleRow*> missing;
+  for (const SampleRow& row : committed) {
+    if (!HasItsFiles(c.layout, row, c.depth_png.has_value())) missing.push_back(&row);
+  }
+  if (missing.empty()) return 0;
+  ModelCache models(*c.catalogue);
+  const auto n = static_cast<std::int64_t>(missing.size());
+  std::vector<std::unique_ptr<sim::DepthRenderer>> renderers(static_cast<std::size_t>(base::ResolveJobs(c.options.jobs, n)));
+  base::ParallelForWorkers(n, c.options.jobs, [&](std::int64_t k, int worker) {
+    const SampleRow& row = *missing[static_cast<std::size_t>(k)];
+    auto& renderer = renderers[static_cast<std::size_t>(worker)];
+    if (!renderer) renderer = std::make_unique<sim::DepthRenderer>(c.scene.intrinsics);
+    const SimulatedSample sample = SimulateSample(*c.scenario, *c.catalogue, c.scene, row.index, &models, renderer.get());
+    if (sample.row.label != row.label || sample.row.points != row.points || sample.row.status != row.status) {
+      throw std::runtime_error(c.layout.SamplesCsv().string() + ": sample " + SampleId(row.index) +
+                               " lacks files, and simulating it again gives another row (" +
+                               std::to_string(sample.row.points) + " points, samples.csv says " +
+                               std::to_string(row.points) + "); this build cannot restore it");
+    }
+    WriteSampleFiles(c.layout, sample, c.depth_png);
+  });
+  return n;
 }
 
 // Generates the sequence's samples not yet committed, on the worker pool:
@@ -251,9 +293,11 @@ GenerateSummary GenerateDataset(const Scenario& scenario_in, const GenerateOptio
   if (writer.next_position() < sequence.count) RemoveStaleTemporaries(c.layout, sequence.at(writer.next_position()));
   GenerateSummary summary;
   summary.progress.total = sequence.count;
-  for (const auto& row : ReadSamplesCsv(c.layout.SamplesCsv().string())) CountRow(row, &summary.progress);
+  const std::vector<SampleRow> committed = ReadSamplesCsv(c.layout.SamplesCsv().string());
+  for (const auto& row : committed) CountRow(row, &summary.progress);
   summary.resumed = summary.progress.done;
   ConfigureRasterizerOnce();
+  summary.restored = RestoreMissingFiles(c, committed);
   GenerateSamples(c, sequence, catalogue, &writer, &summary, progress);
   if (writer.next_position() != sequence.count) {
     throw std::runtime_error(c.layout.SamplesCsv().string() + ": only " + std::to_string(writer.next_position()) + " of " +
