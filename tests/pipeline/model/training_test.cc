@@ -38,7 +38,7 @@ TEST(TrainModel, IsTheForestOnTheFeatureTableAndPredictsWhatItLearned) {
   EXPECT_EQ(p.ids[3], "00000003");
   EXPECT_EQ(p.truth[3], "rotate_right");
   EXPECT_EQ(p.probabilities, direct.PredictProba(table.descriptors[0].X));
-  const auto score = ScorePredictions(model, p);
+  const auto score = ScorePredictions(model.header, p);
   ASSERT_TRUE(score);
   EXPECT_EQ(score->scored, 12u);
   EXPECT_EQ(score->accuracy, 1.0);  // 12 well separated samples, predicted by the forest that saw them
@@ -52,6 +52,24 @@ TEST(TrainModel, IsTheForestOnTheFeatureTableAndPredictsWhatItLearned) {
   const std::string csv = FormatPredictionsCsv(model, one);
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "id,predicted,p_topple,p_translate,p_rotate_left,p_rotate_right");
   EXPECT_EQ(csv.substr(csv.find('\n') + 1, 16), "five,translate,0");
+}
+
+// Samples of a class the model lacks are scored, as errors: 4 samples, 2
+// right of the model's 2 classes (topple F1 = 2/3 from 1 TP, 1 FP; translate
+// F1 = 1; rotate_left F1 = 0 with 1 sample predicted topple).
+TEST(ScorePredictions, ClassesTheModelNeverSawCountAsErrors) {
+  ModelHeader header;
+  header.classes = {"topple", "translate"};
+  Predictions p;
+  p.truth = {"topple", "translate", "rotate_left", "rotate_left"};
+  p.predicted = {0, 1, 0, 1};
+  const auto score = ScorePredictions(header, p);
+  ASSERT_TRUE(score);
+  EXPECT_EQ(score->scored, 4u);
+  EXPECT_EQ(score->unknown_class, 2u);
+  EXPECT_DOUBLE_EQ(score->accuracy, 0.5);
+  // topple: TP 1, FP 1, FN 0 -> 2/3; translate: TP 1, FP 1 -> 2/3; rotate_left: 0.
+  EXPECT_NEAR(score->macro_f1, (2.0 / 3 + 2.0 / 3 + 0) / 3, 1e-12);
 }
 
 // Leaving an object out trains on the other rows only, and the header

@@ -60,6 +60,27 @@ std::string ToString(Protocol protocol) {
   return "?";
 }
 
+namespace {
+
+// Before any descriptor is computed, and by the class's name (learning's own
+// check, after the features, knows only class indices).
+void CheckClassesFillFolds(const Dataset& dataset, int folds) {
+  std::vector<std::size_t> counts(dataset.classes.size(), 0);
+  for (std::size_t k : dataset.valid) {
+    const int c = dataset.ClassIndex(dataset.rows[k].label);
+    if (c >= 0) ++counts[static_cast<std::size_t>(c)];
+  }
+  for (std::size_t c = 0; c < counts.size(); ++c) {
+    if (counts[c] < static_cast<std::size_t>(folds)) {
+      throw std::invalid_argument(dataset.layout.SamplesCsv().string() + ": class " + dataset.ClassNames()[c] +
+                                  " has " + std::to_string(counts[c]) + " valid samples, fewer than the " +
+                                  std::to_string(folds) + " folds; every fold needs at least one (lower the folds)");
+    }
+  }
+}
+
+}  // namespace
+
 void EvaluateOptions::Validate() const {
   forest.Validate();
   cv.Validate();
@@ -80,6 +101,7 @@ EvaluationReport EvaluateDataset(const std::string& dataset_dir, const EvaluateO
                                                          : "only one class (" + dataset.ClassNames()[0] + ")") +
                                 " among the valid samples; evaluation needs at least two classes");
   }
+  if (options.protocol == Protocol::kRepeatedCv) CheckClassesFillFolds(dataset, options.cv.folds);
   const auto t0 = Clock::now();
   const FeatureTable table = BuildFeatureTable(dataset, specs, options.features, feature_progress);
   EvaluationReport report;

@@ -11,6 +11,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <optional>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -35,16 +37,38 @@ std::vector<std::int64_t> ValidIds(const Dataset& d) {
   return ids;
 }
 
+// A cache is disposable: one that cannot be written or read is a warning,
+// and the command goes on computing what it would have held.
+void WarnUnusableCache(const fs::path& path, const std::string& why) {
+  std::cerr << "agpush: warning: feature cache " << path.string() << ": " << why << "; going on without it\n";
+}
+
 void WriteCache(const fs::path& path, const std::string& descriptor, const Dataset& d, const CachedDescriptor& c) {
-  fs::create_directories(path.parent_path());
-  base::RemoveOrphanedTemporaries(path.parent_path().string());
-  base::WriteFileAtomically(path.string(), FormatFeatureCache(descriptor, ValidIds(d), c));
+  std::error_code ec;
+  fs::create_directories(path.parent_path(), ec);
+  if (ec) return WarnUnusableCache(path.parent_path(), "cannot create the folder: " + ec.message());
+  try {
+    base::RemoveOrphanedTemporaries(path.parent_path().string());
+    base::WriteFileAtomically(path.string(), FormatFeatureCache(descriptor, ValidIds(d), c));
+  } catch (const std::exception& e) {
+    WarnUnusableCache(path, e.what());
+  }
 }
 
 bool ReadCache(const fs::path& path, const std::string& descriptor, const Dataset& d, int dims, CachedDescriptor* c) {
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) return false;
-  auto parsed = ParseFeatureCache(base::ReadTextFile(path.string(), "feature cache"), descriptor, ValidIds(d), dims);
+  if (!fs::exists(path, ec)) return false;
+  if (!fs::is_regular_file(path, ec)) {
+    WarnUnusableCache(path, "not a file");
+    return false;
+  }
+  std::optional<CachedDescriptor> parsed;
+  try {
+    parsed = ParseFeatureCache(base::ReadTextFile(path.string(), "feature cache"), descriptor, ValidIds(d), dims);
+  } catch (const std::exception& e) {
+    WarnUnusableCache(path, e.what());
+    return false;
+  }
   if (!parsed) return false;
   *c = std::move(*parsed);
   return true;

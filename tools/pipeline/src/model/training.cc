@@ -164,18 +164,23 @@ std::string FormatPredictionsCsv(const Model& model, const Predictions& p) {
   return out;
 }
 
-std::optional<PredictionScore> ScorePredictions(const Model& model, const Predictions& p) {
-  if (!model.header.classification() || p.truth.empty()) return std::nullopt;
-  const auto& classes = model.header.classes;
+std::optional<PredictionScore> ScorePredictions(const ModelHeader& header, const Predictions& p) {
+  if (!header.classification() || p.truth.empty()) return std::nullopt;
+  // A true class the model lacks gets an index of its own that no
+  // prediction can hit: its samples count as errors, and its F1 of 0 enters
+  // the macro average, as a user testing on such data would score it.
+  std::vector<std::string> classes = header.classes;
   PredictionScore s;
   std::vector<int> truth, predicted;
   for (std::size_t i = 0; i < p.truth.size(); ++i) {
-    const auto it = std::find(classes.begin(), classes.end(), p.truth[i]);
+    auto it = std::find(classes.begin(), classes.end(), p.truth[i]);
     if (it == classes.end()) {
-      ++s.unknown_class;
-      continue;
+      classes.push_back(p.truth[i]);
+      it = classes.end() - 1;
     }
-    truth.push_back(static_cast<int>(it - classes.begin()));
+    const auto c = static_cast<int>(it - classes.begin());
+    if (c >= static_cast<int>(header.classes.size())) ++s.unknown_class;
+    truth.push_back(c);
     predicted.push_back(p.predicted[i]);
   }
   s.scored = truth.size();

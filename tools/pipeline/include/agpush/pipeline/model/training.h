@@ -67,10 +67,13 @@ std::string FormatPredictionsCsv(const Model& model, const Predictions& p);
 /// For a labelled dataset and a classification model: accuracy and the
 /// paper's macro F1 over the samples whose label is one of the model's
 /// classes, and how many were not (a class the model never saw).
+/// Accuracy and macro-F1 over every labelled sample; those of classes the
+/// model never saw (`unknown_class` of the `scored`) count as errors.
 struct PredictionScore {
   double accuracy = 0, macro_f1 = 0;
   std::size_t scored = 0, unknown_class = 0;
 };
-std::optional<PredictionScore> ScorePredictions(const Model& model, const Predictions& p);
+/// nullopt for a regression model or predictions without truth.
+std::optional<PredictionScore> ScorePredictions(const ModelHeader& header, const Predictions& p);
 
 }  // namespace agpush::pipeline
