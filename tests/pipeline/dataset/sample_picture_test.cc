@@ -150,7 +150,7 @@ TEST(SamplePicture, OptionsNameTheBadField) {
                        HasSubstr("SamplePictureOptions::panel_size must be >= 64, got 10"));
   SheetOptions s;
   s.per_label = 0;
-  EXPECT_THROW_MESSAGE(s.Validate(), std::invalid_argument, HasSubstr("SheetOptions::per_label must be >= 1, got 0"));
+  EXPECT_THROW_MESSAGE(s.Validate(), std::invalid_argument, HasSubstr("SheetOptions::per_label must be in [1, 200], got 0"));
   s.per_label = 1;
   s.top_down_width_m = -1;
   EXPECT_THROW_MESSAGE(s.Validate(), std::invalid_argument, HasSubstr("SheetOptions::top_down_width_m must be > 0"));

@@ -158,10 +158,10 @@ std::vector<std::string> ReadList(const YamlReader& r, const YAML::Node& n, cons
       const double lo = r.Number(v[0], "grid", what), hi = r.Number(v[1], "grid", what);
       if (!(lo > 0 && lo <= hi)) r.Fail(v, "grid: " + what + " must have 0 < lo <= hi");
       out.push_back(base::FormatShortest(lo) + ".." + base::FormatShortest(hi));
-    } else if (axis == "seed" || axis == "trees") {
-      const long long x = r.Scalar<long long>(v, "grid", what);
-      if (x < (axis == "trees" ? 1 : 0)) r.Fail(v, "grid: " + what + " is out of range");
-      out.push_back(std::to_string(x));
+    } else if (axis == "seed") {
+      out.push_back(std::to_string(r.Scalar<std::uint64_t>(v, "grid", what)));
+    } else if (axis == "trees") {
+      out.push_back(std::to_string(r.Integer(v, "grid", what, 1, learning::kMaxTrees)));
     } else {
       out.push_back(base::FormatShortest(r.Number(v, "grid", what)));
     }
@@ -271,9 +271,9 @@ Sweep ParseSweep(const std::string& text, const std::string& source, const std::
   s.evaluate.cv.importance = learning::ImportanceMode::kNone;
   if (const YAML::Node e = root["evaluate"]) {
     r.CheckKeys(e, {"trials", "folds", "trees", "seed", "importance", "importance_kind", "forest", "jobs"}, "evaluate");
-    if (e["trials"]) s.evaluate.cv.trials = r.Scalar<int>(e["trials"], "evaluate", "trials");
-    if (e["folds"]) s.evaluate.cv.folds = r.Scalar<int>(e["folds"], "evaluate", "folds");
-    if (e["trees"]) s.evaluate.forest.trees = r.Scalar<int>(e["trees"], "evaluate", "trees");
+    if (e["trials"]) s.evaluate.cv.trials = r.Integer(e["trials"], "evaluate", "trials", 1, learning::kMaxTrials);
+    if (e["folds"]) s.evaluate.cv.folds = r.Integer(e["folds"], "evaluate", "folds", 2, learning::kMaxFolds);
+    if (e["trees"]) s.evaluate.forest.trees = r.Integer(e["trees"], "evaluate", "trees", 1, learning::kMaxTrees);
     if (e["seed"]) s.evaluate.cv.seed = r.Scalar<std::uint64_t>(e["seed"], "evaluate", "seed");
     if (e["jobs"]) s.evaluate.cv.jobs = s.evaluate.features.jobs = r.Scalar<int>(e["jobs"], "evaluate", "jobs");
     if (e["forest"]) {

@@ -227,7 +227,10 @@ void SamplePictureOptions::Validate() const {
 }
 
 void SheetOptions::Validate() const {
-  if (per_label < 1) throw std::invalid_argument("SheetOptions::per_label must be >= 1, got " + std::to_string(per_label));
+  if (per_label < 1 || per_label > kMaxPerLabel) {
+    throw std::invalid_argument("SheetOptions::per_label must be in [1, " + std::to_string(kMaxPerLabel) + "], got " +
+                                std::to_string(per_label));
+  }
   CheckPanel("SheetOptions::panel_size", panel_size);
   CheckWidth("SheetOptions::top_down_width_m", top_down_width_m);
 }

@@ -138,7 +138,10 @@ PlanEvalTrial RunTrial(const TrialContext& c, int t, std::int64_t scene, ModelCa
 }  // namespace
 
 void PlanEvalOptions::Validate() const {
-  if (trials < 1) throw std::invalid_argument("plan-eval: trials must be >= 1, got " + std::to_string(trials));
+  if (trials < 1 || trials > kMaxPlanEvalTrials) {
+    throw std::invalid_argument("plan-eval: trials must be in [1, " + std::to_string(kMaxPlanEvalTrials) + "], got " +
+                                std::to_string(trials));
+  }
   if (jobs < 0) throw std::invalid_argument("plan-eval: jobs must be >= 0, got " + std::to_string(jobs));
   plan.Validate();
 }

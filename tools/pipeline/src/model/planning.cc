@@ -87,6 +87,10 @@ void PlanOptions::Validate() const {
   if (directions < 1) throw std::invalid_argument(what + "directions must be >= 1, got " + std::to_string(directions));
   if (offsets < 1) throw std::invalid_argument(what + "offsets must be >= 1, got " + std::to_string(offsets));
   if (heights < 1) throw std::invalid_argument(what + "heights must be >= 1, got " + std::to_string(heights));
+  if (candidates() > kMaxCandidates) {
+    throw std::invalid_argument(what + "directions x offsets x heights must be at most " +
+                                std::to_string(kMaxCandidates) + ", got " + std::to_string(candidates()));
+  }
   if (!(max_angle_deg >= 0 && max_angle_deg < 90))
     throw std::invalid_argument(what + "max_angle_deg must be in [0, 90), got " + base::FormatG9(max_angle_deg));
   if (!(fingertip_radius > 0))
@@ -95,7 +99,10 @@ void PlanOptions::Validate() const {
 }
 
 PlanOptions PlanOptions::ForCandidates(int n) {
-  if (n < 1) throw std::invalid_argument("plan options: candidates must be >= 1, got " + std::to_string(n));
+  if (n < 1 || n > kMaxCandidates) {
+    throw std::invalid_argument("plan options: candidates must be in [1, " + std::to_string(kMaxCandidates) +
+                                "], got " + std::to_string(n));
+  }
   PlanOptions o;
   o.directions = std::min(5, n);
   o.heights = std::min(4, std::max(1, n / o.directions));

@@ -55,8 +55,12 @@ struct SamplePictureOptions {
   void Validate() const;            ///< throws std::invalid_argument naming the bad field
 };
 
+/// A sheet row wider than this many cells is no longer a glance (README,
+/// "Bounded counts"); it also bounds the image's width.
+constexpr int kMaxPerLabel = 200;
+
 struct SheetOptions {
-  int per_label = 8;                ///< samples per label (row), >= 1
+  int per_label = 8;                ///< samples per label (row), 1..kMaxPerLabel
   int panel_size = 160;             ///< each top-down cell [px], >= 64
   double top_down_width_m = 0.40;   ///< as SamplePictureOptions::top_down_width_m, the same in every cell
   void Validate() const;            ///< throws std::invalid_argument naming the bad field

@@ -36,9 +36,11 @@
 
 namespace agpush::pipeline {
 
+constexpr int kMaxPlanEvalTrials = 100000;  ///< README, "Bounded counts"
+
 struct PlanEvalOptions {
   std::vector<std::string> goals;     ///< model classes to plan for; empty = all of them
-  int trials = 100;                   ///< scenes, >= 1
+  int trials = 100;                   ///< scenes, 1..kMaxPlanEvalTrials
   std::optional<std::uint64_t> seed;  ///< replaces the scenario's master seed
   std::vector<std::string> objects;   ///< only scenes of these objects; empty = every object
   bool allow_unseen = false;          ///< plan on objects the model was not trained on

@@ -25,6 +25,10 @@
 
 namespace agpush::pipeline {
 
+/// The most candidate pushes one plan scores (README, "Bounded counts"):
+/// each holds a descriptor row and class probabilities.
+constexpr int kMaxCandidates = 100000;
+
 struct PlanOptions {
   int directions = 5;             ///< >= 1
   int offsets = 10;               ///< >= 1
@@ -33,7 +37,9 @@ struct PlanOptions {
   double fingertip_radius = 0.01; ///< [m], > 0: the simulated fingertip's
   features::DescriptorOptions descriptors;
   void Validate() const;          ///< throws std::invalid_argument naming the field
-  /// Sets directions × offsets × heights close to `n` (>= 1) with 5 directions
+  /// directions × offsets × heights, at most kMaxCandidates.
+  long long candidates() const { return static_cast<long long>(directions) * offsets * heights; }
+  /// Sets directions × offsets × heights close to `n` (1..kMaxCandidates) with 5 directions
   /// and 4 heights when n allows, the offsets taking the rest.
   static PlanOptions ForCandidates(int n);
 };
