@@ -81,6 +81,13 @@ def test_names_equal_the_cli():
     (lambda p, v, t: agpush.describe(p, v, push=(0, 0, 5, 0, 1)), ValueError, "max_explicit_contact_offset"),
     (lambda p, v, t: agpush.describe(np.full((20, 3), np.nan), v, trajectory=t), ValueError, "point 0 is not finite"),
     (lambda p, v, t: agpush.read_cloud("/nonexistent/x.pcd"), OSError, "/nonexistent/x.pcd"),
+    (lambda p, v, t: agpush.describe(p, [np.nan] * 7, trajectory=t), ValueError,
+     "viewpoint: VIEWPOINT nan nan nan nan nan nan nan is not finite (NaN or Inf)"),
+    (lambda p, v, t: agpush.describe(p, [0, 0, 1, 0, 0, 0, 0], trajectory=t), ValueError,
+     "the quaternion qw qx qy qz has norm 0; it must be a unit quaternion"),
+    (lambda p, v, t: agpush.describe(p * 1e30, v, trajectory=t), ValueError, "lies beyond 10000 m"),
+    (lambda p, v, t: agpush.describe(p.astype(np.complex128), v, trajectory=t), TypeError,
+     "expected real numbers, got a complex array (dtype complex128)"),
 ])
 def test_errors_carry_agpush_messages(call, kind, message):
     points, viewpoint, trajectory = milk()

@@ -101,6 +101,12 @@ def test_errors(model, dataset, tmp_path):
         agpush.train(support.SMOKE, "agsf", tress=5)
     with pytest.raises(ValueError, match="'nope'"):
         agpush.train(support.SMOKE, "nope")
+    with pytest.raises(TypeError, match="^trees: expected an integer, got str 'many'$"):
+        agpush.train(support.SMOKE, "agsf", trees="many")
+    with pytest.raises(ValueError, match=r"trees must be in \[1, 100000\], got 1000000"):
+        agpush.train(support.SMOKE, "agsf", trees=10**6)
+    with pytest.raises(ValueError, match=r"candidates must be in \[1, 100000\], got 1000000000"):
+        model.plan(points, viewpoint, "topple", candidates=10**9)
     with pytest.raises(ValueError, match="not one of"):
         model.plan(points, viewpoint, "fly")
     with pytest.raises(OSError, match="no-such-dataset"):

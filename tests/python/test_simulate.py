@@ -98,6 +98,12 @@ def test_threads_simulate_and_describe_concurrently():
 def test_errors(tmp_path):
     with pytest.raises(ValueError, match="outside scenario 'smoke' \\(9 samples\\)"):
         agpush.simulate(support.SMOKE_SCENARIO, 9)
+    with pytest.raises(ValueError, match=r"^seed: '-1' is out of range \[0, 18446744073709551615\]$"):
+        agpush.simulate(support.SMOKE_SCENARIO, 0, seed=-1)
+    with pytest.raises(ValueError, match="out of range"):
+        agpush.Simulator(support.SMOKE_SCENARIO, seed=2**64)
+    with pytest.raises(TypeError, match="^seed: expected an integer, got float 1.5$"):
+        agpush.simulate(support.SMOKE_SCENARIO, 0, seed=1.5)
     with pytest.raises(OSError, match="missing.yaml"):
         agpush.simulate(str(tmp_path / "missing.yaml"), 0)
     (tmp_path / "bad.yaml").write_text("name: x\nseed: 1\nnoise: {model: laser}\n")

@@ -11,6 +11,7 @@ find_package(pybind11 2.10 CONFIG REQUIRED)
 
 set(AGPUSH_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/agpush)
 pybind11_add_module(agpush_python MODULE
+  src/arguments.cc
   src/arrays.cc
   src/dataset.cc
   src/describe.cc

@@ -42,10 +42,7 @@ features::ObjectCloud CloudFromArrays(const FloatArray& points, const DoubleArra
   cloud->sensor_origin_ = Eigen::Vector4f(static_cast<float>(vp[0]), static_cast<float>(vp[1]), static_cast<float>(vp[2]), 0.f);
   cloud->sensor_orientation_ = Eigen::Quaternionf(static_cast<float>(vp[3]), static_cast<float>(vp[4]),
                                                   static_cast<float>(vp[5]), static_cast<float>(vp[6]));
-  if (cloud->sensor_orientation_.norm() < 0.5f) {
-    throw std::invalid_argument("viewpoint: the quaternion qw qx qy qz has norm " +
-                                std::to_string(cloud->sensor_orientation_.norm()) + "; it must be a unit quaternion");
-  }
+  features::ValidateViewpoint(cloud->sensor_origin_, cloud->sensor_orientation_, "viewpoint");
   features::ObjectCloud object;
   object.X_WC = features::ViewpointToPose(cloud->sensor_origin_, cloud->sensor_orientation_);
   object.points = cloud;

@@ -17,8 +17,24 @@
 namespace agpush::python {
 
 namespace py = pybind11;
-using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
-using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+/// A C-contiguous array of T from any real-valued array or sequence. numpy's
+/// forced cast would drop a complex array's imaginary parts with only a
+/// warning, so complex input is a TypeError (type_caster below).
+template <typename T>
+struct RealArray {
+  using Array = py::array_t<T, py::array::c_style | py::array::forcecast>;
+  Array array;
+  py::ssize_t ndim() const { return array.ndim(); }
+  py::ssize_t shape(py::ssize_t axis) const { return array.shape(axis); }
+  template <typename... Index>
+  const T& at(Index... index) const { return array.at(index...); }
+  template <py::ssize_t Dims>
+  auto unchecked() const { return array.template unchecked<Dims>(); }
+  operator const py::array&() const { return array; }  // NOLINT: an array where one is expected
+};
+using FloatArray = RealArray<float>;
+using DoubleArray = RealArray<double>;
 
 /// An (N, 3) array and a PCD VIEWPOINT `x y z qw qx qy qz` as the cloud a PCD
 /// file with them would load to (features::LoadObjectCloud): the viewpoint
@@ -47,3 +63,24 @@ py::array_t<float> ToArray(const Eigen::VectorXf& v);
 py::array_t<double> ToArray(const Eigen::MatrixXd& m);
 
 }  // namespace agpush::python
+
+namespace pybind11::detail {
+
+template <typename T>
+struct type_caster<agpush::python::RealArray<T>> {
+  using Value = agpush::python::RealArray<T>;
+  PYBIND11_TYPE_CASTER(Value, const_name("numpy.ndarray[real]"));
+
+  bool load(handle src, bool convert) {
+    if (!convert && !isinstance<typename Value::Array>(src)) return false;
+    const array as_is = array::ensure(src);
+    if (as_is && as_is.dtype().kind() == 'c') {
+      throw type_error("expected real numbers, got a complex array (dtype " +
+                       str(as_is.dtype()).template cast<std::string>() + ")");
+    }
+    value.array = Value::Array::ensure(src);
+    return static_cast<bool>(value.array);
+  }
+};
+
+}  // namespace pybind11::detail

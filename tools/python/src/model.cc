@@ -1,4 +1,5 @@
 // agpush.train, load_model and Model: predict, predict_proba, plan.
+#include "arguments.h"
 #include "arrays.h"
 #include "bindings.h"
 #include "push_input.h"
@@ -29,16 +30,16 @@ pipeline::TrainOptions TrainOptionsFrom(const std::string& descriptor, const std
   o.features.jobs = 0;
   for (const auto& [key_object, value] : kw) {
     const std::string key = key_object.cast<std::string>();
-    if (key == "trees") o.forest.trees = value.cast<int>();
-    else if (key == "max_depth") o.forest.max_depth = value.cast<int>();
-    else if (key == "min_samples_per_node") o.forest.min_samples_per_node = value.cast<int>();
-    else if (key == "mtry") o.forest.mtry = value.cast<int>();
-    else if (key == "compute_importance") o.forest.compute_importance = value.cast<bool>();
-    else if (key == "threads") o.forest.threads = o.features.jobs = value.cast<int>();
-    else if (key == "backend") o.forest.backend = learning::ForestBackendFromString(value.cast<std::string>());
-    else if (key == "seed") o.seed = value.cast<std::uint64_t>();
-    else if (key == "exclude_objects") o.exclude_objects = value.cast<std::vector<std::string>>();
-    else if (key == "cache") o.features.cache_dir = value.is_none() ? "" : value.cast<std::string>();
+    if (key == "trees") o.forest.trees = IntegerArgument<int>(value, key);
+    else if (key == "max_depth") o.forest.max_depth = IntegerArgument<int>(value, key);
+    else if (key == "min_samples_per_node") o.forest.min_samples_per_node = IntegerArgument<int>(value, key);
+    else if (key == "mtry") o.forest.mtry = IntegerArgument<int>(value, key);
+    else if (key == "compute_importance") o.forest.compute_importance = BoolArgument(value, key);
+    else if (key == "threads") o.forest.threads = o.features.jobs = IntegerArgument<int>(value, key);
+    else if (key == "backend") o.forest.backend = learning::ForestBackendFromString(StringArgument(value, key));
+    else if (key == "seed") o.seed = IntegerArgument<std::uint64_t>(value, key);
+    else if (key == "exclude_objects") o.exclude_objects = StringListArgument(value, key);
+    else if (key == "cache") o.features.cache_dir = value.is_none() ? "" : StringArgument(value, key);
     else {
       throw std::invalid_argument("train: unknown option '" + key +
                                   "' (trees, max_depth, min_samples_per_node, mtry, compute_importance, threads, "
@@ -81,7 +82,8 @@ py::array_t<double> PredictProba(const PyModel& m, const FloatArray& points, con
 
 // The ranked candidates as one structured array, a row per candidate.
 py::object Plan(const PyModel& m, const FloatArray& points, const DoubleArray& viewpoint, const std::string& goal,
-                int candidates) {
+                const py::object& candidates_object) {
+  const int candidates = IntegerArgument<int>(candidates_object, "candidates");
   const features::ObjectCloud cloud = CloudFromArrays(points, viewpoint);
   pipeline::Plan plan;
   {
@@ -141,7 +143,7 @@ void BindModel(py::module_& m) {
       .def("predict_proba", &PredictProba, py::arg("points"), py::arg("viewpoint"), py::arg("push") = py::none(),
            py::arg("trajectory") = py::none(), py::arg("contact") = py::none(),
            (std::string("Vote fractions per class, in Model.classes order. ") + push_doc).c_str())
-      .def("plan", &Plan, py::arg("points"), py::arg("viewpoint"), py::arg("goal"), py::arg("candidates") = 200,
+      .def("plan", &Plan, py::arg("points"), py::arg("viewpoint"), py::arg("goal"), py::arg("candidates") = py::int_(200),
            "The candidate pushes ranked by the goal's probability, as agpush plan: a structured array\n"
            "(rank, index, contact, direction, angle_deg, height, lateral, predicted, p_goal, probabilities).");
   m.def("train", &Train, py::arg("dataset"), py::arg("descriptor"), py::arg("target") = "label",

@@ -9,10 +9,15 @@ namespace {
 
 // agpush's error contract in Python terms: a bad value (std::invalid_argument)
 // is the caller's ValueError, a file problem (std::runtime_error) an OSError,
-// each with the C++ message. Anything else is a bug: pybind11's RuntimeError.
+// each with the C++ message; a wrong type is a TypeError. Anything else is a
+// bug: pybind11's RuntimeError.
 void TranslateErrors(std::exception_ptr p) {
   try {
     if (p) std::rethrow_exception(p);
+  } catch (const pybind11::builtin_exception& e) {
+    // pybind11's own (type_error, ...) derive from std::runtime_error: keep
+    // their Python type.
+    e.set_error();
   } catch (const std::invalid_argument& e) {
     PyErr_SetString(PyExc_ValueError, e.what());
   } catch (const std::runtime_error& e) {

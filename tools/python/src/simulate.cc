@@ -1,5 +1,6 @@
 // agpush.simulate and agpush.Simulator: one sample of a scenario, in memory,
 // through the generator's own SimulateSample.
+#include "arguments.h"
 #include "arrays.h"
 #include "bindings.h"
 
@@ -90,15 +91,17 @@ void BindSimulate(py::module_& m) {
       "Written with write_cloud, write_depth_png, write_trajectory and write_poses they are the\n"
       "bytes agpush generate writes for the sample.";
   py::class_<Simulator>(m, "Simulator", "A scenario loaded once (meshes, catalogue) to simulate many samples.")
-      .def(py::init<const std::string&, std::optional<std::uint64_t>>(), py::arg("scenario"),
-           py::arg("seed") = py::none())
+      .def(py::init([](const std::string& scenario, const py::object& seed) {
+             return Simulator(scenario, OptionalSeed(seed, "seed"));
+           }),
+           py::arg("scenario"), py::arg("seed") = py::none())
       .def("simulate", &Simulator::Simulate, py::arg("index"), sample_doc)
       .def_property_readonly("count", &Simulator::count, "samples the scenario arranges (-1: a mixture, unbounded)")
       .def_property_readonly("seed", &Simulator::seed);
   m.def(
       "simulate",
-      [](const std::string& scenario, std::int64_t index, std::optional<std::uint64_t> seed) {
-        return Simulator(scenario, seed).Simulate(index);
+      [](const std::string& scenario, std::int64_t index, const py::object& seed) {
+        return Simulator(scenario, OptionalSeed(seed, "seed")).Simulate(index);
       },
       py::arg("scenario"), py::arg("index"), py::arg("seed") = py::none(),
       (std::string("Sample `index` of a scenario file, as agpush generate makes it. ") + sample_doc).c_str());
