@@ -7,6 +7,7 @@ endif()
 add_library(agpush_cli STATIC
   agpush/cloud_file.cc
   agpush/command.cc
+  agpush/output_paths.cc
   agpush/compare.cc
   agpush/describe.cc
   agpush/evaluate.cc

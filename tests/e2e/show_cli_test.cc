@@ -79,7 +79,7 @@ TEST(ShowCli, PerLabelBelowOneIsAnErrorNamingTheFlag) {
   const std::string dir = test::MakeScratchDir();
   const auto r = RunCommand(test::AgpushExecutable() + " show " + Real() + " --sheet --per-label 0", dir);
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, "agpush: error: --per-label must be >= 1, got 0\n");
+  EXPECT_EQ(r.err, "agpush: error: show: --per-label: '0' is out of range [1, 200]\n");
   EXPECT_TRUE(DirectoryIsEmpty(dir));
 }
 

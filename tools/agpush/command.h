@@ -7,8 +7,12 @@
 ///   "<command>: --out needs a value", "missing required --descriptors".
 /// `--help` prints the flags with their descriptions on stdout.
 
+#include "agpush/base/numbers.h"
+
 #include <CLI/CLI.hpp>
 
+#include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -28,6 +32,22 @@ class Command {
   /// was given (the help is printed to stdout). Throws std::invalid_argument
   /// as in the file comment.
   bool Parse(const std::vector<std::string>& args);
+
+  /// An integer flag in agpush's grammar (base::ParseInteger: decimal, no
+  /// fraction or hex) within [min, max], by default T's range. Otherwise
+  /// std::invalid_argument "<command>: <flag>: '<text>' is not an integer"
+  /// or "... is out of range [min, max]", before the command runs. CLI11's
+  /// own conversion would wrap -1 into an unsigned seed.
+  template <typename T>
+  CLI::Option* AddInteger(const std::string& flag, T* value, const std::string& help,
+                          T min = std::numeric_limits<T>::min(), T max = std::numeric_limits<T>::max()) {
+    const std::string where = name_ + ": " + flag;
+    auto check = [where, min, max](std::string& text) {
+      base::ParseIntegerIn<T>(text, where, min, max);
+      return std::string();
+    };
+    return app_.add_option(flag, *value, help)->check(CLI::Validator(check, ""));
+  }
 
   /// Throws std::invalid_argument "missing required <flag>" unless given.
   static void Require(const CLI::Option* option);

@@ -1,4 +1,5 @@
 #include "agpush/evaluation_args.h"
+#include "agpush/output_paths.h"
 #include "agpush/subcommands.h"
 
 #include "agpush/pipeline/evaluation/compare.h"
@@ -25,6 +26,7 @@ int RunCompare(const std::vector<std::string>& argv) {
   Command::Require(out_option);
   Command::Require(sim_option);
   Command::Require(real_option);
+  RefuseOutputOverInputs("compare", "--out", out, {{"--sim", sim, InputPath::Kind::kDataset}, {"--real", real, InputPath::Kind::kDataset}});
   ProgressReporters progress("compare");
   const auto s = pipeline::RunCompare(sim, real, out, options, progress.features(),
                                       progress.descriptors());

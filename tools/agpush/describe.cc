@@ -1,5 +1,6 @@
 #include "agpush/cloud_file.h"
 #include "agpush/command.h"
+#include "agpush/output_paths.h"
 #include "agpush/subcommands.h"
 
 #include "agpush/base/csv.h"
@@ -53,6 +54,7 @@ int RunDescribe(const std::vector<std::string>& argv) {
     return 0;
   }
   Command::Require(descriptors_option);
+  RefuseOutputOverInputs("describe", "--out", out_path, {{"--cloud", cloud_path}, {"--trajectory", trajectory_path}});
   const auto specs = features::ParseDescriptorList(descriptors);
   Command::Require(app.get_option("--cloud"));
   const features::ObjectCloud cloud = LoadCloudToDescribe(cloud_path);

@@ -1,3 +1,4 @@
+#include "agpush/output_paths.h"
 #include "agpush/subcommands.h"
 
 #include "agpush/evaluation_args.h"
@@ -53,6 +54,9 @@ int RunEvaluate(const std::vector<std::string>& argv) {
   } else {
     Command::Require(dataset_option);
   }
+  RefuseOutputOverInputs("evaluate", "--out", out,
+                         {{"--dataset", dataset, InputPath::Kind::kDataset}, {"--train", train, InputPath::Kind::kDataset}, {"--test", test, InputPath::Kind::kDataset}});
+  EnsureWritableFolder("evaluate", "--out", out);
   ProgressReporters progress("evaluate");
   if (target_option->count()) {
     if (train_test || group_option->count()) {

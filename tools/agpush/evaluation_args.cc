@@ -22,12 +22,12 @@ EvaluationFlags::EvaluationFlags(Command* command, bool cross_validation)
       seed_(defaults_.cv.seed) {
   CLI::App& app = command->app();
   app.add_option("--descriptors", descriptors_, "paper (Table II's 17 rows) or NAME,... (agpush describe --list)");
-  app.add_option("--trials", trials_, "CV repetitions with fresh folds and forests");
-  if (cross_validation) app.add_option("--folds", folds_, "k of the stratified k-fold CV");
-  app.add_option("--trees", trees_, "trees per forest");
+  command->AddInteger("--trials", &trials_, "CV repetitions with fresh folds and forests", 1, learning::kMaxTrials);
+  if (cross_validation) command->AddInteger("--folds", &folds_, "k of the stratified k-fold CV", 2, learning::kMaxFolds);
+  command->AddInteger("--trees", &trees_, "trees per forest", 1, learning::kMaxTrees);
   app.add_option("--forest", forest_, "agpush (default) or opencv-rtrees");
-  app.add_option("--seed", seed_, "master seed of folds and forests");
-  app.add_option("--jobs", jobs_, "worker threads; 0 = all cores");
+  command->AddInteger("--seed", &seed_, "master seed of folds and forests");
+  command->AddInteger("--jobs", &jobs_, "worker threads; 0 = all cores", 0);
   if (cross_validation) {
     app.add_option("--importance", importance_,
                    "full: one extra fit on the whole dataset; all: averaged over every CV fit; none");

@@ -1,4 +1,5 @@
 #include "agpush/command.h"
+#include "agpush/output_paths.h"
 #include "agpush/subcommands.h"
 
 #include "agpush/pipeline/generation/generator.h"
@@ -39,17 +40,18 @@ std::optional<GenerateRequest> ParseGenerateArgs(const std::vector<std::string>&
   std::int64_t count = 0;
   const CLI::Option* scenario = app.add_option("SCENARIO", r.scenario_path, "a scenarios/*.yaml file");
   const CLI::Option* out_option = app.add_option("--out", out, "the dataset folder (created, or resumed)");
-  const CLI::Option* seed_option = app.add_option("--seed", seed, "master seed (default: the scenario's)");
-  app.add_option("--jobs", r.options.jobs, "worker threads; 0 = all cores");
+  const CLI::Option* seed_option = command.AddInteger("--seed", &seed, "master seed (default: the scenario's)");
+  command.AddInteger("--jobs", &r.options.jobs, "worker threads; 0 = all cores", 0);
   const CLI::Option* shard_option = app.add_option("--shard", shard, "I/N: write the ids i with i mod N == I");
-  const CLI::Option* count_option = app.add_option("--count", count, "generate only the first N ids");
+  const CLI::Option* count_option = command.AddInteger("--count", &count, "generate only the first N ids", std::int64_t{0});
   bool no_depth = false, profile = false;
   app.add_flag("--no-depth", no_depth, "write no depth PNGs");
-  app.add_option("--png-compression", r.options.png_compression, "depth PNG deflate level 0-9 (default 1)");
+  command.AddInteger("--png-compression", &r.options.png_compression, "depth PNG deflate level 0-9 (default 1)", 0, 9);
   app.add_flag("--profile", profile, "print where the run's time went");
   if (!command.Parse(argv)) return std::nullopt;
   if (scenario->count() == 0) throw std::invalid_argument("generate: missing SCENARIO (a scenarios/*.yaml file)");
   Command::Require(out_option);
+  RefuseOutputOverInputs("generate", "--out", out, {{"SCENARIO", r.scenario_path}});
   r.options.out_dir = out;
   if (seed_option->count()) r.options.seed = seed;
   if (count_option->count()) r.options.count = count;
@@ -77,7 +79,9 @@ int RunGenerate(const std::vector<std::string>& argv) {
   });
   if (bar) bar->Finish(LabelCounts(summary.progress));
   std::cerr << "agpush generate: " << summary.progress.done << " samples in " << options.out_dir << " ("
-            << summary.resumed << " already there), " << summary.progress.invalid << " invalid";
+            << summary.resumed << " already there";
+  if (summary.restored) std::cerr << ", of which " << summary.restored << " had lost files, now restored";
+  std::cerr << "), " << summary.progress.invalid << " invalid";
   for (const auto& [reason, n] : summary.invalid_reasons) std::cerr << ", " << reason << " " << n;
   std::cerr << "\n";
   if (request->profile) {

@@ -1,4 +1,5 @@
 #include "agpush/command.h"
+#include "agpush/output_paths.h"
 #include "agpush/subcommands.h"
 
 #include "agpush/pipeline/generation/import_real.h"
@@ -24,6 +25,7 @@ int RunImportReal(const std::vector<std::string>& argv) {
     return 1;
   }
   Command::Require(out_option);
+  RefuseOutputOverInputs("import-real", "--out", options.out_dir, {{"MANIFEST", manifest}});
   options.write_depth = !no_depth;
   const auto s = pipeline::ImportReal(manifest, options);
   std::cerr << "agpush import-real: " << s.samples << " samples (" << s.valid << " valid) into " << options.out_dir << "\n";

@@ -1,9 +1,11 @@
 #include "agpush/command.h"
+#include "agpush/output_paths.h"
 #include "agpush/subcommands.h"
 
 #include "agpush/pipeline/dataset/merge.h"
 
 #include <iostream>
+#include <stdexcept>
 
 namespace agpush::cli {
 
@@ -14,10 +16,11 @@ int RunMerge(const std::vector<std::string>& argv) {
   command.app().add_option("OUT", out, "the merged dataset folder");
   command.app().add_option("SHARD_DIR", shards, "the shard folders");
   if (!command.Parse(argv)) return 0;
-  if (shards.empty()) {
-    std::cout << command.app().help();
-    return 1;
-  }
+  if (out.empty()) throw std::invalid_argument("merge: missing OUT and SHARD_DIR... (usage: agpush merge OUT SHARD_DIR...)");
+  if (shards.empty()) throw std::invalid_argument("merge: no SHARD_DIR given (usage: agpush merge OUT SHARD_DIR...)");
+  std::vector<InputPath> inputs;
+  for (const std::string& shard : shards) inputs.push_back({"SHARD_DIR", shard, InputPath::Kind::kDataset});
+  RefuseOverlappingFolders("merge", "OUT", out, inputs);
   const auto s = pipeline::MergeDatasets(out, shards);
   std::cerr << "agpush merge: " << s.samples << " samples from " << s.shards << " shards into " << out
             << "\n";

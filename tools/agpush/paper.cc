@@ -1,4 +1,5 @@
 #include "agpush/evaluation_args.h"
+#include "agpush/output_paths.h"
 #include "agpush/subcommands.h"
 
 #include "agpush/base/files.h"
@@ -12,6 +13,9 @@
 
 namespace agpush::cli {
 namespace {
+
+// Each seed is a whole generation and evaluation (about 30 s).
+constexpr int kMaxSeeds = 100;
 
 const char* kHelp =
     "The main job: generates the paper's scenario (built in; scenarios/paper.yaml), evaluates\n"
@@ -30,14 +34,14 @@ int RunPaper(const std::vector<std::string>& argv) {
   int seeds = 1;
   bool regression = false;
   app.add_option("--out", out, "the output folder (default agpush-paper)");
-  app.add_option("--seeds", seeds, "repeat generation with N seeds and report mean +/- sd");
+  command.AddInteger("--seeds", &seeds, "repeat generation with N seeds and report mean +/- sd", 1, kMaxSeeds);
   const CLI::Option* scenario_option =
       app.add_option("--scenario", scenario_path, "a scenario file instead of the built-in scenarios/paper.yaml");
   app.add_flag("--regression", regression, "also regress forward_m and yaw_change_deg (off by default)");
   const EvaluationFlags flags(&command, true);
   if (!command.Parse(argv)) return 0;
+  RefuseOutputOverInputs("paper", "--out", out, {{"--scenario", scenario_path}});
   const auto start = std::chrono::steady_clock::now();
-  if (seeds < 1) throw std::invalid_argument("paper: --seeds must be >= 1, got " + std::to_string(seeds));
   const pipeline::Scenario scenario =
       scenario_option->count() ? pipeline::LoadScenario(scenario_path) : pipeline::EmbeddedPaperScenario();
   pipeline::EvaluateOptions options = flags.Options();

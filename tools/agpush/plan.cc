@@ -1,5 +1,6 @@
 #include "agpush/cloud_file.h"
 #include "agpush/command.h"
+#include "agpush/output_paths.h"
 #include "agpush/subcommands.h"
 
 #include "agpush/base/files.h"
@@ -29,12 +30,14 @@ int RunPlan(const std::vector<std::string>& argv) {
   const CLI::Option* model_option = app.add_option("--model", model_path, "a classification model from agpush train");
   const CLI::Option* cloud_option = app.add_option("--cloud", cloud_path, "the segmented object cloud");
   const CLI::Option* goal_option = app.add_option("--goal", goal, "the outcome wanted, one of the model's classes");
-  app.add_option("--candidates", candidates, "about this many candidate pushes (default 200)");
+  command.AddInteger("--candidates", &candidates, "about this many candidate pushes (default 200)", 1,
+                     pipeline::kMaxCandidates);
   app.add_option("--out", out, "the output folder (default plan)");
   if (!command.Parse(argv)) return 0;
   Command::Require(model_option);
   Command::Require(cloud_option);
   Command::Require(goal_option);
+  RefuseOutputOverInputs("plan", "--out", out, {{"--model", model_path}, {"--cloud", cloud_path}});
   const pipeline::PlanOptions options = pipeline::PlanOptions::ForCandidates(candidates);
   const pipeline::Model model = pipeline::LoadModel(model_path);
   const features::ObjectCloud cloud = LoadCloudToDescribe(cloud_path);

@@ -1,4 +1,5 @@
 #include "agpush/command.h"
+#include "agpush/output_paths.h"
 #include "agpush/subcommands.h"
 
 #include "agpush/base/files.h"
@@ -61,16 +62,19 @@ int RunPlanEval(const std::vector<std::string>& argv) {
   app.add_option("scenario", scenario_path, "the scenario to draw scenes from")->required();
   const CLI::Option* model_option = app.add_option("--model", model_path, "a classification model from agpush train");
   const CLI::Option* goal_option = app.add_option("--goal", goal, "one of the model's classes, or all");
-  app.add_option("--trials", options.trials, "scenes (default 100); each is planned on for every goal");
-  const CLI::Option* seed_option = app.add_option("--seed", seed, "the scenes' master seed (not the model's)");
+  command.AddInteger("--trials", &options.trials, "scenes (default 100); each is planned on for every goal", 1,
+                     pipeline::kMaxPlanEvalTrials);
+  const CLI::Option* seed_option = command.AddInteger("--seed", &seed, "the scenes' master seed (not the model's)");
   app.add_option("--object", options.objects, "only scenes of this object (repeatable)");
   app.add_flag("--allow-unseen", options.allow_unseen, "plan on objects the model was not trained on");
-  app.add_option("--candidates", candidates, "about this many candidate pushes (default 200)");
-  app.add_option("--jobs", options.jobs, "worker threads; 0 = all cores");
+  command.AddInteger("--candidates", &candidates, "about this many candidate pushes (default 200)", 1,
+                     pipeline::kMaxCandidates);
+  command.AddInteger("--jobs", &options.jobs, "worker threads; 0 = all cores", 0);
   app.add_option("--out", out, "the output folder (default plan-eval)");
   if (!command.Parse(argv)) return 0;
   Command::Require(model_option);
   Command::Require(goal_option);
+  RefuseOutputOverInputs("plan-eval", "--out", out, {{"SCENARIO", scenario_path}, {"--model", model_path}});
   if (seed_option->count()) options.seed = seed;
   if (goal != "all") options.goals = {goal};
   options.plan = pipeline::PlanOptions::ForCandidates(candidates);

@@ -1,6 +1,7 @@
 #include "agpush/cloud_file.h"
 #include "agpush/command.h"
 #include "agpush/evaluation_args.h"
+#include "agpush/output_paths.h"
 #include "agpush/subcommands.h"
 
 #include "agpush/base/csv.h"
@@ -58,6 +59,11 @@ int RunPredict(const std::vector<std::string>& argv) {
   if (cloud_option->count() && trajectory_option->count() == push_option->count()) {
     throw std::invalid_argument("predict: --cloud needs exactly one of --trajectory and --push");
   }
+  RefuseOutputOverInputs("predict", "--out", out,
+                         {{"--model", model_path},
+                          {"--dataset", dataset, InputPath::Kind::kDataset},
+                          {"--cloud", cloud_path},
+                          {"--trajectory", trajectory_path}});
   const pipeline::Model model = pipeline::LoadModel(model_path);
   pipeline::Predictions p;
   if (dataset_option->count()) {
@@ -86,10 +92,12 @@ int RunPredict(const std::vector<std::string>& argv) {
     std::cout << csv;
   }
   for (const auto& s : p.skipped) std::cerr << "agpush predict: sample " << s.index << " skipped: " << s.reason << "\n";
-  if (const auto score = pipeline::ScorePredictions(model, p)) {
+  if (const auto score = pipeline::ScorePredictions(model.header, p)) {
     std::fprintf(stderr, "agpush predict: accuracy %.4f, F1 %.4f over %zu labelled samples", score->accuracy,
                  score->macro_f1, score->scored);
-    if (score->unknown_class) std::fprintf(stderr, " (%zu more of classes the model never saw)", score->unknown_class);
+    if (score->unknown_class) {
+      std::fprintf(stderr, ", of which %zu are of classes the model never saw (counted as errors)", score->unknown_class);
+    }
     std::fprintf(stderr, "\n");
   }
   return 0;

@@ -1,4 +1,5 @@
 #include "agpush/command.h"
+#include "agpush/output_paths.h"
 #include "agpush/subcommands.h"
 
 #include "agpush/pipeline/dataset/sample_picture.h"
@@ -19,10 +20,11 @@ int RunShow(const std::vector<std::string>& argv) {
   bool sheet = false;
   pipeline::SheetOptions sheet_options;
   const CLI::Option* dir_option = command.app().add_option("DIR", dir, "the dataset folder");
-  const CLI::Option* id_option = command.app().add_option("--id", id, "the sample to draw (its index, e.g. 3)");
+  const CLI::Option* id_option = command.AddInteger("--id", &id, "the sample to draw (its index, e.g. 3)", std::int64_t{0});
   command.app().add_flag("--sheet", sheet, "draw a grid of samples per label instead");
   const CLI::Option* per_label_option =
-      command.app().add_option("--per-label", sheet_options.per_label, "samples per label on the sheet (default 8)");
+      command.AddInteger("--per-label", &sheet_options.per_label, "samples per label on the sheet (default 8)", 1,
+                         pipeline::kMaxPerLabel);
   command.app().add_option("--out", out, "the PNG to write (default show-<id>.png or sheet.png here)");
   if (!command.Parse(argv)) return 0;
   if (dir_option->count() == 0) {
@@ -32,6 +34,7 @@ int RunShow(const std::vector<std::string>& argv) {
   if (sheet == (id_option->count() > 0)) throw std::invalid_argument("show: give exactly one of --id N and --sheet");
   if (!sheet && per_label_option->count() > 0) throw std::invalid_argument("show: --per-label needs --sheet");
   if (sheet) sheet_options.Validate();
+  RefuseOutputOverInputs("show", "--out", out, {{"DIR", dir, InputPath::Kind::kDataset}});
 
   const pipeline::Dataset dataset = pipeline::ReadDataset(dir);
   const pipeline::DatasetMeta meta = pipeline::ReadDatasetMeta(dataset.layout.DatasetYaml().string());

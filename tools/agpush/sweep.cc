@@ -1,4 +1,5 @@
 #include "agpush/command.h"
+#include "agpush/output_paths.h"
 #include "agpush/subcommands.h"
 
 #include "agpush/progress.h"
@@ -19,9 +20,9 @@ int RunSweep(const std::vector<std::string>& argv) {
   bool cells = false;
   const CLI::Option* path_option = app.add_option("SWEEP", path, "the sweep YAML");
   const CLI::Option* out_option = app.add_option("--out", out, "the sweep folder");
-  const CLI::Option* jobs_option = app.add_option("--jobs", jobs, "worker threads; 0 = all cores");
-  const CLI::Option* cell_option =
-      app.add_option("--cell", cell_index, "compute only cell K (0-based) into OUT/cells/K.csv, as a Slurm array task");
+  const CLI::Option* jobs_option = command.AddInteger("--jobs", &jobs, "worker threads; 0 = all cores", 0);
+  const CLI::Option* cell_option = command.AddInteger(
+      "--cell", &cell_index, "compute only cell K (0-based) into OUT/cells/K.csv, as a Slurm array task", std::int64_t{0});
   app.add_flag("--cells", cells, "print the number of cells");
   if (!command.Parse(argv)) return 0;
   if (path_option->count() == 0) {
@@ -35,11 +36,11 @@ int RunSweep(const std::vector<std::string>& argv) {
   }
   std::optional<std::size_t> cell;
   if (cell_option->count()) {
-    if (cell_index < 0) throw std::invalid_argument("--cell must be >= 0, got " + std::to_string(cell_index));
     cell = static_cast<std::size_t>(cell_index);
   }
   if (jobs_option->count()) sweep.evaluate.cv.jobs = sweep.evaluate.features.jobs = jobs;
   Command::Require(out_option);
+  RefuseOutputOverInputs("sweep", "--out", out, {{"SWEEP", path}});
   std::unique_ptr<Progress> bar;
   const auto summary = pipeline::RunSweep(sweep, out, [&](const pipeline::SweepProgress& p) {
     if (!bar) bar = std::make_unique<Progress>("sweep " + sweep.name, "cells", p.total);

@@ -1,5 +1,6 @@
 #include "agpush/command.h"
 #include "agpush/evaluation_args.h"
+#include "agpush/output_paths.h"
 #include "agpush/subcommands.h"
 
 #include "agpush/learning/forest.h"
@@ -29,17 +30,18 @@ int RunTrain(const std::vector<std::string>& argv) {
   const CLI::Option* descriptor_option = app.add_option("--descriptor", options.descriptor, "one descriptor name");
   app.add_option("--target", options.target, "label (default) or a regression target");
   const CLI::Option* out_option = app.add_option("--out", out, "the model file to write");
-  app.add_option("--trees", options.forest.trees, "trees (default 500)");
+  command.AddInteger("--trees", &options.forest.trees, "trees (default 500)", 1, learning::kMaxTrees);
   app.add_option("--forest", forest, "agpush (default) or opencv-rtrees");
-  app.add_option("--seed", options.seed, "the forest's seed (default 1)");
+  command.AddInteger("--seed", &options.seed, "the forest's seed (default 1)");
   app.add_option("--exclude-object", options.exclude_objects, "leave this object's samples out (repeatable)");
-  app.add_option("--jobs", jobs, "worker threads; 0 = all cores");
+  command.AddInteger("--jobs", &jobs, "worker threads; 0 = all cores", 0);
   const CLI::Option* cache_option = app.add_option("--cache", cache, "feature cache folder (as evaluate)");
   app.add_flag("--no-cache", no_cache, "compute every feature, read and write no cache");
   if (!command.Parse(argv)) return 0;
   Command::Require(dataset_option);
   Command::Require(descriptor_option);
   Command::Require(out_option);
+  RefuseOutputOverInputs("train", "--out", out, {{"--dataset", dataset, InputPath::Kind::kDataset}});
   options.forest.backend = learning::ForestBackendFromString(forest);
   options.forest.threads = jobs;
   options.features.jobs = jobs;
