@@ -6,6 +6,9 @@
 
 #include "agpush/yaml/yaml_reader.h"
 
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -27,6 +30,31 @@ Eigen::Isometry3d ReadOrigin(const yaml::YamlReader& r, const YAML::Node& n, con
   return X;
 }
 
+SolidProperties ReadSolid(const yaml::YamlReader& r, const YAML::Node& n, const std::string& context) {
+  r.CheckKeys(n, {"from", "volume", "center_of_mass", "inertia_per_kg"}, context);
+  SolidProperties s;
+  s.from = r.Scalar<std::string>(r.Required(n, "from", context), context, "from");
+  if (s.from != "visual_mesh" && s.from != "collision_union") {
+    r.Fail(n["from"], context + ": from must be visual_mesh or collision_union, got '" + s.from + "'");
+  }
+  s.volume = r.Number(r.Required(n, "volume", context), context, "volume");
+  if (!(s.volume > 0)) r.Fail(n["volume"], context + ": volume must be > 0");
+  s.center_of_mass = r.Vector3(r.Required(n, "center_of_mass", context), context, "center_of_mass");
+  const YAML::Node i = r.Required(n, "inertia_per_kg", context);
+  if (!i.IsSequence() || i.size() != 6) r.Fail(i, context + ": inertia_per_kg must be [ixx, iyy, izz, ixy, ixz, iyz]");
+  double v[6];
+  for (std::size_t k = 0; k < 6; ++k) v[k] = r.Number(i[k], context, "inertia_per_kg");
+  s.inertia_per_kg << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
+  // A solid's inertia is positive definite and obeys the triangle inequality
+  // on its principal moments; anything else was edited or mistyped.
+  const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(s.inertia_per_kg).eigenvalues();
+  if (!(moments.minCoeff() > 0) || moments(2) > moments(0) + moments(1) + 1e-12 * moments(2)) {
+    r.Fail(i, context + ": inertia_per_kg is not the inertia of a solid (principal moments " + FormatG9(moments(0)) +
+                  ", " + FormatG9(moments(1)) + ", " + FormatG9(moments(2)) + ")");
+  }
+  return s;
+}
+
 std::string ResolveMesh(const yaml::YamlReader& r, const fs::path& base, const std::string& object, const std::string& field,
                         const std::string& relative) {
   if (relative.empty()) r.FailValue(object, field + " must not be empty");
@@ -45,7 +73,8 @@ ObjectSpec ReadObject(const yaml::YamlReader& r, const YAML::Node& n, const fs::
   const std::string context = "object '" + spec.name + "'";
   r.CheckKeys(n,
               {"name", "visual_mesh", "collision_mesh", "convex_pieces", "mesh_scale", "mass", "friction",
-               "restitution", "rolling_friction", "spinning_friction", "visual_origin", "collision_origin", "poses"},
+               "restitution", "rolling_friction", "spinning_friction", "visual_origin", "collision_origin", "poses",
+               "kind", "solid"},
               context);
 
   spec.visual_mesh = ResolveMesh(r, base, spec.name, "visual_mesh",
@@ -82,10 +111,19 @@ ObjectSpec ReadObject(const yaml::YamlReader& r, const YAML::Node& n, const fs::
   if (n["visual_origin"]) spec.X_OV = ReadOrigin(r, n["visual_origin"], context + " visual_origin");
   if (n["collision_origin"]) spec.X_OC = ReadOrigin(r, n["collision_origin"], context + " collision_origin");
 
+  if (n["kind"]) {
+    spec.kind = r.Scalar<std::string>(n["kind"], context, "kind");
+    const auto& kinds = ObjectKinds();
+    if (std::find(kinds.begin(), kinds.end(), spec.kind) == kinds.end()) {
+      r.Fail(n["kind"], context + ": kind '" + spec.kind + "' is not one of " + base::JoinNames(kinds));
+    }
+  }
+  if (n["solid"]) spec.solid = ReadSolid(r, n["solid"], context + " solid");
+
   const YAML::Node poses = r.Required(n, "poses", context);
   if (!poses.IsSequence() || poses.size() == 0) r.FailValue(spec.name, "poses must be a non-empty list");
   for (const auto& p : poses) {
-    r.CheckKeys(p, {"name", "rpy_deg", "can_topple"}, context + " pose");
+    r.CheckKeys(p, {"name", "rpy_deg", "can_topple", "probability", "drops", "usable", "reason"}, context + " pose");
     RestingPose pose;
     pose.name = r.Scalar<std::string>(r.Required(p, "name", context + " pose"), context, "pose name");
     if (!base::IsPlainName(pose.name)) r.FailValue(spec.name, "pose name '" + pose.name + "' must match [A-Za-z0-9_-]+");
@@ -94,12 +132,34 @@ ObjectSpec ReadObject(const yaml::YamlReader& r, const YAML::Node& n, const fs::
     const std::string pose_context = context + " pose '" + pose.name + "'";
     pose.q_OP = QuaternionFromRpy(kDegToRad * r.Vector3(r.Required(p, "rpy_deg", pose_context), pose_context, "rpy_deg"));
     pose.can_topple = r.Scalar<bool>(r.Required(p, "can_topple", pose_context), pose_context, "can_topple");
+    if (p["probability"]) {
+      pose.probability = r.Number(p["probability"], pose_context, "probability");
+      if (!(pose.probability >= 0 && pose.probability <= 1)) r.Fail(p["probability"], pose_context + ": probability must be in [0, 1]");
+    }
+    if (p["drops"]) pose.drops = r.Integer<int>(p["drops"], pose_context, "drops", 0, 1000000000);
+    if (p["usable"]) pose.usable = r.Scalar<bool>(p["usable"], pose_context, "usable");
+    if (p["reason"]) pose.reason = r.Scalar<std::string>(p["reason"], pose_context, "reason");
+    if (!pose.usable && pose.reason.empty()) r.Fail(p, pose_context + ": an unusable pose needs a reason");
     spec.poses.push_back(pose);
   }
   return spec;
 }
 
 }  // namespace
+
+const std::vector<std::string>& ObjectKinds() {
+  static const std::vector<std::string> kKinds = {"box",   "bottle", "cup",   "bowl",    "book", "tool",
+                                                  "fruit", "plate",  "cutlery", "other"};
+  return kKinds;
+}
+
+std::vector<const RestingPose*> ObjectSpec::UsablePoses() const {
+  std::vector<const RestingPose*> out;
+  for (const auto& p : poses) {
+    if (p.usable) out.push_back(&p);
+  }
+  return out;
+}
 
 Eigen::Quaterniond QuaternionFromRpy(const Eigen::Vector3d& rpy) {
   return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *

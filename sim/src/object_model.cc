@@ -119,7 +119,16 @@ ObjectModel BuildObjectModel(const ObjectSpec& spec, const ObjectMeshes& meshes,
   model.restitution = spec.restitution;
   model.rolling_friction = spec.rolling_friction;
   model.spinning_friction = spec.spinning_friction;
-  model.mass_properties = ComputeMassProperties(hulls, mass, spec.collision_mesh);
+  if (spec.solid) {
+    // The importer measured the true solid (the closed visual mesh, or the
+    // union of overlapping pieces): summing overlapping hulls would count
+    // the overlaps twice.
+    model.mass_properties.volume = spec.solid->volume * scale * scale * scale;
+    model.mass_properties.center_of_mass = scale * spec.solid->center_of_mass;
+    model.mass_properties.inertia = mass * scale * scale * spec.solid->inertia_per_kg;
+  } else {
+    model.mass_properties = ComputeMassProperties(hulls, mass, spec.collision_mesh);
+  }
   PrincipalAxes(model.mass_properties.inertia, &model.R_OB, &model.principal_inertia);
   const Eigen::Vector3d com = model.mass_properties.center_of_mass;
 

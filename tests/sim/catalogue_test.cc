@@ -197,5 +197,66 @@ TEST(Catalogue, OptionalKeysAndOrigins) {
   EXPECT_TRUE((s.FindPose("side").q_OP * Eigen::Vector3d::UnitY()).isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
 }
 
+// The keys agpush catalogue import writes: kind, the measured solid, and
+// per pose its drop statistics and whether the segmentation can see it.
+TEST(Catalogue, ImportedKeys) {
+  const std::string path = WriteCatalogue(
+      "objects:\n"
+      "  - name: cube\n"
+      "    visual_mesh: meshes/cube.obj\n"
+      "    mass: 0.2\n"
+      "    friction: 0.4\n"
+      "    kind: box\n"
+      "    solid: {from: collision_union, volume: 0.001, center_of_mass: [0.5, 0.5, 0.5],\n"
+      "            inertia_per_kg: [0.2, 0.3, 0.4, 0.01, 0, 0]}\n"
+      "    poses:\n"
+      "      - {name: rest1, rpy_deg: [0, 0, 0], can_topple: true, probability: 0.61, drops: 122}\n"
+      "      - {name: rest2, rpy_deg: [90, 0, 0], can_topple: false, probability: 0.05, drops: 10, usable: false,\n"
+      "         reason: too flat}\n");
+  const ObjectSpec s = LoadCatalogue(path).objects.at(0);
+  EXPECT_EQ(s.kind, "box");
+  ASSERT_TRUE(s.solid.has_value());
+  EXPECT_EQ(s.solid->from, "collision_union");
+  EXPECT_EQ(s.solid->volume, 0.001);
+  EXPECT_EQ(s.solid->center_of_mass, Eigen::Vector3d(0.5, 0.5, 0.5));
+  EXPECT_EQ(s.solid->inertia_per_kg(0, 1), 0.01);
+  EXPECT_EQ(s.solid->inertia_per_kg(1, 0), 0.01);
+  EXPECT_EQ(s.solid->inertia_per_kg(2, 2), 0.4);
+  EXPECT_EQ(s.poses[0].probability, 0.61);
+  EXPECT_EQ(s.poses[0].drops, 122);
+  EXPECT_TRUE(s.poses[0].usable);
+  EXPECT_FALSE(s.poses[1].usable);
+  EXPECT_EQ(s.poses[1].reason, "too flat");
+  ASSERT_EQ(s.UsablePoses().size(), 1u);
+  EXPECT_EQ(s.UsablePoses()[0]->name, "rest1");
+  // Entries without them keep the defaults.
+  const ObjectSpec& book = LoadCatalogue(test::SourcePath("assets/objects.yaml")).Find("book");
+  EXPECT_EQ(book.kind, "");
+  EXPECT_FALSE(book.solid.has_value());
+  EXPECT_EQ(book.poses[0].probability, -1);
+  EXPECT_TRUE(book.poses[0].usable);
+}
+
+TEST(Catalogue, BadImportedKeysNameTheField) {
+  const std::string head = "objects:\n  - name: cube\n    visual_mesh: meshes/cube.obj\n    mass: 0.2\n    friction: 0.4\n";
+  const std::string pose = "    poses: [{name: a, rpy_deg: [0, 0, 0], can_topple: true}]\n";
+  std::string path = WriteCatalogue(head + "    kind: spaceship\n" + pose);
+  EXPECT_EQ(ErrorOf(path), path + ":6: object 'cube': kind 'spaceship' is not one of box, bottle, cup, bowl, book, tool, "
+                                  "fruit, plate, cutlery, other");
+  path = WriteCatalogue(head + "    poses: [{name: a, rpy_deg: [0, 0, 0], can_topple: true, usable: false}]\n");
+  EXPECT_EQ(ErrorOf(path), path + ":6: object 'cube' pose 'a': an unusable pose needs a reason");
+  path = WriteCatalogue(head + "    poses: [{name: a, rpy_deg: [0, 0, 0], can_topple: true, usable: false, reason: x}]\n");
+  EXPECT_TRUE(LoadCatalogue(path).objects.at(0).UsablePoses().empty());  // listed, never sampled
+  path = WriteCatalogue(head + "    poses: [{name: a, rpy_deg: [0, 0, 0], can_topple: true, probability: 1.5}]\n");
+  EXPECT_EQ(ErrorOf(path), path + ":6: object 'cube' pose 'a': probability must be in [0, 1]");
+  path = WriteCatalogue(head + "    solid: {from: visual_mesh, volume: 0.001, center_of_mass: [0, 0, 0], "
+                               "inertia_per_kg: [0.1, 0.1, 0.3, 0, 0, 0]}\n" + pose);
+  EXPECT_EQ(ErrorOf(path), path + ":6: object 'cube' solid: inertia_per_kg is not the inertia of a solid (principal "
+                                  "moments 0.1, 0.1, 0.3)");
+  path = WriteCatalogue(head + "    solid: {from: hulls, volume: 0.001, center_of_mass: [0, 0, 0], "
+                               "inertia_per_kg: [0.1, 0.1, 0.1, 0, 0, 0]}\n" + pose);
+  EXPECT_EQ(ErrorOf(path), path + ":6: object 'cube' solid: from must be visual_mesh or collision_union, got 'hulls'");
+}
+
 }  // namespace
 }  // namespace agpush::sim

@@ -168,5 +168,24 @@ TEST(ObjectModel, AnyAssimpFormatWorksTheSame) {
   EXPECT_TRUE(from_stl.principal_inertia.isApprox(from_obj.principal_inertia, 1e-9));
 }
 
+// A measured solid replaces the hulls' mass properties, scaled like them.
+TEST(ObjectModel, AMeasuredSolidGivesTheMassProperties) {
+  ObjectSpec spec = Repo().Find("book");
+  SolidProperties solid;
+  solid.from = "collision_union";
+  solid.volume = 0.001;
+  solid.center_of_mass = Eigen::Vector3d(0.01, 0, 0.02);
+  solid.inertia_per_kg = Eigen::Vector3d(0.003, 0.002, 0.004).asDiagonal();
+  spec.solid = solid;
+  const ObjectModel m = BuildObjectModel(spec, 0.5, 2.0);
+  EXPECT_DOUBLE_EQ(m.mass_properties.volume, 0.001 / 8);
+  EXPECT_TRUE(m.mass_properties.center_of_mass.isApprox(Eigen::Vector3d(0.005, 0, 0.01)));
+  // Inertia scales with mass and the square of the scale.
+  EXPECT_DOUBLE_EQ(m.principal_inertia.x(), 2.0 * 0.25 * 0.003);
+  EXPECT_DOUBLE_EQ(m.principal_inertia.z(), 2.0 * 0.25 * 0.004);
+  // Frame O sits at that centre of mass.
+  EXPECT_NEAR(m.visual.Min().z(), -0.01, 1e-8);
+}
+
 }  // namespace
 }  // namespace agpush::sim

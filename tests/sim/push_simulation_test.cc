@@ -296,7 +296,9 @@ ObjectModel Rocker() {
   spec.friction = 0.5;
   spec.restitution = 0.1;
   spec.rolling_friction = 0.001;
-  spec.poses = {RestingPose{"rocking", Eigen::Quaterniond::Identity(), true}};
+  RestingPose rocking;
+  rocking.name = "rocking";
+  spec.poses = {rocking};
   ObjectMeshes meshes;
   meshes.collision_parts = {mesh};
   meshes.visual = mesh;

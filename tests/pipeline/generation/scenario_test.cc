@@ -1,10 +1,12 @@
 #include "agpush/pipeline/generation/scenario.h"
 
+#include "agpush/base/files.h"
 #include "support/expect_throws_message.h"
 #include "support/test_data.h"
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <set>
 
 #include <algorithm>
@@ -260,6 +262,23 @@ TEST(Scenario, BadFilesAreErrorsNamingLineAndKey) {
             "(and may add roll); translate is missing");
   EXPECT_THROW_MESSAGE(LoadScenario("/nonexistent/scenario.yaml"), std::runtime_error,
                        "/nonexistent/scenario.yaml: no such scenario file");
+}
+
+// A pose the catalogue marks unusable (the segmentation cannot see it) is
+// never sampled: naming it is an error with the catalogue's reason.
+TEST(Scenario, UnusablePosesAreRefusedWithTheirReason) {
+  const std::string dir = test::MakeScratchDir();
+  std::filesystem::copy_file(test::SourcePath("assets/meshes/book.obj"), dir + "/book.obj");
+  base::WriteFileAtomically(dir + "/objects.yaml",
+                            "objects:\n  - name: slab\n    visual_mesh: book.obj\n    mass: 0.5\n    friction: 0.3\n"
+                            "    poses:\n      - {name: flat, rpy_deg: [0, 0, 0], can_topple: false}\n"
+                            "      - {name: edge, rpy_deg: [90, 0, 0], can_topple: true, usable: false, reason: rocks}\n");
+  const std::string header = "name: t\ncatalogue: " + dir + "/objects.yaml\n";
+  EXPECT_THROW_MESSAGE(ParseScenario(header + "samples:\n  - {object: slab, pose: edge, pushes: {centre: 1}}\n", "t.yaml", "/"),
+                       std::invalid_argument,
+                       "t.yaml:4: samples[0]: object 'slab': pose 'edge' is marked unusable in the catalogue (rocks)");
+  const Scenario ok = ParseScenario(header + "samples:\n  - {object: slab, pose: flat, pushes: {centre: 1}}\n", "t.yaml", "/");
+  EXPECT_EQ(ok.samples.at(0).pose, "flat");
 }
 
 }  // namespace

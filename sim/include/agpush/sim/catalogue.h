@@ -23,13 +23,26 @@
 ///     spinning_friction: 0.0           # Bullet spinning friction [m], >= 0, default 0
 ///     visual_origin: {xyz: [0, 0, 0], rpy: [0, 0, 0]}     # URDF convention: metres, radians
 ///     collision_origin: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
+///     kind: cup                        # optional: box, bottle, cup, bowl, book, tool, fruit, plate, cutlery, other
+///     solid:                           # optional: mass properties of the true solid (agpush catalogue import)
+///       from: visual_mesh              # visual_mesh (closed) or collision_union (voxels of the overlapping pieces)
+///       volume: 2.1e-4                 # [m^3] at mesh_scale
+///       center_of_mass: [0, 0, 0.04]   # in the catalogue frame [m]
+///       inertia_per_kg: [ixx, iyy, izz, ixy, ixz, iyz]   # about the centre of mass, catalogue axes [m^2]
 ///     poses:                           # at least one
 ///       - {name: upright, rpy_deg: [0, 0, 0], can_topple: true}
+///       # found by physics (optional): the share of random drops that ended
+///       # in it, how many, and whether the segmentation can see it
+///       - {name: rest2, rpy_deg: [90, 0, 0], can_topple: true, probability: 0.31, drops: 62,
+///          usable: false, reason: "0.9 cm tall: under the segmentation's 1.5 cm above the table"}
 /// ```
+/// Without `solid`, mass properties come from the collision hulls (their
+/// union when the pieces do not overlap, as for every hand-made entry).
 /// `rpy` follows URDF: R = Rz(yaw) Ry(pitch) Rx(roll), fixed axes.
 
 #include <Eigen/Geometry>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,7 +55,27 @@ struct RestingPose {
   /// the start yaw about +z is applied after it.
   Eigen::Quaterniond q_OP = Eigen::Quaterniond::Identity();
   bool can_topple = true;  ///< whether pushes in this pose can topple the object (Table I: the book never does)
+  /// Found by physics: the raw share of random drops that settled here (not
+  /// renormalised), and how many; negative / 0 when the catalogue says none.
+  double probability = -1;
+  int drops = 0;
+  /// A pose the segmentation cannot see (too flat, too few points) is listed
+  /// but never sampled; `reason` says why.
+  bool usable = true;
+  std::string reason;
 };
+
+/// Mass properties per kilogram of the solid an importer measured (see the
+/// file comment): scaled by mass and scale when a model is built.
+struct SolidProperties {
+  std::string from;  ///< "visual_mesh" or "collision_union"
+  double volume = 0;                                          ///< [m^3] at mesh_scale, scale 1
+  Eigen::Vector3d center_of_mass = Eigen::Vector3d::Zero();   ///< catalogue frame [m]
+  Eigen::Matrix3d inertia_per_kg = Eigen::Matrix3d::Zero();   ///< about the centre of mass [m^2]
+};
+
+/// The object kinds of the catalogue's optional `kind` key.
+const std::vector<std::string>& ObjectKinds();
 
 struct ObjectSpec {
   std::string name;
@@ -64,6 +97,13 @@ struct ObjectSpec {
   Eigen::Isometry3d X_OV = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d X_OC = Eigen::Isometry3d::Identity();
   std::vector<RestingPose> poses;  ///< at least one
+  std::string kind;                ///< one of ObjectKinds(), or empty
+  std::optional<SolidProperties> solid;  ///< absent: mass properties from the collision hulls
+
+  /// The poses a scenario may sample (usable), in catalogue order; empty for
+  /// an object the segmentation cannot see in any pose (it stays listed,
+  /// with the reasons, and scenarios cannot use it).
+  std::vector<const RestingPose*> UsablePoses() const;
 
   /// Throws std::invalid_argument "object 'x': unknown pose 'p' (known: a, b)".
   const RestingPose& FindPose(const std::string& pose_name) const;

@@ -119,10 +119,14 @@ void ReadDistractors(const YamlReader& r, const YAML::Node& n, const std::string
     d->objects.clear();
     for (const YAML::Node& o : n["objects"]) {
       d->objects.push_back(r.Scalar<std::string>(o, context, "objects"));
+      const sim::ObjectSpec* spec = nullptr;
       try {
-        catalogue.Find(d->objects.back());
+        spec = &catalogue.Find(d->objects.back());
       } catch (const std::invalid_argument& e) {
         r.Fail(o, context + ": " + e.what());
+      }
+      if (spec->UsablePoses().empty()) {
+        r.Fail(o, context + ": object '" + spec->name + "' has no usable pose in the catalogue");
       }
     }
   }
@@ -144,11 +148,17 @@ void ReadOverrides(const YamlReader& r, const YAML::Node& n, const std::string& 
 
 const sim::RestingPose& CheckObjectPose(const YamlReader& r, const YAML::Node& at, const sim::Catalogue& catalogue,
                                         const std::string& object, const std::string& pose, const std::string& context) {
+  const sim::RestingPose* found = nullptr;
   try {
-    return catalogue.Find(object).FindPose(pose);
+    found = &catalogue.Find(object).FindPose(pose);
   } catch (const std::invalid_argument& e) {
     r.Fail(at, context + ": " + e.what());
   }
+  if (!found->usable) {
+    r.Fail(at, context + ": object '" + object + "': pose '" + pose + "' is marked unusable in the catalogue (" +
+                   found->reason + ")");
+  }
+  return *found;
 }
 
 sim::PushCategory ReadCategory(const YamlReader& r, const YAML::Node& key, const std::string& context) {
@@ -548,7 +558,7 @@ SampleSetup SampleSetupFor(const Scenario& s, const sim::Catalogue& catalogue, s
     for (int k = 0; k < n; ++k) {
       sim::DistractorDraw draw;
       draw.object = d.objects[std::uniform_int_distribution<std::size_t>(0, d.objects.size() - 1)(clutter_rng)];
-      draw.pose = catalogue.Find(draw.object).poses.front().name;
+      draw.pose = catalogue.Find(draw.object).UsablePoses().front()->name;
       draw.side = static_cast<sim::DistractorSide>(std::uniform_int_distribution<int>(0, 2)(clutter_rng));
       draw.gap = Draw(clutter_rng, d.gap);
       draw.yaw_deg = Uniform(clutter_rng, -180, 180);
