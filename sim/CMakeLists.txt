@@ -18,7 +18,9 @@ agpush_add_library(sim SOURCES
   src/push_monitor.cc
   src/clutter.cc
   src/push_simulation.cc
+  src/resting_poses.cc
   src/segmentation.cc
+  src/solid.cc
   src/table_frame.cc
   src/table_surface.cc
 )

@@ -5,7 +5,9 @@
 #include <assimp/scene.h>
 
 #include <filesystem>
+#include <map>
 #include <stdexcept>
+#include <tuple>
 
 namespace agpush::sim {
 namespace {
@@ -74,6 +76,34 @@ TriangleMesh MergeMeshes(const std::vector<TriangleMesh>& parts) {
 
 TriangleMesh LoadMesh(const std::string& path, const MeshLoadOptions& options) {
   return MergeMeshes(LoadMeshParts(path, options));
+}
+
+TriangleMesh WeldVertices(const TriangleMesh& mesh) {
+  // Position groups first, then output vertices in the order kept triangles
+  // first use them.
+  std::map<std::tuple<double, double, double>, int> groups;
+  std::vector<int> group(mesh.vertices.size());
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const auto& v = mesh.vertices[i];
+    group[i] = groups.emplace(std::make_tuple(v.x(), v.y(), v.z()), static_cast<int>(groups.size())).first->second;
+  }
+  std::vector<int> output(groups.size(), -1);
+  TriangleMesh out;
+  for (const auto& t : mesh.triangles) {
+    const std::array<int, 3> g{group[t[0]], group[t[1]], group[t[2]]};
+    if (g[0] == g[1] || g[1] == g[2] || g[2] == g[0]) continue;
+    std::array<int, 3> w{};
+    for (std::size_t c = 0; c < 3; ++c) {
+      int& o = output[static_cast<std::size_t>(g[c])];
+      if (o < 0) {
+        o = static_cast<int>(out.vertices.size());
+        out.vertices.push_back(mesh.vertices[static_cast<std::size_t>(t[c])]);
+      }
+      w[c] = o;
+    }
+    out.triangles.push_back(w);
+  }
+  return out;
 }
 
 }  // namespace agpush::sim

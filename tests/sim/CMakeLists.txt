@@ -1,6 +1,6 @@
 foreach(name mesh labels mass_properties catalogue object_model physics_world push_simulation camera
              primitive_meshes depth_renderer depth_noise projector_shadows back_projection euclidean_clustering
-             segmentation table_surface clutter)
+             segmentation table_surface clutter solid resting_poses)
   agpush_add_test(${name} LIBS agpush::sim)
 endforeach()
 # libpng and zlib read agpush's own PNGs independently of its encoder.

@@ -49,5 +49,19 @@ TEST(Mesh, MissingAndCorruptFilesNameTheFile) {
   EXPECT_THROW_MESSAGE(LoadMesh(path), std::exception, ::testing::StartsWith(path + ": "));
 }
 
+TEST(WeldVertices, JoinsEqualPositionsAndDropsCollapsedTriangles) {
+  TriangleMesh m;
+  // Two triangles of a square split along their shared edge, as a texture
+  // seam leaves them, and one collapsed triangle.
+  m.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 0}, {5, 5, 5}};
+  m.triangles = {{0, 1, 2}, {3, 4, 5}, {0, 5, 1}};
+  const TriangleMesh w = WeldVertices(m);
+  ASSERT_EQ(w.vertices.size(), 4u);
+  EXPECT_EQ(w.vertices[3], Eigen::Vector3d(0, 1, 0));
+  ASSERT_EQ(w.triangles.size(), 2u);
+  EXPECT_EQ(w.triangles[0], (std::array<int, 3>{0, 1, 2}));
+  EXPECT_EQ(w.triangles[1], (std::array<int, 3>{2, 3, 0}));
+}
+
 }  // namespace
 }  // namespace agpush::sim

@@ -37,4 +37,9 @@ TriangleMesh LoadMesh(const std::string& path, const MeshLoadOptions& options = 
 /// Merges parts into one mesh (vertices concatenated, indices offset).
 TriangleMesh MergeMeshes(const std::vector<TriangleMesh>& parts);
 
+/// The mesh with vertices at equal positions joined (scans split them along
+/// texture seams), unused ones dropped and triangles that collapse (two
+/// equal corners) removed; vertices in first-use order.
+TriangleMesh WeldVertices(const TriangleMesh& mesh);
+
 }  // namespace agpush::sim
