@@ -53,6 +53,12 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # The deflate library of agpush's own depth PNG writer (sim/png_encoder.h):
 # 3-4x zlib's speed at the same size, which libpng cannot use.
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+# URDF import (agpush catalogue import): urdfdom parses, console_bridge is
+# where it reports, which agpush redirects into its own errors.
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+pkg_check_modules(CONSOLE_BRIDGE REQUIRED IMPORTED_TARGET console_bridge)
+# Simplifies scanned visual meshes for the committed catalogue (mesh_files.h).
+find_package(meshoptimizer REQUIRED)
 find_package(AgpushOpenCV REQUIRED COMPONENTS core imgproc imgcodecs ml)  # imgcodecs: tests and benchmarks only
 
 add_subdirectory(tools/base)

@@ -1,6 +1,7 @@
 foreach(name sweep version)
   agpush_add_test(${name} LIBS agpush::pipeline agpush_pipeline_test_support)
 endforeach()
+add_subdirectory(catalogue)
 add_subdirectory(dataset)
 add_subdirectory(evaluation)
 add_subdirectory(generation)

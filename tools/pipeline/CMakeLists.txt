@@ -8,6 +8,10 @@ set(AGPUSH_SCENARIOS_DIR ${PROJECT_SOURCE_DIR}/scenarios)
 configure_file(src/generation/embedded_scenarios.cc.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cc @ONLY)
 
 agpush_add_library(pipeline SOURCES
+  src/catalogue/catalogue_check.cc
+  src/catalogue/catalogue_import.cc
+  src/catalogue/mesh_files.cc
+  src/catalogue/urdf_object.cc
   src/dataset/consistency.cc
   src/dataset/inspect.cc
   src/dataset/layout.cc
@@ -44,7 +48,7 @@ agpush_add_library(pipeline SOURCES
   ${CMAKE_CURRENT_BINARY_DIR}/git_describe.cc
 )
 target_link_libraries(agpush_pipeline PUBLIC agpush::base agpush::features agpush::sim agpush::learning
-  PRIVATE agpush::yaml agpush_opencv::imgproc agpush_opencv::core)
+  PRIVATE agpush::yaml agpush_opencv::imgproc agpush_opencv::core PkgConfig::URDFDOM PkgConfig::CONSOLE_BRIDGE meshoptimizer::meshoptimizer)
 # Scenarios default to agpush's own object catalogue.
 target_compile_definitions(agpush_pipeline PRIVATE AGPUSH_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 
