@@ -5,6 +5,7 @@ endif()
 
 # The CLI: main.cc dispatches to one thin file per subcommand.
 add_library(agpush_cli STATIC
+  agpush/catalogue.cc
   agpush/cloud_file.cc
   agpush/command.cc
   agpush/output_paths.cc

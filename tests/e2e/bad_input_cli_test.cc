@@ -479,5 +479,33 @@ TEST(BadInput, UnusableCacheIsAWarning) {
   EXPECT_EQ(test::FirstDifference(dir + "/plain", dir + "/out", {"results.csv", "report.md"}), "");
 }
 
+// catalogue import: an object that cannot be imported is skipped with its
+// reason naming the file; with none imported the command fails and an
+// earlier catalogue stays as it was.
+TEST(BadInput, CatalogueImportOfBadUrdfs) {
+  const std::string dir = test::MakeScratchDir();
+  fs::create_directories(dir + "/empty");
+  ExpectError("catalogue import " + dir + "/empty --out " + dir + "/c.yaml",
+              dir + "/empty: no *.urdf file in the folder or its subfolders");
+  fs::create_directories(dir + "/in/junk");
+  base::WriteFileAtomically(dir + "/in/junk/model.urdf", "not XML");
+  fs::create_directories(dir + "/in/ghost");
+  base::WriteFileAtomically(dir + "/in/ghost/model.urdf",
+                            "<robot name=\"model.urdf\"><link name=\"l\"><visual><geometry><mesh filename=\"gone.obj\"/>"
+                            "</geometry></visual></link></robot>\n");
+  fs::create_directories(dir + "/in/bare");
+  base::WriteFileAtomically(dir + "/in/bare/model.urdf", "<robot name=\"model.urdf\"><link name=\"l\"/></robot>\n");
+  base::WriteFileAtomically(dir + "/c.yaml", "an earlier catalogue\n");
+  const auto r = RunCommand(Agpush("catalogue import " + dir + "/in --out " + dir + "/c.yaml"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("agpush: error: catalogue import: no object imported (3 skipped)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("skipped junk: " + dir + "/in/junk/model.urdf: not a URDF (urdfdom: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("skipped ghost: " + dir + "/in/ghost/model.urdf: no usable mesh: gone.obj is missing"),
+            std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("skipped bare: " + dir + "/in/bare/model.urdf: no link with a mesh (1 links)"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(Bytes(dir + "/c.yaml"), "an earlier catalogue\n");
+}
+
 }  // namespace
 }  // namespace agpush

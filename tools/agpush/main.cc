@@ -22,6 +22,7 @@ const char* kUsage =
     "  inspect    validate a dataset and print its object x label matrix\n"
     "  show       draw one sample (depth, cloud, push, path) or a sheet of samples per label\n"
     "  import-real  bring recorded Kinect pushes into the dataset layout\n"
+    "  catalogue  import URDF objects as catalogue entries (mass, resting poses by physics)\n"
     "  describe   compute descriptors of an object cloud and a push\n"
     "  evaluate   random-forest evaluation of descriptors on a dataset\n"
     "  sweep      a grid of evaluations (octree depth, noise, dataset size, ...)\n"
@@ -77,6 +78,7 @@ void KeepLargeBlocks() {
 int main(int argc, char** argv) {
   KeepLargeBlocks();
   const std::map<std::string, std::function<int(const std::vector<std::string>&)>> commands = {
+      {"catalogue", agpush::cli::RunCatalogue},
       {"compare", agpush::cli::RunCompare},
       {"describe", agpush::cli::RunDescribe},
       {"evaluate", agpush::cli::RunEvaluate},

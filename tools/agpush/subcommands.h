@@ -24,6 +24,7 @@ struct GenerateRequest {
 /// Throws std::invalid_argument naming the flag.
 std::optional<GenerateRequest> ParseGenerateArgs(const std::vector<std::string>& args);
 
+int RunCatalogue(const std::vector<std::string>& args);
 int RunCompare(const std::vector<std::string>& args);
 int RunDescribe(const std::vector<std::string>& args);
 int RunEvaluate(const std::vector<std::string>& args);
