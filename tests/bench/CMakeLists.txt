@@ -41,3 +41,9 @@ if(ISAL_FOUND)
   target_link_libraries(png_bench PRIVATE PkgConfig::ISAL)
   target_compile_definitions(png_bench PRIVATE AGPUSH_BENCH_HAVE_ISAL)
 endif()
+
+# Every usable pose of an imported catalogue: placed, seen, pushed, and its
+# simplified mesh against the full one (README, "Household objects").
+add_executable(catalogue_check catalogue_check.cc)
+agpush_set_target_defaults(catalogue_check)
+target_link_libraries(catalogue_check PRIVATE agpush::pipeline)
