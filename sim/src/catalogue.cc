@@ -2,6 +2,7 @@
 #include "agpush/base/names.h"
 
 #include "agpush/base/files.h"
+#include "agpush/sim/primitive_meshes.h"
 #include "agpush/base/numbers.h"
 
 #include "agpush/yaml/yaml_reader.h"
@@ -55,6 +56,61 @@ SolidProperties ReadSolid(const yaml::YamlReader& r, const YAML::Node& n, const 
   return s;
 }
 
+std::array<double, 2> ReadRange(const yaml::YamlReader& r, const YAML::Node& n, const std::string& context,
+                                const std::string& what) {
+  if (!n || !n.IsSequence() || n.size() != 2) r.Fail(n ? n : YAML::Node(), context + ": " + what + " must be [lo, hi]");
+  const std::array<double, 2> range{r.Number(n[0], context, what), r.Number(n[1], context, what)};
+  if (!(range[0] > 0 && range[0] <= range[1])) {
+    r.Fail(n, context + ": " + what + " must have 0 < lo <= hi, got [" + FormatG9(range[0]) + ", " + FormatG9(range[1]) + "]");
+  }
+  return range;
+}
+
+RestingPose ShapePose(const std::string& name, const Eigen::Vector3d& rpy_deg, bool can_topple) {
+  RestingPose p;
+  p.name = name;
+  p.q_OP = QuaternionFromRpy(kDegToRad * rpy_deg);
+  p.can_topple = can_topple;
+  return p;
+}
+
+// A procedural entry: its shape and density ranges, friction and the
+// optional material keys; poses follow from the shape.
+ObjectSpec ReadProcedural(const yaml::YamlReader& r, const YAML::Node& n, ObjectSpec spec, const std::string& context) {
+  for (const char* key : {"visual_mesh", "collision_mesh", "convex_pieces", "mesh_scale", "mass", "poses", "solid",
+                          "visual_origin", "collision_origin"}) {
+    if (n[key]) r.Fail(n[key], context + ": a procedural object has no " + key + " (its shape gives it)");
+  }
+  const std::string where = context + " procedural";
+  const YAML::Node p = n["procedural"];
+  r.CheckKeys(p, {"box", "cylinder", "density"}, where);
+  ProceduralShape shape;
+  if (p["box"] && !p["cylinder"]) {
+    r.CheckKeys(p["box"], {"x", "y", "z"}, where + " box");
+    shape.kind = ProceduralShape::Kind::kBox;
+    int a = 0;
+    for (const char* axis : {"x", "y", "z"}) shape.ranges[a++] = ReadRange(r, r.Required(p["box"], axis, where), where, axis);
+    spec.poses = {ShapePose("z_up", {0, 0, 0}, true), ShapePose("y_up", {90, 0, 0}, true),
+                  ShapePose("x_up", {0, -90, 0}, true)};
+  } else if (p["cylinder"] && !p["box"]) {
+    r.CheckKeys(p["cylinder"], {"radius", "height"}, where + " cylinder");
+    shape.kind = ProceduralShape::Kind::kCylinder;
+    shape.ranges[0] = ReadRange(r, r.Required(p["cylinder"], "radius", where), where, "radius");
+    shape.ranges[1] = ReadRange(r, r.Required(p["cylinder"], "height", where), where, "height");
+    spec.poses = {ShapePose("upright", {0, 0, 0}, true), ShapePose("lying", {0, 90, 0}, false)};
+  } else {
+    r.Fail(p, where + ": give exactly one of box and cylinder");
+  }
+  shape.density = ReadRange(r, r.Required(p, "density", where), where, "density");
+  spec.procedural = shape;
+  spec.friction = r.Number(r.Required(n, "friction", context), context, "friction");
+  if (!(spec.friction >= 0)) r.FailValue(spec.name, "friction must be >= 0, got " + FormatG9(spec.friction));
+  if (n["restitution"]) spec.restitution = r.Number(n["restitution"], context, "restitution");
+  if (n["rolling_friction"]) spec.rolling_friction = r.Number(n["rolling_friction"], context, "rolling_friction");
+  if (n["spinning_friction"]) spec.spinning_friction = r.Number(n["spinning_friction"], context, "spinning_friction");
+  return spec;
+}
+
 std::string ResolveMesh(const yaml::YamlReader& r, const fs::path& base, const std::string& object, const std::string& field,
                         const std::string& relative) {
   if (relative.empty()) r.FailValue(object, field + " must not be empty");
@@ -74,9 +130,17 @@ ObjectSpec ReadObject(const yaml::YamlReader& r, const YAML::Node& n, const fs::
   r.CheckKeys(n,
               {"name", "visual_mesh", "collision_mesh", "convex_pieces", "mesh_scale", "mass", "friction",
                "restitution", "rolling_friction", "spinning_friction", "visual_origin", "collision_origin", "poses",
-               "kind", "solid"},
+               "kind", "solid", "procedural"},
               context);
 
+  if (n["kind"]) {
+    spec.kind = r.Scalar<std::string>(n["kind"], context, "kind");
+    const auto& kinds = ObjectKinds();
+    if (std::find(kinds.begin(), kinds.end(), spec.kind) == kinds.end()) {
+      r.Fail(n["kind"], context + ": kind '" + spec.kind + "' is not one of " + base::JoinNames(kinds));
+    }
+  }
+  if (n["procedural"]) return ReadProcedural(r, n, std::move(spec), context);
   spec.visual_mesh = ResolveMesh(r, base, spec.name, "visual_mesh",
                                  r.Scalar<std::string>(r.Required(n, "visual_mesh", context), context, "visual_mesh"));
   spec.collision_mesh = n["collision_mesh"]
@@ -111,13 +175,6 @@ ObjectSpec ReadObject(const yaml::YamlReader& r, const YAML::Node& n, const fs::
   if (n["visual_origin"]) spec.X_OV = ReadOrigin(r, n["visual_origin"], context + " visual_origin");
   if (n["collision_origin"]) spec.X_OC = ReadOrigin(r, n["collision_origin"], context + " collision_origin");
 
-  if (n["kind"]) {
-    spec.kind = r.Scalar<std::string>(n["kind"], context, "kind");
-    const auto& kinds = ObjectKinds();
-    if (std::find(kinds.begin(), kinds.end(), spec.kind) == kinds.end()) {
-      r.Fail(n["kind"], context + ": kind '" + spec.kind + "' is not one of " + base::JoinNames(kinds));
-    }
-  }
   if (n["solid"]) spec.solid = ReadSolid(r, n["solid"], context + " solid");
 
   const YAML::Node poses = r.Required(n, "poses", context);
@@ -146,6 +203,17 @@ ObjectSpec ReadObject(const yaml::YamlReader& r, const YAML::Node& n, const fs::
 }
 
 }  // namespace
+
+TriangleMesh ProceduralShape::Mesh(const Eigen::Vector3d& dims) const {
+  TriangleMesh mesh = kind == Kind::kBox ? MakeBoxMesh(dims) : MakeCylinderMesh(dims.x(), dims.y());
+  const double half_height = kind == Kind::kBox ? dims.z() / 2 : dims.y() / 2;
+  for (auto& v : mesh.vertices) v.z() += half_height;
+  return mesh;
+}
+
+double ProceduralShape::Volume(const Eigen::Vector3d& dims) const {
+  return kind == Kind::kBox ? dims.prod() : 3.14159265358979323846 * dims.x() * dims.x() * dims.y();
+}
 
 const std::vector<std::string>& ObjectKinds() {
   static const std::vector<std::string> kKinds = {"box",   "bottle", "cup",   "bowl",    "book", "tool",

@@ -258,5 +258,44 @@ TEST(Catalogue, BadImportedKeysNameTheField) {
   EXPECT_EQ(ErrorOf(path), path + ":6: object 'cube' solid: from must be visual_mesh or collision_union, got 'hulls'");
 }
 
+TEST(Catalogue, ProceduralShapes) {
+  const std::string path = WriteCatalogue(
+      "objects:\n"
+      "  - name: box\n"
+      "    procedural: {box: {x: [0.04, 0.25], y: [0.05, 0.2], z: [0.1, 0.1]}, density: [150, 800]}\n"
+      "    friction: 0.4\n"
+      "  - name: can\n"
+      "    procedural: {cylinder: {radius: [0.02, 0.06], height: [0.04, 0.25]}, density: [300, 300]}\n"
+      "    friction: 0.5\n");
+  const Catalogue c = LoadCatalogue(path);
+  const ObjectSpec& box = c.Find("box");
+  ASSERT_TRUE(box.procedural.has_value());
+  EXPECT_EQ(box.procedural->kind, ProceduralShape::Kind::kBox);
+  EXPECT_EQ(box.procedural->ranges[1][0], 0.05);
+  EXPECT_EQ(box.procedural->density[1], 800);
+  ASSERT_EQ(box.poses.size(), 3u);
+  // y_up stands the box on a y face, x_up on an x face.
+  EXPECT_TRUE((box.FindPose("y_up").q_OP * Eigen::Vector3d::UnitY()).isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
+  EXPECT_TRUE((box.FindPose("x_up").q_OP * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
+  EXPECT_EQ(box.procedural->Volume({0.1, 0.2, 0.3}), 0.1 * 0.2 * 0.3);
+  const TriangleMesh mesh = box.procedural->Mesh({0.1, 0.2, 0.3});
+  EXPECT_TRUE(mesh.Min().isApprox(Eigen::Vector3d(-0.05, -0.1, 0)));  // base centre at the origin
+  const ObjectSpec& can = c.Find("can");
+  EXPECT_EQ(can.procedural->kind, ProceduralShape::Kind::kCylinder);
+  EXPECT_EQ(can.poses[0].name, "upright");
+  EXPECT_EQ(can.poses[1].name, "lying");
+  EXPECT_NEAR(can.procedural->Volume({0.03, 0.1, 0}), kPi * 0.03 * 0.03 * 0.1, 1e-15);
+
+  const std::string head = "objects:\n  - name: p\n    friction: 0.4\n";
+  std::string bad = WriteCatalogue(head + "    procedural: {box: {x: [0.1, 0.2], y: [0.1, 0.2], z: [0.1, 0.2]}, "
+                                          "cylinder: {radius: [0.1, 0.1], height: [0.1, 0.1]}, density: [1, 2]}\n");
+  EXPECT_EQ(ErrorOf(bad), bad + ":4: object 'p' procedural: give exactly one of box and cylinder");
+  bad = WriteCatalogue(head + "    procedural: {box: {x: [0.2, 0.1], y: [0.1, 0.2], z: [0.1, 0.2]}, density: [1, 2]}\n");
+  EXPECT_EQ(ErrorOf(bad), bad + ":4: object 'p' procedural: x must have 0 < lo <= hi, got [0.2, 0.1]");
+  bad = WriteCatalogue(head + "    visual_mesh: meshes/cube.obj\n"
+                              "    procedural: {box: {x: [0.1, 0.2], y: [0.1, 0.2], z: [0.1, 0.2]}, density: [1, 2]}\n");
+  EXPECT_EQ(ErrorOf(bad), bad + ":4: object 'p': a procedural object has no visual_mesh (its shape gives it)");
+}
+
 }  // namespace
 }  // namespace agpush::sim

@@ -40,7 +40,11 @@
 /// union when the pieces do not overlap, as for every hand-made entry).
 /// `rpy` follows URDF: R = Rz(yaw) Ry(pitch) Rx(roll), fixed axes.
 
+#include "agpush/sim/mesh.h"
+
 #include <Eigen/Geometry>
+
+#include <array>
 
 #include <optional>
 #include <string>
@@ -74,6 +78,35 @@ struct SolidProperties {
   Eigen::Matrix3d inertia_per_kg = Eigen::Matrix3d::Zero();   ///< about the centre of mass [m^2]
 };
 
+/// A box or cylinder whose size is drawn per sample (from the sample's own
+/// seed stream, pipeline/generation/scenario.h) instead of read from a mesh:
+///
+/// ```yaml
+///   - name: random_box
+///     procedural: {box: {x: [0.04, 0.25], y: [0.04, 0.25], z: [0.04, 0.25]}, density: [150, 800]}
+///     friction: 0.4
+///   - name: random_cylinder
+///     procedural: {cylinder: {radius: [0.02, 0.06], height: [0.04, 0.25]}, density: [150, 800]}
+///     friction: 0.4
+/// ```
+/// No mesh, mass or poses are given: the mass is the drawn density times
+/// the drawn volume, and the poses are the shape's: a box on each of its
+/// three face pairs (`z_up`, `y_up`, `x_up`), a cylinder `upright` and
+/// `lying`.
+struct ProceduralShape {
+  enum class Kind { kBox, kCylinder };
+  Kind kind = Kind::kBox;
+  /// [lo, hi] per dimension [m]: box x, y, z; cylinder radius, height (the
+  /// third unused).
+  std::array<std::array<double, 2>, 3> ranges{};
+  std::array<double, 2> density{0, 0};  ///< [kg/m^3]
+
+  /// The mesh of dimensions `dims` (box x y z, or cylinder radius height),
+  /// its base centre at the origin, +z up, as the catalogue's meshes.
+  TriangleMesh Mesh(const Eigen::Vector3d& dims) const;
+  double Volume(const Eigen::Vector3d& dims) const;
+};
+
 /// The object kinds of the catalogue's optional `kind` key.
 const std::vector<std::string>& ObjectKinds();
 
@@ -98,6 +131,9 @@ struct ObjectSpec {
   Eigen::Isometry3d X_OC = Eigen::Isometry3d::Identity();
   std::vector<RestingPose> poses;  ///< at least one
   std::string kind;                ///< one of ObjectKinds(), or empty
+  /// A shape drawn per sample: then visual_mesh and collision_mesh are empty
+  /// and `mass` is 0 (SampleSetupFor draws both).
+  std::optional<ProceduralShape> procedural;
   std::optional<SolidProperties> solid;  ///< absent: mass properties from the collision hulls
 
   /// The poses a scenario may sample (usable), in catalogue order; empty for
