@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -211,6 +212,44 @@ TEST(GenerateCli, ResumeRefusesAnotherPngLevel) {
             std::string::npos)
       << r.err;
   EXPECT_EQ(base::ReadTextFile(dir + "/dataset.yaml", "dataset"), meta);
+}
+
+// Procedural boxes and cylinders: the dimensions come from each sample's own
+// stream, so 1 and 2 jobs and two shards merged give the same bytes, and
+// samples.csv gains the dimension columns only here.
+TEST(GenerateCli, ProceduralShapesAreDeterministicAndRecordTheirSize) {
+  const std::string dir = test::MakeScratchDir();
+  const std::string generate = test::AgpushExecutable() + " generate " + test::SourcePath("scenarios/procedural.yaml") +
+                               " --count 6 --no-depth --out ";
+  ASSERT_EQ(RunCommand(generate + dir + "/one --jobs 1").exit_code, 0);
+  ASSERT_EQ(RunCommand(generate + dir + "/two --jobs 2").exit_code, 0);
+  EXPECT_EQ(test::FirstDifference(dir + "/one", dir + "/two", kTimestamped), "");
+  ASSERT_EQ(RunCommand(generate + dir + "/s0 --shard 0/2").exit_code, 0);
+  ASSERT_EQ(RunCommand(generate + dir + "/s1 --shard 1/2").exit_code, 0);
+  ASSERT_EQ(RunCommand(test::AgpushExecutable() + " merge " + dir + "/merged " + dir + "/s0 " + dir + "/s1").exit_code, 0);
+  EXPECT_EQ(test::FirstDifference(dir + "/one", dir + "/merged", kTimestamped), "");
+  const auto rows = pipeline::ReadSamplesCsv(dir + "/one/samples.csv");
+  ASSERT_EQ(rows.size(), 6u);
+  for (const auto& row : rows) {
+    SCOPED_TRACE(row.object);
+    if (row.object == "random_box") {
+      for (double d : {row.dim_x, row.dim_y, row.dim_z}) {
+        EXPECT_GE(d, 0.04);
+        EXPECT_LE(d, 0.25);
+      }
+      // Mass is the drawn density (150-800 kg/m^3) times the drawn volume.
+      const double density = row.mass / (row.dim_x * row.dim_y * row.dim_z);
+      EXPECT_GE(density, 150);
+      EXPECT_LE(density, 800);
+    } else {
+      EXPECT_GE(row.dim_x, 0.02);
+      EXPECT_LE(row.dim_x, 0.06);
+      EXPECT_TRUE(std::isnan(row.dim_z));
+    }
+  }
+  EXPECT_EQ(RunCommand(test::AgpushExecutable() + " inspect " + dir + "/one").exit_code, 0);
+  // Every other dataset keeps its header.
+  EXPECT_EQ(base::ReadTextFile(Reference() + "/samples.csv", "samples").find("dim_x"), std::string::npos);
 }
 
 }  // namespace

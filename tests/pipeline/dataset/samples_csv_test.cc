@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace agpush::pipeline {
 namespace {
 
@@ -76,7 +78,7 @@ TEST(SamplesCsv, BadRowsNameTheColumn) {
     return std::string();
   };
   std::string good = FormatSampleRow(Valid());
-  EXPECT_EQ(error("1,2,3"), "samples.csv:3: expected 28 columns, got 3");
+  EXPECT_EQ(error("1,2,3"), "samples.csv:3: expected 28 (or 31 with dimensions) columns, got 3");
   std::string bad_mass = good;
   bad_mass.replace(bad_mass.find(",0.5,0.4,"), 9, ",heavy,0.4,");
   EXPECT_EQ(error(bad_mass), "samples.csv:3: mass: 'heavy' is not a finite number");
@@ -85,6 +87,27 @@ TEST(SamplesCsv, BadRowsNameTheColumn) {
   EXPECT_EQ(error(bad_label), "samples.csv:3: label: 'spin' is not a label");
   std::string no_reason = FormatSampleRow(SampleRow{});
   EXPECT_EQ(error(no_reason), "samples.csv:3: reason: an invalid row needs a reason");
+}
+
+// Datasets of procedural objects add the drawn size; the columns round-trip
+// and a cylinder's empty third stays empty.
+TEST(SamplesCsv, DimensionColumnsRoundTrip) {
+  EXPECT_EQ(SamplesCsvHeader(true), SamplesCsvHeader() + ",dim_x,dim_y,dim_z");
+  SampleRow row;
+  row.index = 4;
+  row.object = "random_cylinder";
+  row.pose = "upright";
+  row.reason = sim::InvalidReason::kNoEffect;
+  row.dim_x = 0.031;
+  row.dim_y = 0.125;
+  const std::string line = FormatSampleRow(row, true);
+  EXPECT_EQ(line.substr(line.size() - 13), ",0.031,0.125,");
+  EXPECT_EQ(FormatSampleRow(row).find("0.031"), std::string::npos);  // no columns without the flag
+  const SampleRow back = ParseSampleRow(line, "samples.csv:2");
+  EXPECT_EQ(back.dim_x, 0.031);
+  EXPECT_EQ(back.dim_y, 0.125);
+  EXPECT_TRUE(std::isnan(back.dim_z));
+  EXPECT_TRUE(std::isnan(ParseSampleRow(FormatSampleRow(row), "samples.csv:2").dim_x));
 }
 
 }  // namespace

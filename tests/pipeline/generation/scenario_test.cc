@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -279,6 +280,38 @@ TEST(Scenario, UnusablePosesAreRefusedWithTheirReason) {
                        "t.yaml:4: samples[0]: object 'slab': pose 'edge' is marked unusable in the catalogue (rocks)");
   const Scenario ok = ParseScenario(header + "samples:\n  - {object: slab, pose: flat, pushes: {centre: 1}}\n", "t.yaml", "/");
   EXPECT_EQ(ok.samples.at(0).pose, "flat");
+}
+
+// A procedural object's size and density come from the sample's own stream
+// and cover their ranges; everything else is drawn as for a mesh object.
+TEST(Scenario, ProceduralDimensionsCoverTheirRanges) {
+  const Scenario s = LoadScenario(test::SourcePath("scenarios/procedural.yaml"));
+  const sim::Catalogue catalogue = sim::LoadCatalogue(s.catalogue);
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1), hi = Eigen::Vector3d::Zero();
+  for (std::int64_t i = 0; i < 300; ++i) {
+    const SampleSetup a = SampleSetupFor(s, catalogue, i);
+    ASSERT_TRUE(a.dims.has_value());
+    // It depends on (scenario, seed, i) only (a cylinder's NaN third aside).
+    const Eigen::Vector3d again = *SampleSetupFor(s, catalogue, i).dims;
+    EXPECT_EQ(again.head<2>(), a.dims->head<2>());
+    EXPECT_TRUE(again.z() == a.dims->z() || (std::isnan(again.z()) && std::isnan(a.dims->z())));
+    if (a.object != "random_box") {
+      EXPECT_TRUE(std::isnan(a.dims->z()));
+      continue;
+    }
+    lo = lo.cwiseMin(*a.dims);
+    hi = hi.cwiseMax(*a.dims);
+    const double density = a.mass / a.dims->prod();
+    EXPECT_GE(density, 150);
+    EXPECT_LE(density, 800);
+  }
+  EXPECT_LT(lo.maxCoeff(), 0.05);  // about 200 boxes: each side comes within 1 cm of its bounds
+  EXPECT_GT(hi.minCoeff(), 0.24);
+  EXPECT_GE(lo.minCoeff(), 0.04);
+  EXPECT_LE(hi.maxCoeff(), 0.25);
+  EXPECT_TRUE(UsesProceduralObjects(s, catalogue));
+  EXPECT_FALSE(UsesProceduralObjects(LoadScenario(test::SourcePath("scenarios/random.yaml")),
+                                     sim::LoadCatalogue(test::SourcePath("assets/objects.yaml"))));
 }
 
 }  // namespace

@@ -49,7 +49,7 @@ class Simulator {
     out["status"] = sim::ToString(row.status);
     out["reason"] = row.valid() ? std::string() : sim::ToString(row.reason);
     out["label"] = sim::ToString(row.label);
-    out["row"] = pipeline::FormatSampleRow(row);
+    out["row"] = pipeline::FormatSampleRow(row, pipeline::UsesProceduralObjects(scenario_, *catalogue_));
     py::dict motion;
     motion["displacement"] = py::make_tuple(row.disp_x, row.disp_y, row.disp_z);
     motion["yaw_change_deg"] = row.yaw_change_deg;

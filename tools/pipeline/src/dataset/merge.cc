@@ -18,6 +18,7 @@ namespace {
 struct Shard {
   DatasetLayout layout;
   DatasetMeta meta;
+  std::string header;               ///< with or without the dimension columns (procedural objects)
   std::vector<std::string> lines;  ///< raw samples.csv rows: merged verbatim
   std::vector<std::int64_t> ids;
 };
@@ -33,7 +34,10 @@ Shard ReadShard(const std::string& dir) {
   }
   std::istringstream in(base::ReadTextFile(s.layout.SamplesCsv().string(), "samples"));
   std::string line;
-  if (!std::getline(in, line) || line != SamplesCsvHeader()) throw std::invalid_argument("merge: " + dir + "/samples.csv: bad header");
+  if (!std::getline(in, line) || (line != SamplesCsvHeader() && line != SamplesCsvHeader(true))) {
+    throw std::invalid_argument("merge: " + dir + "/samples.csv: bad header");
+  }
+  s.header = line;
   int n = 1;
   while (std::getline(in, line)) {
     ++n;
@@ -162,7 +166,8 @@ MergeSummary MergeDatasets(const std::string& out_dir, const std::vector<std::st
   const DatasetLayout out{out_dir};
   MergeSummary summary;
   summary.shards = static_cast<int>(shards.size());
-  std::string csv = SamplesCsvHeader() + "\n";
+  // Shards of one dataset (the same scenario hash) share the header.
+  std::string csv = shards.front().header + "\n";
   for (std::int64_t id = 0; id < first.count; ++id) {
     const Shard& s = *shard_of[static_cast<std::size_t>(id)];
     csv += *line_of[static_cast<std::size_t>(id)] + "\n";

@@ -34,7 +34,7 @@ double ParseOptional(const std::string& text, const std::string& what) {
 
 }  // namespace
 
-const std::string& SamplesCsvHeader() {
+const std::string& SamplesCsvHeader(bool dimensions) {
   static const std::string kHeader =
       "id,object,pose,push_category,label,status,reason,seed,"
       "start_x,start_y,start_yaw_deg,scale,mass,friction,"
@@ -42,7 +42,8 @@ const std::string& SamplesCsvHeader() {
       "push_dx,push_dy,push_dz,"
       "disp_x,disp_y,disp_z,yaw_change_deg,tilt_deg,travel_m,"
       "points,distractors";
-  return kHeader;
+  static const std::string kWithDimensions = kHeader + ",dim_x,dim_y,dim_z";
+  return dimensions ? kWithDimensions : kHeader;
 }
 
 namespace {
@@ -56,10 +57,11 @@ const std::string& HeaderWithoutDistractors() {
 // What is wrong with a header that is neither the current one nor the one
 // without distractors, by column name.
 std::string HeaderProblem(const std::string& line) {
-  const std::vector<std::string> expected = base::SplitCsvLine(SamplesCsvHeader());
   const std::vector<std::string> found = base::SplitCsvLine(line);
+  const bool dimensions = std::find(found.begin(), found.end(), "dim_x") != found.end();
+  const std::vector<std::string> expected = base::SplitCsvLine(SamplesCsvHeader(dimensions));
   for (const auto& name : expected) {
-    if (name != expected.back() && std::find(found.begin(), found.end(), name) == found.end()) {
+    if (name != "distractors" && std::find(found.begin(), found.end(), name) == found.end()) {
       return "missing column '" + name + "'";
     }
   }
@@ -76,7 +78,7 @@ std::string HeaderProblem(const std::string& line) {
 
 }  // namespace
 
-std::string FormatSampleRow(const SampleRow& r) {
+std::string FormatSampleRow(const SampleRow& r, bool dimensions) {
   std::ostringstream o;
   char id[16];
   std::snprintf(id, sizeof(id), "%08lld", static_cast<long long>(r.index));
@@ -91,14 +93,18 @@ std::string FormatSampleRow(const SampleRow& r) {
   }
   o << ',' << r.points << ',';
   if (r.distractors >= 0) o << r.distractors;
+  if (dimensions) o << ',' << Num(r.dim_x) << ',' << Num(r.dim_y) << ',' << Num(r.dim_z);
   return o.str();
 }
 
 SampleRow ParseSampleRow(const std::string& line, const std::string& where) {
-  static const std::vector<std::string> kColumns = base::SplitCsvLine(SamplesCsvHeader());
+  static const std::vector<std::string> kColumns = base::SplitCsvLine(SamplesCsvHeader(true));
   const std::vector<std::string> f = base::SplitCsvLine(line);
-  if (f.size() != kColumns.size() && f.size() != kColumns.size() - 1) {  // without distractors: an older dataset
-    throw std::invalid_argument(where + ": expected " + std::to_string(kColumns.size()) + " columns, got " +
+  // 28 columns, 27 without distractors (an older dataset), or 31 with the
+  // dimensions of procedural objects.
+  if (f.size() != kColumns.size() && f.size() != kColumns.size() - 3 && f.size() != kColumns.size() - 4) {
+    throw std::invalid_argument(where + ": expected " + std::to_string(kColumns.size() - 3) + " (or " +
+                                std::to_string(kColumns.size()) + " with dimensions) columns, got " +
                                 std::to_string(f.size()));
   }
   auto what = [&](std::size_t c) { return where + ": " + kColumns[c]; };
@@ -122,6 +128,11 @@ SampleRow ParseSampleRow(const std::string& line, const std::string& where) {
     r.distractors = base::ParseInt64(f[27], what(27));
     if (r.distractors < 0) throw std::invalid_argument(what(27) + ": must be >= 0, got " + f[27]);
   }
+  if (f.size() == kColumns.size()) {
+    r.dim_x = ParseOptional(f[28], what(28));
+    r.dim_y = ParseOptional(f[29], what(29));
+    r.dim_z = ParseOptional(f[30], what(30));
+  }
   const bool valid = r.valid(), unknown = r.label == sim::Label::kUnknown, none = r.reason == sim::InvalidReason::kNone;
   if (valid && unknown) throw std::invalid_argument(what(4) + ": a valid row needs a label");
   if (!valid && !unknown) throw std::invalid_argument(what(4) + ": an invalid row has label unknown");
@@ -134,7 +145,7 @@ std::vector<SampleRow> ReadSamplesCsv(const std::string& path) {
   std::istringstream in(base::ReadTextFile(path, "samples"));
   std::string line;
   if (!std::getline(in, line)) throw std::invalid_argument(path + ":1: empty file, expected a samples.csv header");
-  if (line != SamplesCsvHeader() && line != HeaderWithoutDistractors()) {
+  if (line != SamplesCsvHeader() && line != SamplesCsvHeader(true) && line != HeaderWithoutDistractors()) {
     throw std::invalid_argument(path + ":1: not a samples.csv header: " + HeaderProblem(line));
   }
   std::vector<SampleRow> rows;

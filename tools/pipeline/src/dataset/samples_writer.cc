@@ -27,8 +27,8 @@ std::runtime_error WriteError(const fs::path& path, int err) {
 
 }  // namespace
 
-SamplesWriter::SamplesWriter(const DatasetLayout& layout, const IndexSequence& sequence)
-    : layout_(layout), sequence_(sequence), file_(nullptr, &std::fclose) {
+SamplesWriter::SamplesWriter(const DatasetLayout& layout, const IndexSequence& sequence, bool dimensions)
+    : layout_(layout), sequence_(sequence), dimensions_(dimensions), file_(nullptr, &std::fclose) {
   const fs::path csv = layout_.SamplesCsv();
   std::error_code ec;
   fs::create_directories(layout_.PendingDir(), ec);
@@ -42,13 +42,13 @@ SamplesWriter::SamplesWriter(const DatasetLayout& layout, const IndexSequence& s
   const std::size_t keep = last_newline == std::string::npos ? 0 : last_newline + 1;
   if (keep < text.size() || text.empty()) {
     text.resize(keep);
-    if (text.empty()) text = SamplesCsvHeader() + "\n";
+    if (text.empty()) text = SamplesCsvHeader(dimensions_) + "\n";
     base::WriteFileAtomically(csv.string(), text);
   }
   std::istringstream in(text);
   std::string line;
   std::getline(in, line);
-  if (line != SamplesCsvHeader()) throw std::runtime_error(csv.string() + ":1: not a samples.csv header");
+  if (line != SamplesCsvHeader(dimensions_)) throw std::runtime_error(csv.string() + ":1: not a samples.csv header");
   int line_no = 1;
   while (std::getline(in, line)) {
     ++line_no;
@@ -110,7 +110,7 @@ std::size_t SamplesWriter::waiting() const {
 void SamplesWriter::Complete(const SampleRow& row) {
   const std::int64_t pos = sequence_.PositionOf(row.index);
   if (pos < 0) throw std::invalid_argument("sample " + SampleId(row.index) + " is not in this dataset's id sequence");
-  const std::string line = FormatSampleRow(row);
+  const std::string line = FormatSampleRow(row, dimensions_);
   base::WriteFileAtomically(layout_.Pending(row.index).string(), line + "\n");
   std::lock_guard<std::mutex> lock(mutex_);
   buffer_[pos] = line;

@@ -289,7 +289,7 @@ GenerateSummary GenerateDataset(const Scenario& scenario_in, const GenerateOptio
   CheckOrWriteMeta(c.layout, meta);
 
   const IndexSequence sequence = ShardSequence(options, total);
-  SamplesWriter writer(c.layout, sequence);
+  SamplesWriter writer(c.layout, sequence, UsesProceduralObjects(*c.scenario, catalogue));
   if (writer.next_position() < sequence.count) RemoveStaleTemporaries(c.layout, sequence.at(writer.next_position()));
   GenerateSummary summary;
   summary.progress.total = sequence.count;

@@ -2,7 +2,9 @@
 
 #include "agpush/base/numbers.h"
 
+#include <cstdio>
 #include <limits>
+#include <stdexcept>
 
 namespace agpush::pipeline {
 
@@ -36,10 +38,28 @@ std::shared_ptr<const T> ModelCache::Once(Slots<T>& slots, const std::string& ke
   return slot.get();
 }
 
-std::shared_ptr<const sim::ObjectModel> ModelCache::Get(const std::string& object, double scale, double mass) {
-  const std::string key = object + "|" + base::FormatG9(scale) + "|" + base::FormatG9(mass);
+std::shared_ptr<const sim::ObjectModel> ModelCache::Get(const std::string& object, double scale, double mass,
+                                                        const std::optional<Eigen::Vector3d>& dims) {
+  const sim::ObjectSpec& spec = catalogue_.Find(object);
+  if (spec.procedural.has_value() != dims.has_value()) {
+    throw std::invalid_argument("object '" + object + "': " +
+                                (dims ? "dimensions given for an object with meshes" : "a procedural object needs its dimensions"));
+  }
+  // %.17g: every drawn size is its own model (FormatG9 would merge sizes a
+  // nanometre apart into one, whichever came first).
+  std::string key = object + "|" + base::FormatG9(scale) + "|" + base::FormatG9(mass);
+  if (dims) {
+    char buf[96];
+    std::snprintf(buf, sizeof(buf), "|%.17g,%.17g,%.17g", dims->x(), dims->y(), dims->z());
+    key += buf;
+  }
   return Once<sim::ObjectModel>(models_, key, kMaxModels, [&] {
-    const sim::ObjectSpec& spec = catalogue_.Find(object);
+    if (dims) {
+      sim::ObjectMeshes made;
+      made.visual = spec.procedural->Mesh(*dims);
+      made.collision_parts = {made.visual};
+      return sim::BuildObjectModel(spec, made, scale, mass);
+    }
     const std::shared_ptr<const sim::ObjectMeshes> meshes = Meshes(spec);
     return sim::BuildObjectModel(spec, *meshes, scale, mass);
   });

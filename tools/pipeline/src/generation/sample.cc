@@ -66,6 +66,11 @@ SampleRow RowOf(const SampleSetup& setup, std::int64_t index, const sim::PushOut
   row.start_yaw_deg = setup.push.start_yaw_deg;
   row.scale = setup.scale;
   row.mass = setup.mass;
+  if (setup.dims) {
+    row.dim_x = setup.dims->x();
+    row.dim_y = setup.dims->y();
+    row.dim_z = setup.dims->z();  // NaN, an empty field, for a cylinder
+  }
   row.friction = setup.friction;
   row.distractors = static_cast<std::int64_t>(setup.distractors.size());
   if (outcome.has_contact) {
@@ -94,7 +99,7 @@ SimulatedSample SimulateSample(const Scenario& scenario, const sim::Catalogue& c
   GenerateProfile* profile = profile_out ? profile_out : &unused;
   Stopwatch watch;
   const SampleSetup setup = SampleSetupFor(scenario, catalogue, index);
-  const auto model = models->Get(setup.object, setup.scale, setup.mass);
+  const auto model = models->Get(setup.object, setup.scale, setup.mass, setup.dims);
   const PlacedDistractors distractors = models->Distractors(*model, setup.push, setup.distractors);
   watch.Lap(&profile->setup);
   sim::PushOutcome outcome = sim::SimulatePush(*model, setup.push, scene.sim, distractors.placed);

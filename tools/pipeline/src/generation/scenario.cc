@@ -7,6 +7,7 @@
 #include "agpush/pipeline/generation/seeds.h"
 #include "agpush/yaml/yaml_reader.h"
 
+#include <limits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -128,6 +129,7 @@ void ReadDistractors(const YamlReader& r, const YAML::Node& n, const std::string
       if (spec->UsablePoses().empty()) {
         r.Fail(o, context + ": object '" + spec->name + "' has no usable pose in the catalogue");
       }
+      if (spec->procedural) r.Fail(o, context + ": object '" + spec->name + "' is procedural; distractors have meshes");
     }
   }
   if (n["gap"]) {
@@ -488,6 +490,18 @@ SceneSettings SceneSettingsFor(const Scenario& scenario) {
   return c;
 }
 
+bool UsesProceduralObjects(const Scenario& s, const sim::Catalogue& catalogue) {
+  std::vector<std::string> objects;
+  for (const auto& g : s.samples) objects.push_back(g.object);
+  if (s.mixture) {
+    for (const auto& o : s.mixture->objects) objects.push_back(o.object);
+  }
+  for (const auto& o : objects) {
+    if (catalogue.Find(o).procedural) return true;
+  }
+  return false;
+}
+
 SampleSetup SampleSetupFor(const Scenario& s, const sim::Catalogue& catalogue, std::int64_t index) {
   if (index < 0 || (!s.mixture && index >= s.count())) {
     throw std::invalid_argument("sample " + std::to_string(index) + " is outside scenario '" + s.name + "' (" +
@@ -534,7 +548,20 @@ SampleSetup SampleSetupFor(const Scenario& s, const sim::Catalogue& catalogue, s
   p.distance_past_contact = Draw(rng, ranges->push.distance_past_contact);
   p.approach_distance = ranges->push.approach_distance;
   out.scale = Draw(rng, ranges->randomisation.scale);
-  out.mass = spec.mass * Draw(rng, ranges->randomisation.mass);
+  const double mass_factor = Draw(rng, ranges->randomisation.mass);
+  out.mass = spec.mass * mass_factor;
+  if (spec.procedural) {
+    // Its own stream: the draws above are those of a catalogue object.
+    std::mt19937_64 shape_rng(SubSeed(out.seed, kProceduralStream));
+    const sim::ProceduralShape& shape = *spec.procedural;
+    // A cylinder's third dimension is NaN: an empty samples.csv field.
+    Eigen::Vector3d dims = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+    const int n = shape.kind == sim::ProceduralShape::Kind::kBox ? 3 : 2;
+    for (int a = 0; a < n; ++a) dims[a] = Uniform(shape_rng, shape.ranges[a][0], shape.ranges[a][1]);
+    const double density = Uniform(shape_rng, shape.density[0], shape.density[1]);
+    out.dims = dims;
+    out.mass = density * shape.Volume(dims) * mass_factor;
+  }
   out.friction = spec.friction * Draw(rng, ranges->randomisation.friction);
   p.friction = out.friction;
   p.tracker.position_stddev = ranges->push.tracker_jitter;

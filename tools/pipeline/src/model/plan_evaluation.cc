@@ -100,7 +100,7 @@ PlanEvalTrial RunTrial(const TrialContext& c, int t, std::int64_t scene, ModelCa
   trial.scene = scene;
   const SampleSetup setup = SampleSetupFor(*c.scenario, *c.catalogue, scene);
   trial.object = setup.object;
-  const auto object = models->Get(setup.object, setup.scale, setup.mass);
+  const auto object = models->Get(setup.object, setup.scale, setup.mass, setup.dims);
   const PlacedDistractors distractors = models->Distractors(*object, setup.push, setup.distractors);
   const sim::SettledObject settled = sim::SettleObject(*object, setup.push, c.scene.sim, distractors.placed);
   if (settled.reason != sim::InvalidReason::kNone) {

@@ -53,15 +53,21 @@ struct SampleRow {
   double yaw_change_deg = kMissing, tilt_deg = kMissing, travel_m = kMissing;
   std::int64_t points = 0;
   std::int64_t distractors = -1;  ///< -1: not known (an empty field)
+  /// A procedural object's drawn size [m]: box x, y, z; cylinder radius,
+  /// height and an empty third. Columns only in datasets that use
+  /// procedural objects, so every other dataset keeps its bytes.
+  double dim_x = kMissing, dim_y = kMissing, dim_z = kMissing;
 
   bool valid() const { return status == sim::SampleStatus::kValid; }
 };
 
-/// The header line (no newline).
-const std::string& SamplesCsvHeader();
+/// The header line (no newline); with `dimensions`, the dim_x, dim_y, dim_z
+/// columns of a dataset of procedural objects follow.
+const std::string& SamplesCsvHeader(bool dimensions = false);
 
-/// One row as a CSV line (no newline).
-std::string FormatSampleRow(const SampleRow& row);
+/// One row as a CSV line (no newline), with the dimension columns when the
+/// dataset has them.
+std::string FormatSampleRow(const SampleRow& row, bool dimensions = false);
 
 /// Parses one line; `where` (e.g. "DIR/samples.csv:17") prefixes errors,
 /// which are std::invalid_argument naming the column.

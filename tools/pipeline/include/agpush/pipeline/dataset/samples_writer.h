@@ -42,7 +42,9 @@ class SamplesWriter {
   /// Opens (creating, or recovering) DIR/samples.csv for `sequence`. Throws
   /// std::runtime_error naming the file when it cannot be written or when it
   /// holds rows that are not a prefix of the sequence.
-  SamplesWriter(const DatasetLayout& layout, const IndexSequence& sequence);
+  /// `dimensions`: the dataset's rows carry the dim_x, dim_y, dim_z columns
+  /// (a scenario with procedural objects).
+  SamplesWriter(const DatasetLayout& layout, const IndexSequence& sequence, bool dimensions = false);
   ~SamplesWriter();
   SamplesWriter(const SamplesWriter&) = delete;
   SamplesWriter& operator=(const SamplesWriter&) = delete;
@@ -62,6 +64,7 @@ class SamplesWriter {
 
   DatasetLayout layout_;
   IndexSequence sequence_;
+  bool dimensions_ = false;
   mutable std::mutex mutex_;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file_;
   std::int64_t next_ = 0;                   ///< next sequence position to append

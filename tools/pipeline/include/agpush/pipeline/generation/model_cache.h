@@ -12,6 +12,7 @@
 #include <functional>
 #include <future>
 #include <map>
+#include <optional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -36,8 +37,11 @@ class ModelCache {
  public:
   explicit ModelCache(const sim::Catalogue& catalogue) : catalogue_(catalogue) {}
 
-  /// Throws what sim::LoadObjectMeshes and sim::BuildObjectModel throw.
-  std::shared_ptr<const sim::ObjectModel> Get(const std::string& object, double scale, double mass);
+  /// Throws what sim::LoadObjectMeshes and sim::BuildObjectModel throw. A
+  /// procedural object needs its drawn `dims` (SampleSetup::dims), which are
+  /// part of the key; its mesh is made, not loaded.
+  std::shared_ptr<const sim::ObjectModel> Get(const std::string& object, double scale, double mass,
+                                              const std::optional<Eigen::Vector3d>& dims = std::nullopt);
 
   /// The draws placed around `object` (sim::PlaceDistractors), each model at
   /// catalogue scale and mass.

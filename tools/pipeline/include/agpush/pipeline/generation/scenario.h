@@ -207,11 +207,18 @@ struct SampleSetup {
   std::string object, pose;
   sim::PushSetup push;
   double scale = 1, mass = 0, friction = 0;
+  /// A procedural object's drawn dimensions (box x y z, or cylinder radius
+  /// height NaN) [m], from its own stream (kProceduralStream); none otherwise.
+  std::optional<Eigen::Vector3d> dims;
   std::uint64_t depth_noise_seed = 0;
   /// Drawn from their own stream (kDistractorStream), so that a scenario
   /// without them draws everything else as before.
   std::vector<sim::DistractorDraw> distractors;
 };
+
+/// Whether the scenario samples a procedural object (then samples.csv has
+/// the dimension columns).
+bool UsesProceduralObjects(const Scenario& scenario, const sim::Catalogue& catalogue);
 
 /// Throws std::invalid_argument when index is outside [0, count()) for an
 /// explicit arrangement (a mixture has no upper bound).

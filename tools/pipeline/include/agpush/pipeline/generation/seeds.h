@@ -31,5 +31,6 @@ constexpr std::uint64_t kDepthNoiseStream = 3;  ///< depth noise of the rendered
 constexpr std::uint64_t kRandomLineStream = 4;  ///< the `random` category's line (offset, height, direction)
 constexpr std::uint64_t kDistractorStream = 6;  ///< clutter: how many, which, where
 constexpr std::uint64_t kPlanRandomStream = 5;  ///< plan-eval: the random baseline's candidate (then + goal index)
+constexpr std::uint64_t kProceduralStream = 7;  ///< a procedural object's dimensions and density
 
 }  // namespace agpush::pipeline
