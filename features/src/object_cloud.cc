@@ -71,35 +71,39 @@ ObjectCloud MakeObjectCloud(const pcl::PointCloud<pcl::PointXYZ>& points, const 
   return cloud;
 }
 
-void WriteCloudPcdAtomically(const std::string& path, const pcl::PointCloud<pcl::PointXYZ>& cloud) {
-  std::ostringstream tmp_name;
-  tmp_name << path << ".tmp." << ::getpid() << "." << std::this_thread::get_id();
-  const std::string tmp = tmp_name.str();
-  if (pcl::io::savePCDFileBinaryCompressed(tmp, cloud) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot write PCD");
+std::string EncodeCloudPcd(const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::string& what) {
+  pcl::PCLPointCloud2 blob;
+  pcl::toPCLPointCloud2(cloud, blob);
+  std::ostringstream out(std::ios::binary);
+  pcl::PCDWriter writer;
+  if (writer.writeBinaryCompressed(out, blob, cloud.sensor_origin_, cloud.sensor_orientation_) != 0) {
+    throw std::runtime_error(what + ": cannot encode the cloud as PCD");
   }
-  base::NoteFileWrite();
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot write: " + std::strerror(err));
-  }
-  base::NoteFileWrite();
+  return out.str();
 }
 
-ObjectCloud LoadObjectCloud(const std::string& pcd_path) {
+void WriteCloudPcdAtomically(const std::string& path, const pcl::PointCloud<pcl::PointXYZ>& cloud) {
+  base::WriteFileAtomically(path, EncodeCloudPcd(cloud, path));
+}
+
+ObjectCloud ParseObjectCloud(const std::string& bytes, const std::string& source) {
   pcl::PCLPointCloud2 blob;
   Eigen::Vector4f origin;
   Eigen::Quaternionf orientation;
-  ReadPcdFile(pcd_path, &blob, &origin, &orientation);
-  ValidateViewpoint(origin, orientation, pcd_path);
+  ParsePcd(bytes, source, &blob, &origin, &orientation);
+  ValidateViewpoint(origin, orientation, source);
   pcl::PointCloud<pcl::PointXYZ> points;
   pcl::fromPCLPointCloud2(blob, points);
   ObjectCloud cloud = MakeObjectCloud(points, ViewpointToPose(origin, orientation));
-  ValidateObjectCloud(cloud, pcd_path);
-  cloud.source = pcd_path;
+  ValidateObjectCloud(cloud, source);
+  cloud.source = source;
   return cloud;
+}
+
+ObjectCloud LoadObjectCloud(const std::string& pcd_path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(pcd_path, ec)) throw std::runtime_error(pcd_path + ": no such PCD file");
+  return ParseObjectCloud(base::ReadTextFile(pcd_path, "PCD"), pcd_path);
 }
 
 }  // namespace agpush::features

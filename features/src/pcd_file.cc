@@ -162,18 +162,34 @@ PcdLayout CheckPcdHeader(const std::string& bytes, const std::string& path) {
   return layout;
 }
 
+void ParsePcd(const std::string& bytes, const std::string& source, pcl::PCLPointCloud2* blob, Eigen::Vector4f* origin,
+              Eigen::Quaternionf* orientation) {
+  CheckPcdHeader(bytes, source);
+  // PCL's in-memory entry points (what PCDReader::read does after mapping a
+  // file), so that a tar member is read without a temporary file.
+  std::istringstream in(bytes, std::ios::binary);
+  pcl::PCDReader reader;
+  int version = 0, data_type = 0;
+  unsigned int data_index = 0;
+  if (reader.readHeader(in, *blob, *origin, *orientation, version, data_type, data_index) < 0) {
+    throw std::runtime_error(source + ": not a readable PCD file");
+  }
+  // As PCDReader::read does for a file: the ascii body from data_index on.
+  in.clear();
+  in.seekg(data_index);
+  const int body = data_type == 0 ? reader.readBodyASCII(in, *blob, version)
+                                  : reader.readBodyBinary(reinterpret_cast<const unsigned char*>(bytes.data()), *blob,
+                                                          version, data_type == 2, data_index);
+  if (body < 0) throw std::runtime_error(source + ": not a readable PCD file");
+  // pcl::fromPCLPointCloud2 takes &points[0] of an empty cloud (UBSan).
+  if (blob->width * blob->height == 0 || blob->data.empty()) throw std::invalid_argument(source + ": the cloud is empty");
+}
+
 void ReadPcdFile(const std::string& path, pcl::PCLPointCloud2* blob, Eigen::Vector4f* origin,
                  Eigen::Quaternionf* orientation) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw std::runtime_error(path + ": no such PCD file");
-  CheckPcdHeader(base::ReadTextFile(path, "PCD"), path);
-  int version = 0;
-  pcl::PCDReader reader;
-  if (reader.read(path, *blob, *origin, *orientation, version) < 0) {
-    throw std::runtime_error(path + ": not a readable PCD file");
-  }
-  // pcl::fromPCLPointCloud2 takes &points[0] of an empty cloud (UBSan).
-  if (blob->width * blob->height == 0 || blob->data.empty()) throw std::invalid_argument(path + ": the cloud is empty");
+  ParsePcd(base::ReadTextFile(path, "PCD"), path, blob, origin, orientation);
 }
 
 }  // namespace agpush::features

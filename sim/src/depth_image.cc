@@ -86,35 +86,42 @@ std::vector<std::uint16_t> DepthMillimetres(const DepthImage& image, const std::
   return mm;
 }
 
-void WriteDepthPngMillimetres(const std::string& path, const std::uint16_t* mm, int width, int height,
-                              const DepthPngOptions& options) {
+std::string EncodeDepthPngMillimetres(const std::uint16_t* mm, int width, int height, const DepthPngOptions& options,
+                                      const std::string& what) {
   options.Validate();
   if (width <= 0 || height <= 0) {
-    throw std::invalid_argument(path + ": depth image is " + std::to_string(width) + "x" + std::to_string(height) +
+    throw std::invalid_argument(what + ": depth image is " + std::to_string(width) + "x" + std::to_string(height) +
                                 "; it must be non-empty");
   }
   Gray16PngOptions encoder;
   encoder.level = options.compression;
   encoder.filter = kDepthPngFilter;
-  base::WriteFileAtomically(path, EncodeGray16Png(mm, width, height, encoder));
+  return EncodeGray16Png(mm, width, height, encoder);
+}
+
+std::string EncodeDepthPng(const DepthImage& image, const DepthPngOptions& options, const std::string& what) {
+  options.Validate();
+  const std::vector<std::uint16_t> mm = DepthMillimetres(image, what);
+  return EncodeDepthPngMillimetres(mm.data(), image.width, image.height, options, what);
+}
+
+void WriteDepthPngMillimetres(const std::string& path, const std::uint16_t* mm, int width, int height,
+                              const DepthPngOptions& options) {
+  base::WriteFileAtomically(path, EncodeDepthPngMillimetres(mm, width, height, options, path));
 }
 
 void WriteDepthPng(const std::string& path, const DepthImage& image, const DepthPngOptions& options) {
-  options.Validate();
-  const std::vector<std::uint16_t> mm = DepthMillimetres(image, path);
-  WriteDepthPngMillimetres(path, mm.data(), image.width, image.height, options);
+  base::WriteFileAtomically(path, EncodeDepthPng(image, options, path));
 }
 
 std::string DepthPngEncoderName() {
   return "agpush-libdeflate-" + LibdeflateVersion() + "/" + ToString(kDepthPngFilter);
 }
 
-DepthImage ReadDepthPng(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw std::runtime_error(path + ": no such depth PNG file");
-  const base::PngImage mm = base::DecodePng(base::ReadTextFile(path, "the depth PNG"), path);
+DepthImage DecodeDepthPng(const std::string& bytes, const std::string& source) {
+  const base::PngImage mm = base::DecodePng(bytes, source);
   if (mm.bit_depth != 16 || mm.channels != 1) {
-    throw std::invalid_argument(path + ": a depth PNG must be 16-bit single-channel (millimetres), got " +
+    throw std::invalid_argument(source + ": a depth PNG must be 16-bit single-channel (millimetres), got " +
                                 std::to_string(mm.bit_depth) + "-bit with " + std::to_string(mm.channels) +
                                 " channel(s)");
   }
@@ -123,6 +130,12 @@ DepthImage ReadDepthPng(const std::string& path) {
     if (mm.samples[i] != 0) image.z[i] = static_cast<float>(mm.samples[i] / 1000.0);
   }
   return image;
+}
+
+DepthImage ReadDepthPng(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw std::runtime_error(path + ": no such depth PNG file");
+  return DecodeDepthPng(base::ReadTextFile(path, "the depth PNG"), path);
 }
 
 }  // namespace agpush::sim

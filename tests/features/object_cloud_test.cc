@@ -68,6 +68,36 @@ TEST(ObjectCloud, AtomicPcdWriteRoundTripsAndAFailedOneKeepsTheOldFile) {
   EXPECT_EQ(files, 1u);  // c.pcd only
 }
 
+// The in-memory encoder writes the bytes of PCL's own file writer for the
+// templated cloud (what the files layout always wrote), and the in-memory
+// reader gives what LoadObjectCloud gives from that file.
+TEST(ObjectCloud, InMemoryPcdEqualsPclsFileBytesAndReadsBack) {
+  const std::string dir = test::MakeScratchDir();
+  const ObjectCloud milk = LoadObjectCloud(test::SharedDataPath("kinect/milk_world.pcd"));
+  const std::string pcl_file = dir + "/pcl.pcd";
+  ASSERT_EQ(pcl::io::savePCDFileBinaryCompressed(pcl_file, *milk.points), 0);
+  const std::string bytes = EncodeCloudPcd(*milk.points, "milk");
+  EXPECT_EQ(bytes, base::ReadTextFile(pcl_file, "pcd"));
+  const ObjectCloud back = ParseObjectCloud(bytes, "pack.tar:00000001.cloud.pcd");
+  EXPECT_EQ(back.source, "pack.tar:00000001.cloud.pcd");
+  ASSERT_EQ(back.points->size(), milk.points->size());
+  for (std::size_t i = 0; i < back.points->size(); i += 997) {
+    EXPECT_EQ(back.points->at(i).getVector3fMap(), milk.points->at(i).getVector3fMap()) << i;
+  }
+  EXPECT_TRUE(back.X_WC.isApprox(LoadObjectCloud(pcl_file).X_WC, 0.0));
+  // An ascii PCD in memory reads as it does from a file.
+  pcl::PointCloud<pcl::PointXYZ> two;
+  two.push_back({0.125f, -0.5f, 0.25f});
+  two.push_back({1.5f, 0.75f, 0.0625f});
+  ASSERT_EQ(pcl::io::savePCDFileASCII(dir + "/a.pcd", two), 0);
+  const ObjectCloud ascii = ParseObjectCloud(base::ReadTextFile(dir + "/a.pcd", "pcd"), "a");
+  ASSERT_EQ(ascii.points->size(), 2u);
+  EXPECT_EQ(ascii.points->at(1).getVector3fMap(), Eigen::Vector3f(1.5f, 0.75f, 0.0625f));
+  // A truncated member names its source.
+  EXPECT_THROW_MESSAGE(ParseObjectCloud(bytes.substr(0, bytes.size() / 2), "p.tar:x.cloud.pcd"), std::invalid_argument,
+                       ::testing::StartsWith("p.tar:x.cloud.pcd: truncated"));
+}
+
 TEST(ObjectCloud, MissingFileNamesTheFile) {
   EXPECT_THROW_MESSAGE(LoadObjectCloud("/nonexistent/cloud.pcd"), std::runtime_error,
                        "/nonexistent/cloud.pcd: no such PCD file");

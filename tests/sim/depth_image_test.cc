@@ -97,6 +97,21 @@ TEST(DepthPng, RoundTripIsBitExactInMillimetres) {
   EXPECT_EQ(ReadBytes(dir + "/a.png"), ReadBytes(dir + "/b.png"));
 }
 
+TEST(DepthPng, InMemoryBytesAreTheFilesBytes) {
+  const std::string dir = test::MakeScratchDir();
+  const DepthImage image = MillimetreImage();
+  WriteDepthPng(dir + "/d.png", image, DepthPngOptions{3});
+  const std::string bytes = EncodeDepthPng(image, DepthPngOptions{3}, "d");
+  EXPECT_EQ(bytes, ReadBytes(dir + "/d.png"));
+  const DepthImage back = DecodeDepthPng(bytes, "p.tar:00000001.depth.png");
+  ASSERT_EQ(back.z.size(), image.z.size());
+  for (std::size_t i = 0; i < image.z.size(); ++i) {
+    if (std::isnan(image.z[i])) EXPECT_TRUE(std::isnan(back.z[i])) << i;
+    else EXPECT_EQ(back.z[i], image.z[i]) << i;
+  }
+  EXPECT_THROW(DecodeDepthPng(bytes.substr(0, 60), "p.tar:00000001.depth.png"), std::runtime_error);
+}
+
 TEST(DepthPng, CompressionLevelChangesSizeNotContent) {
   const DepthImage image = MillimetreImage();
   const std::string dir = test::MakeScratchDir();

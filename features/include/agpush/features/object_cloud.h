@@ -30,10 +30,18 @@ struct ObjectCloud {
 ObjectCloud LoadObjectCloud(const std::string& pcd_path);
 
 /// Writes `cloud` to `path` as binary_compressed PCD (its sensor pose becomes
-/// VIEWPOINT) through "<path>.tmp.<pid>.<thread>" and rename(2), so that a
-/// reader never sees a truncated file. Throws std::runtime_error naming the
+/// VIEWPOINT) through base::WriteFileAtomically, so that a reader never sees
+/// a truncated file. Throws std::runtime_error naming the
 /// path; the temporary file is removed and an existing `path` left untouched.
 void WriteCloudPcdAtomically(const std::string& path, const pcl::PointCloud<pcl::PointXYZ>& cloud);
+
+/// LoadObjectCloud of a PCD held in memory (a tar member); `source` names it
+/// in errors and becomes ObjectCloud::source.
+ObjectCloud ParseObjectCloud(const std::string& bytes, const std::string& source);
+
+/// The bytes WriteCloudPcdAtomically writes (PCL's binary_compressed writer,
+/// in memory). Throws std::runtime_error naming `what` when PCL refuses.
+std::string EncodeCloudPcd(const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::string& what);
 
 /// Builds an ObjectCloud from points and a camera pose (copies the points and
 /// stores X_WC in the cloud's sensor origin/orientation as well).

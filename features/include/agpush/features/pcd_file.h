@@ -40,4 +40,9 @@ PcdLayout CheckPcdHeader(const std::string& bytes, const std::string& path);
 void ReadPcdFile(const std::string& path, pcl::PCLPointCloud2* blob, Eigen::Vector4f* origin,
                  Eigen::Quaternionf* orientation);
 
+/// ReadPcdFile of a PCD held in memory (a tar member); `source` names it in
+/// errors, e.g. "DIR/packs/00000.tar:00000012.cloud.pcd".
+void ParsePcd(const std::string& bytes, const std::string& source, pcl::PCLPointCloud2* blob, Eigen::Vector4f* origin,
+              Eigen::Quaternionf* orientation);
+
 }  // namespace agpush::features

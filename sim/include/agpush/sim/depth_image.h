@@ -59,6 +59,12 @@ std::vector<std::uint16_t> DepthMillimetres(const DepthImage& image, const std::
 void WriteDepthPngMillimetres(const std::string& path, const std::uint16_t* mm, int width, int height,
                               const DepthPngOptions& options = {});
 
+/// The bytes WriteDepthPng and WriteDepthPngMillimetres write, in memory
+/// (a tar pack's members); `what` names the image in errors.
+std::string EncodeDepthPng(const DepthImage& image, const DepthPngOptions& options, const std::string& what);
+std::string EncodeDepthPngMillimetres(const std::uint16_t* mm, int width, int height, const DepthPngOptions& options,
+                                      const std::string& what);
+
 /// What, besides DepthPngOptions::compression, decides the bytes of
 /// WriteDepthPng's files: the encoder, its deflate library's version and the
 /// PNG filter, e.g. "agpush-libdeflate-1.14/none". A dataset records it with
@@ -70,5 +76,9 @@ std::string DepthPngEncoderName();
 /// it is missing or not a decodable PNG (base::DecodePng), std::invalid_argument naming it
 /// when it is not 16-bit single-channel.
 DepthImage ReadDepthPng(const std::string& path);
+
+/// ReadDepthPng of a PNG in memory (a tar member); `source` names it in
+/// errors, e.g. "DIR/packs/00000.tar:00000012.depth.png".
+DepthImage DecodeDepthPng(const std::string& bytes, const std::string& source);
 
 }  // namespace agpush::sim
