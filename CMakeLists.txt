@@ -55,6 +55,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 # URDF import (agpush catalogue import): urdfdom parses, console_bridge is
 # where it reports, which agpush redirects into its own errors.
+pkg_check_modules(LIBARCHIVE REQUIRED IMPORTED_TARGET libarchive)  # the tar layout's packs
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(CONSOLE_BRIDGE REQUIRED IMPORTED_TARGET console_bridge)
 # Simplifies scanned visual meshes for the committed catalogue (mesh_files.h).

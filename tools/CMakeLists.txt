@@ -17,6 +17,7 @@ add_library(agpush_cli STATIC
   agpush/import_real.cc
   agpush/inspect.cc
   agpush/merge.cc
+  agpush/convert.cc
   agpush/paper.cc
   agpush/plan.cc
   agpush/plan_eval.cc

@@ -9,7 +9,8 @@
 # sanitizer runtimes and libFuzzer builds the checking trees of
 # `tools/test.sh --sanitize` and `--fuzz`. pybind11-dev, python3-dev and
 # python3-numpy build the Python module (tools/python), python3-pytest tests it.
-# liburdfdom-dev reads URDFs for `agpush catalogue import`, libmeshoptimizer-dev
+# libarchive-dev writes and reads the tar layout's packs. liburdfdom-dev reads
+# URDFs for `agpush catalogue import`, libmeshoptimizer-dev
 # simplifies the visual meshes it copies.
 # Idempotent: packages already present are skipped, and `apt-get update` runs
 # at most once, only when something is missing.
@@ -25,7 +26,7 @@ PACKAGES=(
   libosmesa6-dev
   libdeflate-dev libpng-dev zlib1g-dev libisal-dev pngcheck python3-pil
   libyaml-cpp-dev
-  liburdfdom-dev libmeshoptimizer-dev
+  liburdfdom-dev libmeshoptimizer-dev libarchive-dev
   libcli11-dev
   libgtest-dev libgmock-dev
   libbenchmark-dev

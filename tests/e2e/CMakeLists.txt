@@ -5,10 +5,11 @@ agpush_add_test(evaluate_cli LIBS agpush::pipeline agpush_pipeline_test_support)
 agpush_add_test(sweep_cli LIBS agpush::features)
 agpush_add_test(model_cli LIBS agpush::pipeline agpush_pipeline_test_support)
 agpush_add_test(show_cli)
+agpush_add_test(packs_cli LIBS agpush::base SOURCES dataset_compare.cc TIMEOUT 600)
 agpush_add_test(crash_resume LIBS agpush::base SOURCES dataset_compare.cc TIMEOUT 900)
 agpush_add_test(bad_input_cli LIBS agpush::pipeline agpush_pipeline_test_support SOURCES dataset_compare.cc)
 # The CLI must be built before its end-to-end tests run.
-foreach(test describe_cli generate_cli python_readers evaluate_cli sweep_cli model_cli show_cli crash_resume bad_input_cli)
+foreach(test describe_cli generate_cli packs_cli python_readers evaluate_cli sweep_cli model_cli show_cli crash_resume bad_input_cli)
   add_dependencies(${test}_test agpush)
 endforeach()
 

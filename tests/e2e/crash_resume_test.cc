@@ -103,6 +103,27 @@ TEST(CrashResume, GenerateCompletesFromAnyWrite) {
   }
 }
 
+// The tar layout: a member appended to a pack counts as a write, and so
+// does finishing a pack; every crash point resumes to the same packs.
+TEST(CrashResume, GenerateTarCompletesFromAnyWrite) {
+  const std::string dir = test::MakeScratchDir();
+  const std::string command = Agpush() + " generate " + test::SourcePath("scenarios/smoke.yaml") +
+                              " --layout tar --pack-size 2 --jobs 1 --out ";
+  MustSucceed(command + dir + "/reference");
+  long members = 0;
+  for (const auto& pack : test::ListFiles(dir + "/reference/packs")) {
+    members += static_cast<long>(test::Lines(RunCommand("tar -tf " + dir + "/reference/packs/" + pack).out).size()) + 1;
+  }
+  const long rows = static_cast<long>(test::Lines(base::ReadTextFile(dir + "/reference/samples.csv", "samples")).size()) - 1;
+  ASSERT_EQ(members, 9 * 4 + 5);
+  for (const long n : Spread(members + rows)) {
+    const std::string out = dir + "/crash" + std::to_string(n);
+    CrashAt(n, command + out);
+    MustSucceed(command + out);
+    EXPECT_EQ(test::FirstDifference(dir + "/reference", out, {"dataset.yaml"}), "") << "crash after write " << n;
+  }
+}
+
 TEST(CrashResume, MergeRestartsFromAnyWrite) {
   const std::string dir = test::MakeScratchDir();
   const std::string generate = Agpush() + " generate " + test::SourcePath("scenarios/smoke.yaml") + " --jobs 1";

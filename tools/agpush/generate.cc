@@ -17,7 +17,8 @@ namespace {
 const char* kHelp =
     "Generates the dataset SCENARIO describes into DIR (see README, \"Dataset format\").\n"
     "Rerunning the same command resumes a run that was interrupted. --shard I/N (zero-based)\n"
-    "writes only the ids i with i mod N == I; without it, Slurm array and Kubernetes indexed-job\n"
+    "writes only the ids i with i mod N == I (with --layout tar: the packs p with p mod N == I,\n"
+    "1000 ids each); without it, Slurm array and Kubernetes indexed-job\n"
     "variables choose the shard (README, \"Running on a cluster\").\n";
 
 std::string LabelCounts(const pipeline::GenerateProgress& p) {
@@ -44,6 +45,11 @@ std::optional<GenerateRequest> ParseGenerateArgs(const std::vector<std::string>&
   command.AddInteger("--jobs", &r.options.jobs, "worker threads; 0 = all cores", 0);
   const CLI::Option* shard_option = app.add_option("--shard", shard, "I/N: write the ids i with i mod N == I");
   const CLI::Option* count_option = command.AddInteger("--count", &count, "generate only the first N ids", std::int64_t{0});
+  std::string layout = "files";
+  app.add_option("--layout", layout, "files (one file per sample file) or tar (packs/<NNNNN>.tar of 1000 samples)")
+      ->capture_default_str();
+  command.AddInteger("--pack-size", &r.options.pack_size, "samples per pack with --layout tar (default 1000)",
+                     std::int64_t{1}, std::int64_t{pipeline::kMaxSamplesPerPack});
   bool no_depth = false, profile = false;
   app.add_flag("--no-depth", no_depth, "write no depth PNGs");
   command.AddInteger("--png-compression", &r.options.png_compression, "depth PNG deflate level 0-9 (default 1)", 0, 9);
@@ -56,6 +62,7 @@ std::optional<GenerateRequest> ParseGenerateArgs(const std::vector<std::string>&
   if (seed_option->count()) r.options.seed = seed;
   if (count_option->count()) r.options.count = count;
   r.options.write_depth = !no_depth;
+  r.options.layout = pipeline::StorageLayoutFromString(layout, "generate: --layout");
   r.profile = profile;
   r.shard = shard_option->count() ? ShardFromFlag(shard) : ShardFromEnvironment();
   r.options.shard_index = r.shard.index;

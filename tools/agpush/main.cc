@@ -19,6 +19,7 @@ const char* kUsage =
     "  paper      the main job: the paper's Table II in simulation, side by side\n"
     "  generate   simulate a scenario into a dataset folder\n"
     "  merge      join the shards of a dataset\n"
+    "  convert    rewrite a dataset in the other storage layout (files or tar packs)\n"
     "  inspect    validate a dataset and print its object x label matrix\n"
     "  show       draw one sample (depth, cloud, push, path) or a sheet of samples per label\n"
     "  import-real  bring recorded Kinect pushes into the dataset layout\n"
@@ -89,6 +90,7 @@ int main(int argc, char** argv) {
       {"import-real", agpush::cli::RunImportReal},
       {"inspect", agpush::cli::RunInspect},
       {"merge", agpush::cli::RunMerge},
+      {"convert", agpush::cli::RunConvert},
       {"train", agpush::cli::RunTrain},
       {"predict", agpush::cli::RunPredict},
       {"plan", agpush::cli::RunPlan},

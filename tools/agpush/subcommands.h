@@ -35,6 +35,7 @@ int RunGenerate(const std::vector<std::string>& args);
 int RunImportReal(const std::vector<std::string>& args);
 int RunInspect(const std::vector<std::string>& args);
 int RunMerge(const std::vector<std::string>& args);
+int RunConvert(const std::vector<std::string>& args);
 int RunTrain(const std::vector<std::string>& args);
 int RunPredict(const std::vector<std::string>& args);
 int RunPlan(const std::vector<std::string>& args);

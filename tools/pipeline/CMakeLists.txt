@@ -13,6 +13,8 @@ agpush_add_library(pipeline SOURCES
   src/catalogue/mesh_files.cc
   src/catalogue/urdf_object.cc
   src/dataset/consistency.cc
+  src/dataset/convert.cc
+  src/dataset/derived_folder.cc
   src/dataset/inspect.cc
   src/dataset/layout.cc
   src/dataset/merge.cc
@@ -20,8 +22,10 @@ agpush_add_library(pipeline SOURCES
   src/dataset/poses_csv.cc
   src/dataset/reader.cc
   src/dataset/sample_picture.cc
+  src/dataset/sample_source.cc
   src/dataset/samples_csv.cc
   src/dataset/samples_writer.cc
+  src/dataset/tar_pack.cc
   src/dataset/targets.cc
   src/evaluation/cloud_statistics.cc
   src/evaluation/compare.cc
@@ -48,7 +52,7 @@ agpush_add_library(pipeline SOURCES
   ${CMAKE_CURRENT_BINARY_DIR}/git_describe.cc
 )
 target_link_libraries(agpush_pipeline PUBLIC agpush::base agpush::features agpush::sim agpush::learning
-  PRIVATE agpush::yaml agpush_opencv::imgproc agpush_opencv::core PkgConfig::URDFDOM PkgConfig::CONSOLE_BRIDGE meshoptimizer::meshoptimizer)
+  PRIVATE agpush::yaml agpush_opencv::imgproc agpush_opencv::core PkgConfig::URDFDOM PkgConfig::CONSOLE_BRIDGE PkgConfig::LIBARCHIVE meshoptimizer::meshoptimizer)
 # Scenarios default to agpush's own object catalogue.
 target_compile_definitions(agpush_pipeline PRIVATE AGPUSH_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 

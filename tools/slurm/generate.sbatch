@@ -8,7 +8,9 @@
 #          tools/slurm/generate.sbatch
 #
 # Optional: SEED (master seed), COUNT (first N samples), JOBS (threads per
-# task, default: the CPUs Slurm gave it), NO_DEPTH=1.
+# task, default: the CPUs Slurm gave it), NO_DEPTH=1, LAYOUT=tar (packs of
+# PACK_SIZE samples, default 1000; shards then hold whole packs p with
+# p mod N == I, and the merge links one file per pack).
 #SBATCH --job-name=agpush-generate
 #SBATCH --cpus-per-task=2
 #SBATCH --output=agpush-generate-%A_%a.out
@@ -21,6 +23,8 @@ args=(generate "$SCENARIO" --out "$OUT/shard-$(printf %05d "$shard")" --jobs "${
 [ -n "${SEED:-}" ] && args+=(--seed "$SEED")
 [ -n "${COUNT:-}" ] && args+=(--count "$COUNT")
 [ -n "${NO_DEPTH:-}" ] && args+=(--no-depth)
+[ -n "${LAYOUT:-}" ] && args+=(--layout "$LAYOUT")
+[ -n "${PACK_SIZE:-}" ] && args+=(--pack-size "$PACK_SIZE")
 # One rasteriser thread per worker renders fastest when tasks share a node.
 export LP_NUM_THREADS=0
 exec "$AGPUSH" "${args[@]}"

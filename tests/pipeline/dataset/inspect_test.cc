@@ -50,8 +50,8 @@ TEST(DatasetInspect, ReportsEveryKindOfProblem) {
       if (p.find(what) != std::string::npos) return true;
     return false;
   };
-  EXPECT_TRUE(mentions(layout.Cloud(1).string() + ": no such PCD file"));
-  EXPECT_TRUE(mentions(layout.Poses(3).string() + ": cannot read poses file"));
+  EXPECT_TRUE(mentions(layout.Cloud(1).string() + ": missing (sample 00000001)"));
+  EXPECT_TRUE(mentions(layout.Poses(3).string() + ": missing (sample 00000003)"));
   EXPECT_TRUE(mentions("13704 points, samples.csv says 99"));
   EXPECT_TRUE(mentions("sample 00000000 appears twice"));
   EXPECT_TRUE(mentions("not in id order"));

@@ -40,19 +40,19 @@ class PyDataset {
   py::dict Samples() const;
 
   py::tuple Cloud(const py::object& id) const {
-    const auto cloud = features::LoadObjectCloud(dataset_.layout.Cloud(Row(id).index).string());
+    const auto cloud = dataset_.source->Cloud(Row(id).index);
     return py::make_tuple(PointsArray(*cloud.points), ViewpointArray(*cloud.points));
   }
   py::array_t<double> Trajectory(const py::object& id) const {
-    return TrajectoryArray(features::LoadTrajectoryCsv(dataset_.layout.Trajectory(Row(id).index).string()));
+    return TrajectoryArray(dataset_.source->Trajectory(Row(id).index));
   }
   py::array_t<double> Poses(const py::object& id) const {
-    const std::string file = dataset_.layout.Poses(Row(id).index).string();
-    return PosesArray(pipeline::ParsePosesCsv(base::ReadTextFile(file, "the poses CSV"), file));
+    return PosesArray(dataset_.source->Poses(Row(id).index));
   }
   py::array_t<std::uint16_t> Depth(const py::object& id) const {
-    const std::string file = dataset_.layout.Depth(Row(id).index).string();
-    const base::PngImage png = base::DecodePng(base::ReadTextFile(file, "the depth PNG"), file);
+    const std::int64_t index = Row(id).index;
+    const std::string file = dataset_.source->Where(index, pipeline::SampleFile::kDepth);
+    const base::PngImage png = base::DecodePng(dataset_.source->Read(index, pipeline::SampleFile::kDepth), file);
     if (png.bit_depth != 16 || png.channels != 1) {
       throw std::invalid_argument(file + ": a depth PNG must be 16-bit single-channel (millimetres)");
     }

@@ -37,10 +37,11 @@ void Check(InspectReport* r, const F& f) {
   }
 }
 
+
 }  // namespace
 
 InspectReport InspectDataset(const std::string& dir) {
-  const DatasetLayout layout{dir};
+  DatasetLayout layout{dir};
   std::error_code ec;
   if (!fs::is_regular_file(layout.SamplesCsv(), ec)) throw std::runtime_error(dir + ": not an agpush dataset (no samples.csv)");
   InspectReport r;
@@ -49,6 +50,7 @@ InspectReport InspectDataset(const std::string& dir) {
   Check(&r, [&] {
     meta = ReadDatasetMeta(layout.DatasetYaml().string());
     have_meta = true;
+    layout = meta.LayoutAt(dir);
   });
   std::vector<SampleRow> rows;
   Check(&r, [&] { rows = ReadSamplesCsv(layout.SamplesCsv().string()); });
@@ -59,6 +61,7 @@ InspectReport InspectDataset(const std::string& dir) {
       r.notes = std::move(c.notes);
     });
   }
+  const auto source = SampleSource::Open(layout);
   std::set<std::int64_t> seen;
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const SampleRow& row = rows[k];
@@ -78,25 +81,24 @@ InspectReport InspectDataset(const std::string& dir) {
       ++r.invalid;
       ++r.invalid_reasons[sim::ToString(row.reason)];
     }
-    Check(&r, [&] { features::LoadTrajectoryCsv(layout.Trajectory(row.index).string()); });
-    Check(&r, [&] {
-      ParsePosesCsv(base::ReadTextFile(layout.Poses(row.index).string(), "poses"), layout.Poses(row.index).string());
-    });
+    Check(&r, [&] { source->Trajectory(row.index); });
+    Check(&r, [&] { source->Poses(row.index); });
     if (row.points > 0) {
       Check(&r, [&] {
-        const auto cloud = features::LoadObjectCloud(layout.Cloud(row.index).string());
+        const auto cloud = source->Cloud(row.index);
         if (static_cast<std::int64_t>(cloud.points->size()) != row.points) {
-          throw std::runtime_error(layout.Cloud(row.index).string() + ": " + std::to_string(cloud.points->size()) +
-                                   " points, samples.csv says " + std::to_string(row.points));
+          throw std::runtime_error(source->Where(row.index, SampleFile::kCloud) + ": " +
+                                   std::to_string(cloud.points->size()) + " points, samples.csv says " +
+                                   std::to_string(row.points));
         }
       });
     } else if (row.valid()) {
       Problem(&r, "sample " + id + " is valid but has no cloud (points = 0)");
     }
-    if (have_meta && meta.depth && fs::exists(layout.Depth(row.index), ec)) {
-      Check(&r, [&] { sim::ReadDepthPng(layout.Depth(row.index).string()); });
+    if (have_meta && meta.depth && source->Has(row.index, SampleFile::kDepth)) {
+      Check(&r, [&] { source->Depth(row.index); });
     } else if (have_meta && meta.depth && row.points > 0) {
-      Problem(&r, layout.Depth(row.index).string() + ": missing");
+      Problem(&r, source->Where(row.index, SampleFile::kDepth) + ": missing");
     }
   }
   return r;

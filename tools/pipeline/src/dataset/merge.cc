@@ -1,6 +1,8 @@
 #include "agpush/pipeline/dataset/merge.h"
 
 #include "agpush/base/files.h"
+#include "agpush/pipeline/dataset/consistency.h"
+#include "agpush/pipeline/dataset/derived_folder.h"
 #include "agpush/pipeline/dataset/layout.h"
 #include "agpush/pipeline/dataset/meta.h"
 #include "agpush/pipeline/dataset/samples_csv.h"
@@ -29,6 +31,7 @@ Shard ReadShard(const std::string& dir) {
   std::error_code ec;
   if (!fs::is_regular_file(s.layout.DatasetYaml(), ec)) throw std::invalid_argument("merge: " + dir + ": not a dataset (no dataset.yaml)");
   s.meta = ReadDatasetMeta(s.layout.DatasetYaml().string());
+  s.layout = s.meta.LayoutAt(dir);
   if (fs::is_directory(s.layout.PendingDir(), ec) && !fs::is_empty(s.layout.PendingDir(), ec)) {
     throw std::invalid_argument("merge: " + dir + ": the shard is incomplete (rows pending in .pending/); rerun its generate command");
   }
@@ -39,70 +42,32 @@ Shard ReadShard(const std::string& dir) {
   }
   s.header = line;
   int n = 1;
+  const IndexSequence ids = ShardIds(s.meta);
+  std::vector<SampleRow> rows;
   while (std::getline(in, line)) {
     ++n;
     if (line.empty()) continue;
     const SampleRow row = ParseSampleRow(line, s.layout.SamplesCsv().string() + ":" + std::to_string(n));
-    if (row.index % s.meta.shard_count != s.meta.shard_index) {
+    if (ids.PositionOf(row.index) < 0) {
       throw std::invalid_argument("merge: " + dir + ": sample " + SampleId(row.index) + " does not belong to shard " +
-                                  std::to_string(s.meta.shard_index) + "/" + std::to_string(s.meta.shard_count));
+                                  std::to_string(s.meta.shard_index) + "/" + std::to_string(s.meta.shard_count) +
+                                  " by " + s.meta.ShardRule());
     }
     s.lines.push_back(line);
     s.ids.push_back(row.index);
+    rows.push_back(row);
+  }
+  // Packs are linked whole: each must hold its rows' members and be finished.
+  if (s.meta.layout == StorageLayout::kTar) {
+    for (const PackCheck& c : CheckPacks(s.layout, ids, rows, s.meta.depth)) {
+      if (!c.problem.empty()) throw std::invalid_argument("merge: " + c.problem);
+      if (!c.all_committed || !c.finished) {
+        throw std::invalid_argument("merge: " + s.layout.Pack(c.pack).string() +
+                                    ": the pack is unfinished; rerun its shard's generate command");
+      }
+    }
   }
   return s;
-}
-
-void LinkOrCopy(const fs::path& from, const fs::path& to) {
-  std::error_code ec;
-  fs::create_directories(to.parent_path(), ec);
-  fs::create_hard_link(from, to, ec);
-  if (!ec) {
-    base::NoteFileWrite();
-    return;
-  }
-  fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec);
-  if (ec) {
-    const std::string why = ec.message();
-    fs::remove(to, ec);
-    throw std::runtime_error(to.string() + ": cannot write: " + why);
-  }
-  base::NoteFileWrite();
-}
-
-// Written first and removed last, so that a folder holding it is a merge that
-// was cut short: a rerun may clear it and start again.
-fs::path InProgressMarker(const std::string& out_dir) { return fs::path(out_dir) / ".merge-in-progress"; }
-
-// Also true when a crash came before the marker's rename: then the folder
-// holds nothing but the marker's temporary file.
-bool WasCutShort(const std::string& out_dir) {
-  std::error_code ec;
-  if (fs::is_regular_file(InProgressMarker(out_dir), ec)) return true;
-  const std::string prefix = InProgressMarker(out_dir).filename().string() + ".tmp.";
-  for (const auto& entry : fs::directory_iterator(out_dir, ec)) {
-    if (entry.path().filename().string().rfind(prefix, 0) != 0) return false;
-  }
-  return !ec;
-}
-
-// Refuses a folder with anyone else's files in it; empties one that an
-// interrupted merge left behind (every file in it is a link, a copy or a
-// file this function writes again).
-void PrepareOutput(const std::string& out_dir, const std::vector<std::string>& shard_dirs) {
-  std::error_code ec;
-  if (fs::exists(out_dir, ec) && !(fs::is_directory(out_dir, ec) && fs::is_empty(out_dir, ec))) {
-    if (!fs::is_directory(out_dir, ec) || !WasCutShort(out_dir)) {
-      throw std::invalid_argument("merge: " + out_dir + " exists and is not an empty directory");
-    }
-    for (const auto& entry : fs::directory_iterator(out_dir)) fs::remove_all(entry.path(), ec);
-    if (ec) throw std::runtime_error(out_dir + ": cannot clear the interrupted merge: " + ec.message());
-  }
-  fs::create_directories(out_dir, ec);
-  if (ec) throw std::runtime_error(out_dir + ": cannot create: " + ec.message());
-  std::string list;
-  for (const auto& d : shard_dirs) list += d + "\n";
-  base::WriteFileAtomically(InProgressMarker(out_dir).string(), list);
 }
 
 }  // namespace
@@ -161,9 +126,9 @@ MergeSummary MergeDatasets(const std::string& out_dir, const std::vector<std::st
                                 SampleId(first_missing) + "; is every shard complete?");
   }
 
-  PrepareOutput(out_dir, shard_dirs);
+  PrepareDerivedFolder("merge", out_dir, shard_dirs);
   std::error_code ec;
-  const DatasetLayout out{out_dir};
+  const DatasetLayout out = first.LayoutAt(out_dir);
   MergeSummary summary;
   summary.shards = static_cast<int>(shards.size());
   // Shards of one dataset (the same scenario hash) share the header.
@@ -171,6 +136,13 @@ MergeSummary MergeDatasets(const std::string& out_dir, const std::vector<std::st
   for (std::int64_t id = 0; id < first.count; ++id) {
     const Shard& s = *shard_of[static_cast<std::size_t>(id)];
     csv += *line_of[static_cast<std::size_t>(id)] + "\n";
+    if (first.layout == StorageLayout::kTar) {
+      if (id % first.pack_size == 0) {
+        LinkOrCopy(s.layout.Pack(s.layout.PackOf(id)), out.Pack(out.PackOf(id)));
+        ++summary.files;
+      }
+      continue;
+    }
     for (const auto& [from, to] : {std::pair{s.layout.Cloud(id), out.Cloud(id)}, {s.layout.Trajectory(id), out.Trajectory(id)},
                                    {s.layout.Poses(id), out.Poses(id)}, {s.layout.Depth(id), out.Depth(id)}}) {
       if (!fs::exists(from, ec)) continue;
@@ -181,11 +153,10 @@ MergeSummary MergeDatasets(const std::string& out_dir, const std::vector<std::st
   base::WriteFileAtomically(out.SamplesCsv().string(), csv);
   DatasetMeta meta = first;
   meta.shard_index = 0;
-  meta.shard_count = 1;
+  meta.shard_count = 1;  // the shard rule (by ids or packs) stays recorded
   meta.created = UtcTimestamp();
   WriteDatasetMeta(out.DatasetYaml().string(), meta);
-  fs::remove(InProgressMarker(out_dir), ec);
-  if (ec) throw std::runtime_error(InProgressMarker(out_dir).string() + ": cannot remove: " + ec.message());
+  FinishDerivedFolder("merge", out_dir);
   summary.samples = first.count;
   return summary;
 }

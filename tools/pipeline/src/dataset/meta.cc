@@ -20,6 +20,11 @@ std::string DatasetMeta::DifferenceFrom(const DatasetMeta& o) const {
     return "shard " + std::to_string(shard_index) + "/" + std::to_string(shard_count) + " vs " +
            std::to_string(o.shard_index) + "/" + std::to_string(o.shard_count);
   }
+  if (layout != o.layout) return "layout " + ToString(layout) + " vs " + ToString(o.layout);
+  if (pack_size != o.pack_size && layout == StorageLayout::kTar) {
+    return "pack size " + std::to_string(pack_size) + " vs " + std::to_string(o.pack_size);
+  }
+  if (shard_by_packs != o.shard_by_packs) return "shards by " + ShardRule() + " vs by " + o.ShardRule();
   if (depth != o.depth) return std::string("depth ") + (depth ? "on" : "off") + " vs " + (o.depth ? "on" : "off");
   if (source != o.source) return "source " + source + " vs " + o.source;
   if (depth_png_encoder != o.depth_png_encoder || depth_png_level != o.depth_png_level) {
@@ -52,8 +57,11 @@ void WriteDatasetMeta(const std::string& path, const DatasetMeta& m) {
   root["scenario_hash"] = m.scenario_hash;
   root["seed"] = m.seed;
   root["count"] = m.count;
+  root["layout"] = ToString(m.layout);
+  if (m.layout == StorageLayout::kTar) root["pack_size"] = m.pack_size;
   root["shard"]["index"] = m.shard_index;
   root["shard"]["count"] = m.shard_count;
+  root["shard"]["by"] = m.ShardRule();
   root["shard"].SetStyle(YAML::EmitterStyle::Flow);
   root["depth"] = m.depth;
   if (!m.depth_png_encoder.empty()) {
@@ -84,7 +92,7 @@ DatasetMeta ReadDatasetMeta(const std::string& path) {
   const YAML::Node root = yaml::ParseYaml(base::ReadTextFile(path, "dataset"), path);
   const yaml::YamlReader r(path);
   r.CheckKeys(root, {"format", "agpush_version", "git_describe", "created", "scenario_file", "scenario_hash", "seed",
-                     "count", "shard", "depth", "depth_png", "source", "camera", "scenario"},
+                     "count", "layout", "pack_size", "shard", "depth", "depth_png", "source", "camera", "scenario"},
               "dataset.yaml");
   const std::string c = "dataset.yaml";
   if (r.Scalar<std::string>(r.Required(root, "format", c), c, "format") != "agpush-dataset 1") {
@@ -99,9 +107,26 @@ DatasetMeta ReadDatasetMeta(const std::string& path) {
   m.seed = r.Scalar<std::uint64_t>(r.Required(root, "seed", c), c, "seed");
   m.count = r.Integer<std::int64_t>(r.Required(root, "count", c), c, "count", 0, std::numeric_limits<std::int64_t>::max());
   const YAML::Node shard = r.Required(root, "shard", c);
-  r.CheckKeys(shard, {"index", "count"}, "shard");
+  r.CheckKeys(shard, {"index", "count", "by"}, "shard");
   m.shard_index = r.Scalar<int>(r.Required(shard, "index", "shard"), "shard", "index");
   m.shard_count = r.Scalar<int>(r.Required(shard, "count", "shard"), "shard", "count");
+  // Datasets written before the records existed are files sharded by ids.
+  if (root["layout"]) {
+    try {
+      m.layout = StorageLayoutFromString(r.Scalar<std::string>(root["layout"], c, "layout"), "layout");
+    } catch (const std::invalid_argument& e) {
+      r.Fail(root["layout"], e.what());
+    }
+  }
+  if (shard["by"]) {
+    const std::string by = r.Scalar<std::string>(shard["by"], "shard", "by");
+    if (by != "ids" && by != "packs") r.Fail(shard["by"], "shard: by must be ids or packs, got '" + by + "'");
+    m.shard_by_packs = by == "packs";
+  }
+  if (root["pack_size"]) {
+    m.pack_size = r.Integer<std::int64_t>(root["pack_size"], c, "pack_size", 1, kMaxSamplesPerPack);
+  }
+  if (m.layout == StorageLayout::kTar && !m.shard_by_packs) r.Fail(shard, "shard: a tar-layout dataset is sharded by packs");
   m.depth = r.Scalar<bool>(r.Required(root, "depth", c), c, "depth");
   if (const YAML::Node png = root["depth_png"]) {
     r.CheckKeys(png, {"encoder", "level"}, "depth_png");

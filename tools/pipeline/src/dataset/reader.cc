@@ -44,14 +44,18 @@ Dataset ReadDataset(const std::string& dir) {
   }
   d.rows = pipeline::ReadSamplesCsv(d.layout.SamplesCsv().string());
   RequireConsistentDataset(d.layout, d.rows);
+  d.source = SampleSource::Open(d.layout);
+  d.layout = d.source->layout();
   for (std::size_t k = 0; k < d.rows.size(); ++k) {
     const auto& r = d.rows[k];
     if (k > 0 && r.index <= d.rows[k - 1].index) {
       throw std::runtime_error(d.layout.SamplesCsv().string() + ": ids are not increasing at " + pipeline::SampleId(r.index));
     }
     if (!r.valid()) continue;
-    for (const fs::path& p : {d.layout.Cloud(r.index), d.layout.Trajectory(r.index)}) {
-      if (!fs::is_regular_file(p, ec)) throw std::runtime_error(p.string() + ": missing (sample " + pipeline::SampleId(r.index) + ")");
+    for (SampleFile f : {SampleFile::kCloud, SampleFile::kTrajectory}) {
+      if (!d.source->Has(r.index, f)) {
+        throw std::runtime_error(d.source->Where(r.index, f) + ": missing (sample " + pipeline::SampleId(r.index) + ")");
+      }
     }
     d.valid.push_back(k);
   }

@@ -39,26 +39,21 @@ SampleContent ReadContent(const Dataset& d, const std::map<std::int64_t, Dataset
   SampleContent c;
   c.row = row;
   const std::int64_t i = row.index;
-  std::error_code ec;
-  if (fs::is_regular_file(d.layout.Cloud(i), ec)) {
-    c.cloud = features::LoadObjectCloud(d.layout.Cloud(i).string());
+  const SampleSource& source = *d.source;
+  if (source.Has(i, SampleFile::kCloud)) {
+    c.cloud = source.Cloud(i);
   } else {
     c.missing.push_back("cloud");
   }
-  if (fs::is_regular_file(d.layout.Trajectory(i), ec)) {
-    c.trajectory = features::LoadTrajectoryCsv(d.layout.Trajectory(i).string());
-  }
+  if (source.Has(i, SampleFile::kTrajectory)) c.trajectory = source.Trajectory(i);
   if (c.trajectory.empty()) c.missing.push_back("fingertip trajectory");
-  if (fs::is_regular_file(d.layout.Poses(i), ec)) {
-    const std::string path = d.layout.Poses(i).string();
-    c.poses = ParsePosesCsv(base::ReadTextFile(path, "poses"), path);
-  }
+  if (source.Has(i, SampleFile::kPoses)) c.poses = source.Poses(i);
   if (c.poses.empty()) c.missing.push_back("object poses");
   if (!HasContact(row)) c.missing.push_back("contact point");
   if (const auto cam = cameras.find(i); cam != cameras.end()) c.camera = cam->second;
   if (with_depth) {
-    if (fs::is_regular_file(d.layout.Depth(i), ec)) {
-      c.depth = sim::ReadDepthPng(d.layout.Depth(i).string());
+    if (source.Has(i, SampleFile::kDepth)) {
+      c.depth = source.Depth(i);
     } else {
       c.missing.push_back("depth image");
     }

@@ -14,8 +14,9 @@ namespace agpush::pipeline {
 namespace fs = std::filesystem;
 
 std::int64_t IndexSequence::PositionOf(std::int64_t index) const {
-  if (index < first || (index - first) % stride != 0) return -1;
-  const std::int64_t k = (index - first) / stride;
+  const std::int64_t b = index / block;
+  if (index < 0 || b < first || (b - first) % stride != 0) return -1;
+  const std::int64_t k = (b - first) / stride * block + index % block;
   return k < count ? k : -1;
 }
 
@@ -27,8 +28,26 @@ std::runtime_error WriteError(const fs::path& path, int err) {
 
 }  // namespace
 
-SamplesWriter::SamplesWriter(const DatasetLayout& layout, const IndexSequence& sequence, bool dimensions)
-    : layout_(layout), sequence_(sequence), dimensions_(dimensions), file_(nullptr, &std::fclose) {
+PackAppender::PackAppender(const DatasetLayout& layout, const IndexSequence& sequence)
+    : layout_(layout), sequence_(sequence) {}
+
+void PackAppender::Append(std::int64_t position, const std::vector<PackMember>& members) {
+  const std::int64_t pack = layout_.PackOf(sequence_.at(position));
+  if (!writer_ || pack != pack_) {
+    writer_.reset();
+    writer_ = std::make_unique<PackWriter>(layout_.Pack(pack), pack == resume_pack_ ? resume_offset_ : 0);
+    pack_ = pack;
+  }
+  for (const PackMember& m : members) writer_->Append(m);
+  if (position + 1 == sequence_.count || layout_.PackOf(sequence_.at(position + 1)) != pack) {
+    writer_->Finish();
+    writer_.reset();
+  }
+}
+
+SamplesWriter::SamplesWriter(const DatasetLayout& layout, const IndexSequence& sequence, bool dimensions,
+                             PackAppender* packs)
+    : layout_(layout), sequence_(sequence), dimensions_(dimensions), packs_(packs), file_(nullptr, &std::fclose) {
   const fs::path csv = layout_.SamplesCsv();
   std::error_code ec;
   fs::create_directories(layout_.PendingDir(), ec);
@@ -80,10 +99,10 @@ SamplesWriter::SamplesWriter(const DatasetLayout& layout, const IndexSequence& s
     if (pos < 0) {
       throw std::runtime_error(entry.path().string() + ": sample " + SampleId(row.index) + " is not in this dataset");
     }
-    if (pos < next_) {
+    if (pos < next_ || packs_) {
       fs::remove(entry.path(), ec);
     } else {
-      buffer_[pos] = row_line;
+      buffer_[pos] = Waiting{row_line, {}};
     }
   }
   std::lock_guard<std::mutex> lock(mutex_);
@@ -107,20 +126,21 @@ std::size_t SamplesWriter::waiting() const {
   return buffer_.size();
 }
 
-void SamplesWriter::Complete(const SampleRow& row) {
+void SamplesWriter::Complete(const SampleRow& row, std::vector<PackMember> members) {
   const std::int64_t pos = sequence_.PositionOf(row.index);
   if (pos < 0) throw std::invalid_argument("sample " + SampleId(row.index) + " is not in this dataset's id sequence");
   const std::string line = FormatSampleRow(row, dimensions_);
-  base::WriteFileAtomically(layout_.Pending(row.index).string(), line + "\n");
+  if (!packs_) base::WriteFileAtomically(layout_.Pending(row.index).string(), line + "\n");
   std::lock_guard<std::mutex> lock(mutex_);
-  buffer_[pos] = line;
+  buffer_[pos] = Waiting{line, std::move(members)};
   AppendContiguousLocked();
 }
 
 void SamplesWriter::AppendContiguousLocked() {
   const fs::path csv = layout_.SamplesCsv();
   while (!buffer_.empty() && buffer_.begin()->first == next_) {
-    const std::string line = buffer_.begin()->second + "\n";
+    if (packs_) packs_->Append(next_, buffer_.begin()->second.members);
+    const std::string line = buffer_.begin()->second.line + "\n";
     const long before = std::ftell(file_.get());
     errno = 0;
     if (std::fwrite(line.data(), 1, line.size(), file_.get()) != line.size() || std::fflush(file_.get()) != 0) {

@@ -44,7 +44,7 @@ std::vector<std::pair<std::string, ObjectStats>> StatsByObject(const Dataset& d)
   };
   for (std::size_t k : d.valid) {
     const auto& row = d.rows[k];
-    const auto cloud = features::LoadObjectCloud(d.layout.Cloud(row.index).string());
+    const auto cloud = d.source->Cloud(row.index);
     const CloudStatistics c = ComputeCloudStatistics(cloud);
     ObjectStats& s = slot(row.object);
     ++s.clouds;
@@ -52,8 +52,8 @@ std::vector<std::pair<std::string, ObjectStats>> StatsByObject(const Dataset& d)
     s.spacing += c.mean_spacing;
     s.residual += c.plane_residual;
     const auto cam = cameras.find(row.index);
-    if (cam != cameras.end() && fs::exists(d.layout.Depth(row.index))) {
-      s.missing += MissingDataFraction(cloud, sim::ReadDepthPng(d.layout.Depth(row.index).string()), cam->second);
+    if (cam != cameras.end() && d.source->Has(row.index, SampleFile::kDepth)) {
+      s.missing += MissingDataFraction(cloud, d.source->Depth(row.index), cam->second);
       ++s.missing_known;
     }
   }

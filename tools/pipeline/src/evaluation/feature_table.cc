@@ -24,12 +24,6 @@ namespace fs = std::filesystem;
 namespace {
 
 
-std::string FileStamp(const fs::path& p) {
-  std::error_code ec;
-  const auto size = fs::file_size(p, ec);
-  const auto time = fs::last_write_time(p, ec).time_since_epoch().count();
-  return p.filename().string() + ":" + std::to_string(size) + ":" + std::to_string(time) + ";";
-}
 
 std::vector<std::int64_t> ValidIds(const Dataset& d) {
   std::vector<std::int64_t> ids;
@@ -81,8 +75,8 @@ void ComputeMissing(const Dataset& d, std::size_t row, const std::vector<feature
                     std::vector<CachedDescriptor>* values, std::size_t k, std::vector<std::string>* failures) {
   const std::int64_t index = d.rows[row].index;
   try {
-    const auto cloud = features::LoadObjectCloud(d.layout.Cloud(index).string());
-    const auto trajectory = features::LoadTrajectoryCsv(d.layout.Trajectory(index).string());
+    const auto cloud = d.source->Cloud(index);
+    const auto trajectory = d.source->Trajectory(index);
     const auto input = features::PrepareDescriptorInput(cloud, trajectory, std::nullopt, options.descriptors.normals,
                                                         options.descriptors.push);
     for (std::size_t m = 0; m < missing.size(); ++m) {
@@ -106,12 +100,14 @@ void FeatureTableOptions::Validate() const {
 }
 
 std::string DatasetFingerprint(const Dataset& d) {
-  std::string stamp = base::ReadTextFile(d.layout.SamplesCsv().string(), "samples");
+  // The bytes the features are computed from, not the files' times: a
+  // copied or converted dataset is the same dataset.
+  base::ContentHasher hash;
+  hash.Add(base::ReadTextFile(d.layout.SamplesCsv().string(), "samples"));
   for (std::size_t k : d.valid) {
-    stamp += FileStamp(d.layout.Cloud(d.rows[k].index));
-    stamp += FileStamp(d.layout.Trajectory(d.rows[k].index));
+    for (SampleFile f : {SampleFile::kCloud, SampleFile::kTrajectory}) hash.Add(d.source->Read(d.rows[k].index, f));
   }
-  return base::ContentHash(stamp);
+  return hash.Hex();
 }
 
 std::size_t EstimateTableBytes(const Dataset& d, const std::vector<features::DescriptorSpec>& specs) {

@@ -22,6 +22,7 @@
 #include <cmath>
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <sstream>
@@ -53,6 +54,9 @@ DatasetMeta MetaFor(const Scenario& s, const GenerateOptions& o, std::int64_t to
   m.count = total;
   m.shard_index = o.shard_index;
   m.shard_count = o.shard_count;
+  m.layout = o.layout;
+  m.shard_by_packs = o.layout == StorageLayout::kTar;
+  if (o.layout == StorageLayout::kTar) m.pack_size = o.pack_size;
   m.depth = o.write_depth;
   if (o.write_depth) {
     m.depth_png_encoder = sim::DepthPngEncoderName();
@@ -84,11 +88,14 @@ class FolderLock {
 
 // A killed run leaves the temporary files of the samples it had in flight:
 // all of them lie in the buckets from the first sample not yet committed on,
-// but for dataset.yaml's, which lies in the root.
+// but for dataset.yaml's, which lies in the root, and a pack being rebuilt.
 void RemoveStaleTemporaries(const DatasetLayout& layout, std::int64_t first_index) {
   std::error_code ec;
-  for (const auto& f : fs::directory_iterator(layout.root, ec)) {
-    if (f.is_regular_file(ec) && f.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(f.path(), ec);
+  for (const fs::path& dir : {layout.root, layout.PacksDir()}) {
+    if (!fs::is_directory(dir, ec)) continue;
+    for (const auto& f : fs::directory_iterator(dir, ec)) {
+      if (f.is_regular_file(ec) && f.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(f.path(), ec);
+    }
   }
   const std::string first_bucket = SampleBucket(first_index);
   for (const char* kind : {"clouds", "trajectories", "poses", "depth"}) {
@@ -143,6 +150,11 @@ void GenerateOptions::Validate() const {
                                 " is out of range: the index must be in [0, " + std::to_string(shard_count) + ")");
   }
   if (count && *count <= 0) throw std::invalid_argument("generate: GenerateOptions::count must be > 0, got " + std::to_string(*count));
+  ToString(layout);  // throws for a value outside the enum
+  if (pack_size < 1 || pack_size > kMaxSamplesPerPack) {
+    throw std::invalid_argument("generate: GenerateOptions::pack_size must be in [1, " + std::to_string(kMaxSamplesPerPack) +
+                                "], got " + std::to_string(pack_size));
+  }
   if (png_compression < 0 || png_compression > 9)
     throw std::invalid_argument("generate: GenerateOptions::png_compression must be in [0, 9], got " + std::to_string(png_compression));
 }
@@ -166,6 +178,7 @@ Context MakeContext(const Scenario& scenario, const sim::Catalogue& catalogue, c
   c.scenario = &scenario;
   c.catalogue = &catalogue;
   c.layout.root = options.out_dir;
+  c.layout.pack_size = options.pack_size;
   c.options = options;
   c.scene = SceneSettingsFor(scenario);
   if (options.write_depth) c.depth_png = sim::DepthPngOptions{options.png_compression};
@@ -195,41 +208,27 @@ void CheckOrWriteMeta(const DatasetLayout& layout, const DatasetMeta& meta) {
   }
 }
 
-IndexSequence ShardSequence(const GenerateOptions& o, std::int64_t total) {
-  IndexSequence sequence;
-  sequence.first = o.shard_index;
-  sequence.stride = o.shard_count;
-  sequence.count = ShardRowCount(total, o.shard_index, o.shard_count);
-  return sequence;
-}
-
 // A committed row whose files were lost (deleted, a disk restored from an
 // older copy) would leave a dataset that resumes as complete but fails
-// inspect: the files a row promises are the trajectory and poses always, the
-// cloud when it has points, the depth PNG when the dataset has depth and the
-// sample a cloud (what inspect checks).
+// inspect.
 bool HasItsFiles(const DatasetLayout& layout, const SampleRow& row, bool depth) {
   std::error_code ec;
-  const auto present = [&](const fs::path& p) { return fs::is_regular_file(p, ec); };
-  return present(layout.Trajectory(row.index)) && present(layout.Poses(row.index)) &&
-         (row.points == 0 || present(layout.Cloud(row.index))) &&
-         (!depth || row.points == 0 || present(layout.Depth(row.index)));
+  for (SampleFile f : RequiredFiles(row, depth)) {
+    if (!fs::is_regular_file(layout.File(row.index, f), ec)) return false;
+  }
+  return true;
 }
 
-// Simulates the committed samples that lack files again and writes all their
-// files: a sample depends only on (scenario, seed, index), so the restored
-// files are the bytes first written. Returns how many samples it restored.
-std::int64_t RestoreMissingFiles(const Context& c, const std::vector<SampleRow>& committed) {
-  std::vector<const SampleRow*> missing;
-  for (const SampleRow& row : committed) {
-    if (!HasItsFiles(c.layout, row, c.depth_png.has_value())) missing.push_back(&row);
-  }
-  if (missing.empty()) return 0;
+// Simulates committed samples again, on the worker pool, and hands each
+// one's encoded files to `keep`: a sample depends only on (scenario, seed,
+// index), so they are the bytes first written.
+void Resimulate(const Context& c, const std::vector<const SampleRow*>& rows,
+                const std::function<void(std::size_t, std::vector<EncodedFile>&&)>& keep) {
   ModelCache models(*c.catalogue);
-  const auto n = static_cast<std::int64_t>(missing.size());
+  const auto n = static_cast<std::int64_t>(rows.size());
   std::vector<std::unique_ptr<sim::DepthRenderer>> renderers(static_cast<std::size_t>(base::ResolveJobs(c.options.jobs, n)));
   base::ParallelForWorkers(n, c.options.jobs, [&](std::int64_t k, int worker) {
-    const SampleRow& row = *missing[static_cast<std::size_t>(k)];
+    const SampleRow& row = *rows[static_cast<std::size_t>(k)];
     auto& renderer = renderers[static_cast<std::size_t>(worker)];
     if (!renderer) renderer = std::make_unique<sim::DepthRenderer>(c.scene.intrinsics);
     const SimulatedSample sample = SimulateSample(*c.scenario, *c.catalogue, c.scene, row.index, &models, renderer.get());
@@ -239,9 +238,68 @@ std::int64_t RestoreMissingFiles(const Context& c, const std::vector<SampleRow>&
                                std::to_string(sample.row.points) + " points, samples.csv says " +
                                std::to_string(row.points) + "); this build cannot restore it");
     }
-    WriteSampleFiles(c.layout, sample, c.depth_png);
+    keep(static_cast<std::size_t>(k), EncodeSampleFiles(sample, c.depth_png));
   });
-  return n;
+}
+
+// Returns how many samples it restored.
+std::int64_t RestoreMissingFiles(const Context& c, const std::vector<SampleRow>& committed) {
+  std::vector<const SampleRow*> missing;
+  for (const SampleRow& row : committed) {
+    if (!HasItsFiles(c.layout, row, c.depth_png.has_value())) missing.push_back(&row);
+  }
+  Resimulate(c, missing, [&](std::size_t k, std::vector<EncodedFile>&& files) {
+    WriteSampleFiles(c.layout, missing[k]->index, files);
+  });
+  return static_cast<std::int64_t>(missing.size());
+}
+
+// The tar layout's resume: every pack with committed rows is cut back to
+// their members (a killed run's torn or uncommitted tail goes), finished
+// when all its samples are in, and written again from its rows when it
+// lost members. Returns where the appender continues, and counts the
+// samples restored.
+struct PackResume {
+  std::int64_t pack = -1;
+  std::uint64_t offset = 0;
+  std::int64_t restored = 0;
+};
+
+PackResume PreparePacks(const Context& c, const IndexSequence& sequence, const std::vector<SampleRow>& committed) {
+  PackResume resume;
+  for (const PackCheck& check : CheckPacks(c.layout, sequence, committed, c.depth_png.has_value())) {
+    const fs::path path = c.layout.Pack(check.pack);
+    if (!check.problem.empty()) {
+      std::vector<const SampleRow*> rows;
+      for (const SampleRow& row : committed) {
+        if (c.layout.PackOf(row.index) == check.pack) rows.push_back(&row);
+      }
+      // A pack's worth of members in memory (about 150 MB with depth): the
+      // price of rebuilding it in id order, paid only for a damaged pack.
+      std::vector<std::vector<PackMember>> members(rows.size());
+      Resimulate(c, rows, [&](std::size_t k, std::vector<EncodedFile>&& files) {
+        members[k] = PackMembersOf(rows[k]->index, std::move(files));
+      });
+      const fs::path tmp = base::TemporaryPathFor(path.string());
+      {
+        PackWriter writer(tmp, 0);
+        for (const auto& sample : members) {
+          for (const PackMember& m : sample) writer.Append(m);
+        }
+        if (check.all_committed) writer.Finish();
+      }
+      fs::rename(tmp, path);
+      base::NoteFileWrite();
+      resume.restored += static_cast<std::int64_t>(rows.size());
+      if (!check.all_committed) resume = {check.pack, fs::file_size(path), resume.restored};
+    } else if (check.all_committed) {
+      if (!check.finished) PackWriter(path, check.keep_bytes).Finish();
+    } else {
+      resume.pack = check.pack;
+      resume.offset = check.keep_bytes;
+    }
+  }
+  return resume;
 }
 
 // Generates the sequence's samples not yet committed, on the worker pool:
@@ -259,10 +317,13 @@ void GenerateSamples(const Context& c, const IndexSequence& sequence, const sim:
     GenerateProfile profile;
     const SimulatedSample sample =
         SimulateSample(*c.scenario, *c.catalogue, c.scene, sequence.at(k), &models, renderer.get(), &profile);
-    WriteSampleFiles(c.layout, sample, c.depth_png, &profile);
+    std::vector<EncodedFile> files = EncodeSampleFiles(sample, c.depth_png, &profile);
+    std::vector<PackMember> members;
+    if (c.options.layout == StorageLayout::kTar) members = PackMembersOf(sample.row.index, std::move(files));
+    else WriteSampleFiles(c.layout, sample.row.index, files, &profile);
     const SampleRow& row = sample.row;
     const auto commit = std::chrono::steady_clock::now();
-    writer->Complete(row);
+    writer->Complete(row, std::move(members));
     profile.csv += std::chrono::duration<double>(std::chrono::steady_clock::now() - commit).count();
     std::lock_guard<std::mutex> lock(summary_mutex);
     summary->profile.Add(profile);
@@ -288,8 +349,13 @@ GenerateSummary GenerateDataset(const Scenario& scenario_in, const GenerateOptio
   const FolderLock lock(options.out_dir, options.wait_for_lock);
   CheckOrWriteMeta(c.layout, meta);
 
-  const IndexSequence sequence = ShardSequence(options, total);
-  SamplesWriter writer(c.layout, sequence, UsesProceduralObjects(*c.scenario, catalogue));
+  const IndexSequence sequence = ShardIds(meta);
+  const bool tar = options.layout == StorageLayout::kTar;
+  // The writer recovers samples.csv (a torn line, pending rows) first, so
+  // the packs are checked against the rows that really are committed.
+  std::unique_ptr<PackAppender> packs;
+  if (tar) packs = std::make_unique<PackAppender>(c.layout, sequence);
+  SamplesWriter writer(c.layout, sequence, UsesProceduralObjects(*c.scenario, catalogue), packs.get());
   if (writer.next_position() < sequence.count) RemoveStaleTemporaries(c.layout, sequence.at(writer.next_position()));
   GenerateSummary summary;
   summary.progress.total = sequence.count;
@@ -297,7 +363,13 @@ GenerateSummary GenerateDataset(const Scenario& scenario_in, const GenerateOptio
   for (const auto& row : committed) CountRow(row, &summary.progress);
   summary.resumed = summary.progress.done;
   ConfigureRasterizerOnce();
-  summary.restored = RestoreMissingFiles(c, committed);
+  if (tar) {
+    const PackResume resume = PreparePacks(c, sequence, committed);
+    summary.restored = resume.restored;
+    packs->ResumeAt(resume.pack, resume.offset);
+  } else {
+    summary.restored = RestoreMissingFiles(c, committed);
+  }
   GenerateSamples(c, sequence, catalogue, &writer, &summary, progress);
   if (writer.next_position() != sequence.count) {
     throw std::runtime_error(c.layout.SamplesCsv().string() + ": only " + std::to_string(writer.next_position()) + " of " +

@@ -140,28 +140,49 @@ SimulatedSample SimulateSample(const Scenario& scenario, const sim::Catalogue& c
   return sample;
 }
 
-void WriteSampleFiles(const DatasetLayout& layout, const SimulatedSample& sample,
-                      const std::optional<sim::DepthPngOptions>& depth_png, GenerateProfile* profile_out) {
+std::vector<EncodedFile> EncodeSampleFiles(const SimulatedSample& sample,
+                                           const std::optional<sim::DepthPngOptions>& depth_png,
+                                           GenerateProfile* profile_out) {
   GenerateProfile unused;
   GenerateProfile* profile = profile_out ? profile_out : &unused;
-  const std::int64_t index = sample.row.index;
+  const std::string id = SampleId(sample.row.index);
+  std::vector<EncodedFile> files;
   Stopwatch watch;
+  if (sample.cloud) files.push_back({SampleFile::kCloud, features::EncodeCloudPcd(*sample.cloud, "sample " + id)});
+  watch.Lap(&profile->cloud_pcd);
   if (depth_png && sample.depth) {
-    EnsureParent(layout.Depth(index));
-    sim::WriteDepthPng(layout.Depth(index).string(), *sample.depth, *depth_png);
+    files.push_back({SampleFile::kDepth, sim::EncodeDepthPng(*sample.depth, *depth_png, "sample " + id + " depth")});
   }
   watch.Lap(&profile->depth_png);
-  if (sample.cloud) {
-    EnsureParent(layout.Cloud(index));
-    features::WriteCloudPcdAtomically(layout.Cloud(index).string(), *sample.cloud);
-  }
-  watch.Lap(&profile->cloud_pcd);
-  for (const auto& [path, text] : {std::pair{layout.Trajectory(index), features::FormatTrajectoryCsv(sample.fingertip)},
-                                   std::pair{layout.Poses(index), FormatPosesCsv(sample.object_poses)}}) {
+  files.push_back({SampleFile::kTrajectory, features::FormatTrajectoryCsv(sample.fingertip)});
+  files.push_back({SampleFile::kPoses, FormatPosesCsv(sample.object_poses)});
+  watch.Lap(&profile->csv);
+  return files;
+}
+
+void WriteSampleFiles(const DatasetLayout& layout, std::int64_t index, const std::vector<EncodedFile>& files,
+                      GenerateProfile* profile_out) {
+  GenerateProfile unused;
+  GenerateProfile* profile = profile_out ? profile_out : &unused;
+  Stopwatch watch;
+  for (const EncodedFile& f : files) {
+    const fs::path path = layout.File(index, f.file);
     EnsureParent(path);
-    base::WriteFileAtomically(path.string(), text);
+    base::WriteFileAtomically(path.string(), f.bytes);
   }
   watch.Lap(&profile->csv);
+}
+
+void WriteSampleFiles(const DatasetLayout& layout, const SimulatedSample& sample,
+                      const std::optional<sim::DepthPngOptions>& depth_png, GenerateProfile* profile) {
+  WriteSampleFiles(layout, sample.row.index, EncodeSampleFiles(sample, depth_png, profile), profile);
+}
+
+std::vector<PackMember> PackMembersOf(std::int64_t index, std::vector<EncodedFile>&& files) {
+  std::vector<PackMember> members;
+  members.reserve(files.size());
+  for (EncodedFile& f : files) members.push_back({MemberName(index, f.file), std::move(f.bytes)});
+  return members;
 }
 
 }  // namespace agpush::pipeline

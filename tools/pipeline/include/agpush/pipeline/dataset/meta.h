@@ -14,7 +14,10 @@
 /// scenario_hash: 0123456789abcdef   # of the resolved scenario below
 /// seed: 1
 /// count: 134                        # samples of the whole dataset
-/// shard: {index: 0, count: 1}       # this folder holds ids i with i mod count == index
+/// layout: files                     # or tar: the per-sample files in packs/ (layout.h)
+/// pack_size: 1000                   # samples per pack, with the tar layout only
+/// shard: {index: 0, count: 1, by: ids}   # by ids: this folder holds ids i with i mod count == index;
+///                                   # by packs (the tar layout): the packs p with p mod count == index
 /// depth: true
 /// depth_png: {encoder: agpush-libdeflate-1.14/none, level: 1}   # when depth is true
 /// source: generated                 # or: imported (agpush import-real)
@@ -22,6 +25,8 @@
 ///                                   # the depth images' pinhole (imported: fitted to the organised cloud)
 /// scenario: {...}                   # the resolved scenario (pipeline/scenario.h)
 /// ```
+
+#include "agpush/pipeline/dataset/layout.h"
 
 #include <cstdint>
 #include <optional>
@@ -35,6 +40,15 @@ struct DatasetMeta {
   std::uint64_t seed = 0;
   std::int64_t count = 0;
   int shard_index = 0, shard_count = 1;
+  StorageLayout layout = StorageLayout::kFiles;
+  /// Shards hold whole packs (p mod N == I), not ids; always so for the tar
+  /// layout, whose packs a merge then links whole.
+  bool shard_by_packs = false;
+  std::int64_t pack_size = kSamplesPerPack;  ///< samples per pack of the tar layout
+  std::int64_t ShardBlock() const { return shard_by_packs ? pack_size : 1; }
+  /// The layout of the folder `dir` holding this dataset.
+  DatasetLayout LayoutAt(const std::string& dir) const { return DatasetLayout{dir, pack_size}; }
+  std::string ShardRule() const { return shard_by_packs ? "packs" : "ids"; }
   bool depth = true;
   /// The depth PNGs' encoder (sim::DepthPngEncoderName()) and level; empty
   /// when the dataset has no depth images or predates the record. Its bytes

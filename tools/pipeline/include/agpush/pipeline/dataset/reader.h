@@ -6,6 +6,7 @@
 
 #include "agpush/pipeline/dataset/layout.h"
 #include "agpush/pipeline/dataset/meta.h"
+#include "agpush/pipeline/dataset/sample_source.h"
 #include "agpush/pipeline/dataset/samples_csv.h"
 
 #include <cstdint>
@@ -17,6 +18,8 @@ namespace agpush::pipeline {
 
 struct Dataset {
   pipeline::DatasetLayout layout;
+  /// Its per-sample files, in whichever layout dataset.yaml records.
+  std::shared_ptr<const SampleSource> source;
   std::vector<pipeline::SampleRow> rows;  ///< every row of samples.csv, in id order
   std::vector<std::size_t> valid;    ///< positions in `rows` of the valid samples
   /// The labels its valid rows hold, in sim::ClassLabels() order: the
@@ -35,7 +38,7 @@ std::vector<std::string> ClassNamesOf(const std::vector<sim::Label>& classes);
 std::vector<sim::Label> UnionOfClasses(const std::vector<sim::Label>& a, const std::vector<sim::Label>& b);
 
 /// Reads DIR/samples.csv and checks that every valid row has its cloud and
-/// trajectory. Throws std::runtime_error naming the directory or file when
+/// trajectory (files, or pack members). Throws std::runtime_error naming the directory or file when
 /// something is missing.
 Dataset ReadDataset(const std::string& dir);
 

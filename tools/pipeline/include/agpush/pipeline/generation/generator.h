@@ -23,6 +23,7 @@
 ///   segmentation's (e.g. no_object_in_view). Invalid rows keep their
 ///   trajectory and pose files, and a cloud where one was rendered.
 
+#include "agpush/pipeline/dataset/layout.h"
 #include "agpush/pipeline/generation/scenario.h"
 #include "agpush/sim/labels.h"
 
@@ -40,7 +41,10 @@ struct GenerateOptions {
   std::optional<std::uint64_t> seed;   ///< replaces the scenario's master seed
   int jobs = 0;                        ///< worker threads; 0 = hardware threads
   int shard_index = 0;                 ///< this run writes ids i with i mod shard_count == shard_index
-  int shard_count = 1;
+  int shard_count = 1;                 ///< (with the tar layout: the packs p with p mod shard_count == shard_index)
+  /// kTar: the per-sample files as members of DIR/packs/<pack>.tar.
+  StorageLayout layout = StorageLayout::kFiles;
+  std::int64_t pack_size = kSamplesPerPack;  ///< samples per pack (kTar)
   std::optional<std::int64_t> count;   ///< generate only the first `count` ids of the scenario
   bool write_depth = true;             ///< DIR/depth/<bucket>/<id>.png
   int png_compression = 1;             ///< libdeflate level of the depth PNGs (0–9, sim::DepthPngOptions)

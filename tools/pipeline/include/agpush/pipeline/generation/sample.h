@@ -8,6 +8,7 @@
 #include "agpush/features/trajectory.h"
 #include "agpush/pipeline/dataset/layout.h"
 #include "agpush/pipeline/dataset/samples_csv.h"
+#include "agpush/pipeline/dataset/tar_pack.h"
 #include "agpush/pipeline/generation/generator.h"
 #include "agpush/pipeline/generation/model_cache.h"
 #include "agpush/pipeline/generation/scenario.h"
@@ -44,12 +45,30 @@ SimulatedSample SimulateSample(const Scenario& scenario, const sim::Catalogue& c
                                std::int64_t index, ModelCache* models, sim::DepthRenderer* renderer,
                                GenerateProfile* profile = nullptr);
 
-/// Writes the sample's depth PNG (when `depth_png` is given and it has one),
-/// cloud (when it has one), trajectory and poses into the layout, each
-/// atomically, in that order. `profile`, when given, gets depth_png,
-/// cloud_pcd and csv added. Throws std::runtime_error naming a file that
-/// cannot be written.
+/// One of a sample's files, encoded.
+struct EncodedFile {
+  SampleFile file;
+  std::string bytes;
+};
+
+/// The bytes of the sample's files, in memory and in pack order: the cloud
+/// (when it has one), the depth PNG (when `depth_png` is given and it has
+/// one), the trajectory and the poses. Both layouts store exactly these
+/// bytes. `profile`, when given, gets cloud_pcd, depth_png and csv added.
+std::vector<EncodedFile> EncodeSampleFiles(const SimulatedSample& sample,
+                                           const std::optional<sim::DepthPngOptions>& depth_png,
+                                           GenerateProfile* profile = nullptr);
+
+/// Writes encoded files into the files layout, each atomically, in order;
+/// `profile` gets the time added to csv. Throws std::runtime_error naming a
+/// file that cannot be written.
+void WriteSampleFiles(const DatasetLayout& layout, std::int64_t index, const std::vector<EncodedFile>& files,
+                      GenerateProfile* profile = nullptr);
+/// EncodeSampleFiles, then WriteSampleFiles.
 void WriteSampleFiles(const DatasetLayout& layout, const SimulatedSample& sample,
                       const std::optional<sim::DepthPngOptions>& depth_png, GenerateProfile* profile = nullptr);
+
+/// The tar members of sample `index`'s encoded files (MemberName order kept).
+std::vector<PackMember> PackMembersOf(std::int64_t index, std::vector<EncodedFile>&& files);
 
 }  // namespace agpush::pipeline
