@@ -88,3 +88,27 @@ def test_errors(dataset, tmp_path):
     with pytest.raises(ValueError, match="compression must be in"):
         agpush.write_depth_png(str(tmp_path / "d.png"), np.zeros((4, 4), dtype=np.uint16), level=12)
     assert not (tmp_path / "d.png").exists()
+
+
+def test_the_tar_layout_reads_like_the_files_layout_and_streams_in_id_order(dataset, tmp_path):
+    import tarfile
+
+    packed = str(tmp_path / "packed")
+    support.cli("convert", support.SMOKE, "--layout", "tar", "--pack-size", "4", "--out", packed)
+    tar = agpush.Dataset(packed)
+    assert len(tar) == len(dataset)
+    np.testing.assert_array_equal(tar.samples()["disp_x"], dataset.samples()["disp_x"])
+    streamed = list(tar.iter_samples(depth=True))
+    assert [s["id"] for s in streamed] == list(dataset.ids())
+    for s in streamed:
+        points, viewpoint = dataset.cloud(s["id"])
+        np.testing.assert_array_equal(s["cloud"][0], points)
+        np.testing.assert_array_equal(s["cloud"][1], viewpoint)
+        np.testing.assert_array_equal(s["trajectory"], dataset.trajectory(s["id"]))
+        np.testing.assert_array_equal(s["depth"], dataset.depth(s["id"]))
+    assert [s["id"] for s in tar] == list(dataset.ids())
+    # Python's own tarfile reads the members: the files layout's bytes.
+    with tarfile.open(f"{packed}/packs/00001.tar") as pack:
+        assert pack.getnames()[0] == "00000004.cloud.pcd"
+        member = pack.extractfile("00000004.trajectory.csv").read()
+    assert member == support.read_bytes(f"{support.SMOKE}/trajectories/00000/00000004.csv")

@@ -36,7 +36,31 @@ def _samples_frame(self):
     return pandas.DataFrame(self.samples())
 
 
+def _iter_samples(self, valid_only=False, depth=False):
+    """The samples in id order, one dict each, read as needed (from either
+    layout: a tar pack's members are read in place, nothing is unpacked):
+    id, label, status, cloud (points, viewpoint) or None, trajectory, poses,
+    and depth (uint16 millimetres, or None) when `depth` is set."""
+    samples = self.samples()
+    for k, sample_id in enumerate(samples["id"]):
+        if valid_only and samples["status"][k] != "valid":
+            continue
+        sample = {
+            "id": int(sample_id),
+            "label": str(samples["label"][k]),
+            "status": str(samples["status"][k]),
+            "cloud": self.cloud(int(sample_id)) if samples["points"][k] > 0 else None,
+            "trajectory": self.trajectory(int(sample_id)),
+            "poses": self.poses(int(sample_id)),
+        }
+        if depth:
+            sample["depth"] = self.depth(int(sample_id)) if samples["points"][k] > 0 else None
+        yield sample
+
+
 Dataset.samples_frame = _samples_frame
+Dataset.iter_samples = _iter_samples
+Dataset.__iter__ = lambda self: _iter_samples(self)
 
 __all__ = [
     "Dataset", "Model", "Simulator", "describe", "descriptor_names", "feature_names", "load_model",
