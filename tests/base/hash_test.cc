@@ -25,6 +25,18 @@ TEST(Fnv1a64, MatchesTheReferenceValues) {
   EXPECT_EQ(Fnv1a64("foobar"), 0x85944171f73967e8ULL);
 }
 
+// Hashing the parts in order is hashing the whole: a dataset's fingerprint
+// over its files without holding them all.
+TEST(ContentHasher, EqualsTheHashOfTheConcatenation) {
+  ContentHasher h;
+  EXPECT_EQ(h.Hex(), ContentHash(""));
+  h.Add("foo");
+  h.Add("");
+  h.Add("bar");
+  EXPECT_EQ(h.Hex(), "85944171f73967e8");
+  EXPECT_EQ(Fnv1a64("bar", Fnv1a64("foo")), Fnv1a64("foobar"));
+}
+
 TEST(ContentHash, IsSixteenHexDigitsOfFnv1a) {
   EXPECT_EQ(ContentHash(""), "cbf29ce484222325");
   EXPECT_EQ(ContentHash("foobar"), "85944171f73967e8");

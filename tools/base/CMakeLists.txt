@@ -7,6 +7,7 @@ agpush_add_library(base SOURCES
   src/files.cc
   src/hash.cc
   src/names.cc
+  src/npy.cc
   src/numbers.cc
   src/parallel.cc
   src/png.cc
