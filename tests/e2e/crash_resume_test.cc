@@ -103,12 +103,13 @@ TEST(CrashResume, GenerateCompletesFromAnyWrite) {
   }
 }
 
-// The tar layout: a member appended to a pack counts as a write, and so
-// does finishing a pack; every crash point resumes to the same packs.
+// The tar layout with stored features: a member appended to a pack counts
+// as a write, and so do finishing a pack and each feature file; every crash
+// point resumes to the same packs and matrices.
 TEST(CrashResume, GenerateTarCompletesFromAnyWrite) {
   const std::string dir = test::MakeScratchDir();
   const std::string command = Agpush() + " generate " + test::SourcePath("scenarios/smoke.yaml") +
-                              " --layout tar --pack-size 2 --jobs 1 --out ";
+                              " --layout tar --pack-size 2 --features agsf --jobs 1 --out ";
   MustSucceed(command + dir + "/reference");
   long members = 0;
   for (const auto& pack : test::ListFiles(dir + "/reference/packs")) {
@@ -116,7 +117,9 @@ TEST(CrashResume, GenerateTarCompletesFromAnyWrite) {
   }
   const long rows = static_cast<long>(test::Lines(base::ReadTextFile(dir + "/reference/samples.csv", "samples")).size()) - 1;
   ASSERT_EQ(members, 9 * 4 + 5);
-  for (const long n : Spread(members + rows)) {
+  // Per pack: failed.csv, the matrix and the ids, each through a rename.
+  const long feature_writes = 5 * 3 * 2;
+  for (const long n : Spread(members + rows + feature_writes)) {
     const std::string out = dir + "/crash" + std::to_string(n);
     CrashAt(n, command + out);
     MustSucceed(command + out);

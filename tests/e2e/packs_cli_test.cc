@@ -203,5 +203,72 @@ TEST(PacksCli, DamagedPacksAreErrorsNamingThePack) {
   EXPECT_NE(inspect.out.find(" points, samples.csv says "), std::string::npos) << inspect.out;
 }
 
+// generate --features: the stored matrices follow the dataset's guarantees
+// (jobs, shards of both layouts merged, kill -9 and resume), evaluate uses
+// them with the results of computing them afterwards, and a resume with
+// other descriptors is refused.
+TEST(PacksCli, StoredFeaturesKeepEveryGuaranteeAndEvaluateUsesThem) {
+  const std::string dir = test::MakeScratchDir();
+  const std::string features = " --features agsf,vfh-contact+action";
+  Generate(dir + "/ref", "--jobs 1" + features);
+  EXPECT_EQ(test::ListFiles(dir + "/ref/features/agsf"),
+            (std::vector<std::string>{"00000.ids.npy", "00000.npy", "00001.ids.npy", "00001.npy", "00002.ids.npy",
+                                      "00002.npy", "00003.ids.npy", "00003.npy", "00004.ids.npy", "00004.npy",
+                                      "failed.csv", "names.txt"}));
+  std::vector<std::string> feature_files = kTimestamped;
+  for (const auto& f : test::ListFiles(dir + "/ref/features")) feature_files.push_back("features/" + f);
+  EXPECT_EQ(test::FirstDifference(Tar(), dir + "/ref", feature_files), "");
+  Generate(dir + "/two", "--jobs 2" + features);
+  EXPECT_EQ(test::FirstDifference(dir + "/ref", dir + "/two", kTimestamped), "");
+  Generate(dir + "/s0", "--shard 0/2" + features);
+  Generate(dir + "/s1", "--shard 1/2" + features);
+  ASSERT_EQ(RunCommand(Agpush() + " merge " + dir + "/merged " + dir + "/s0 " + dir + "/s1").exit_code, 0);
+  EXPECT_EQ(test::FirstDifference(dir + "/ref", dir + "/merged", kTimestamped), "");
+  // Files-layout shards hold every other id: their feature packs are partial
+  // and the merge interleaves them.
+  const std::string files = Agpush() + " generate " + test::SourcePath("scenarios/smoke.yaml") + features + " --out ";
+  for (const std::string& shard : {std::string(" --shard 0/2"), std::string(" --shard 1/2"), std::string()}) {
+    ASSERT_EQ(RunCommand(files + dir + "/files" + (shard.empty() ? "" : shard.substr(9, 1)) + shard).exit_code, 0);
+  }
+  ASSERT_EQ(RunCommand(Agpush() + " merge " + dir + "/files-merged " + dir + "/files0 " + dir + "/files1").exit_code, 0);
+  EXPECT_EQ(test::FirstDifference(dir + "/files", dir + "/files-merged", kTimestamped), "");
+  for (const int kill_after_ms : {60, 250}) {
+    const std::string out = dir + "/killed" + std::to_string(kill_after_ms);
+    const int pid = test::SpawnCommand({Agpush(), "generate", test::SourcePath("scenarios/smoke.yaml"), "--out", out,
+                                        "--layout", "tar", "--pack-size", "2", "--jobs", "2", "--features",
+                                        "agsf,vfh-contact+action"});
+    std::this_thread::sleep_for(std::chrono::milliseconds(kill_after_ms));
+    ::kill(pid, SIGKILL);
+    test::WaitForProcess(pid);
+    Generate(out, "--jobs 2" + features);
+    EXPECT_EQ(test::FirstDifference(dir + "/ref", out, kTimestamped), "") << "killed after " << kill_after_ms << " ms";
+  }
+  const auto other = RunCommand(Agpush() + " generate " + test::SourcePath("scenarios/smoke.yaml") +
+                                " --layout tar --pack-size 2 --features agsf --out " + dir + "/ref");
+  EXPECT_EQ(other.exit_code, 1);
+  EXPECT_NE(other.err.find("holds another dataset (features agsf,vfh-contact+action (options v1-"), std::string::npos)
+      << other.err;
+  // evaluate reads the stored matrices: the results of computing them.
+  for (const std::string& d : {dir + "/ref", Tar()}) {
+    const auto r = RunCommand(Agpush() + " evaluate --dataset " + d +
+                              " --descriptors agsf,vfh-contact+action --trials 2 --folds 2 --trees 20 --no-cache --out " +
+                              dir + "/eval-" + fs::path(d).filename().string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  EXPECT_EQ(test::FirstDifference(dir + "/eval-ref", dir + "/eval-tar", {"results.csv", "report.md"}), "");
+  // A matrix that lost a row is an error naming the file.
+  const std::string m = dir + "/ref/features/agsf/00001.npy";
+  std::string bytes = base::ReadTextFile(m, "npy");
+  bytes.resize(bytes.size() - 35 * 4);
+  base::WriteFileAtomically(m, bytes);
+  const std::string why = m + ": not an .npy file agpush reads: its shape needs 280 bytes of data, it has 140";
+  const auto broken = RunCommand(Agpush() + " train --dataset " + dir + "/ref --descriptor agsf --out " + dir + "/m.agmodel");
+  EXPECT_EQ(broken.exit_code, 1);
+  EXPECT_NE(broken.err.find(why), std::string::npos) << broken.err;
+  const auto inspect = RunCommand(Agpush() + " inspect " + dir + "/ref");
+  EXPECT_EQ(inspect.exit_code, 1);
+  EXPECT_NE(inspect.out.find(why), std::string::npos) << inspect.out;
+}
+
 }  // namespace
 }  // namespace agpush

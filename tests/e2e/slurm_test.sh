@@ -24,7 +24,7 @@ eval "$env_line"
 # The tar layout in packs of 2 (five packs of the 9 samples, shards by packs):
 # the variables a cluster run passes through; the files layout's shards are
 # tested by generate_cli_test.
-export AGPUSH="$agpush" SCENARIO="$src/scenarios/smoke.yaml" OUT="$work/run" JOBS=1 LAYOUT=tar PACK_SIZE=2
+export AGPUSH="$agpush" SCENARIO="$src/scenarios/smoke.yaml" OUT="$work/run" JOBS=1 LAYOUT=tar PACK_SIZE=2 FEATURES=agsf
 mkdir -p "$OUT/logs"
 gen=$(sbatch --parsable --array=0-3 --cpus-per-task=1 --export=ALL --output="$OUT/logs/generate-%A_%a.out" \
       "$src/tools/slurm/generate.sbatch")
@@ -35,7 +35,7 @@ echo "generate array $gen, merge $merge done"
 grep -h "shard [0-3]/4 (Slurm array task" "$OUT"/logs/generate-*.out | sort
 [ "$(ls -d "$OUT"/shard-* | wc -l)" -eq 4 ] || { echo "FAILED: expected 4 shard folders"; exit 1; }
 
-"$agpush" generate "$SCENARIO" --out "$work/local" --jobs 2 --layout tar --pack-size 2 2>/dev/null
+"$agpush" generate "$SCENARIO" --out "$work/local" --jobs 2 --layout tar --pack-size 2 --features agsf 2>/dev/null
 if diff -r --exclude=dataset.yaml "$work/local" "$OUT/dataset" >/dev/null; then
   echo "merged Slurm dataset equals the local one ($(ls "$OUT/dataset/packs" | wc -l) packs)"
   echo "1 passed, 0 failed"

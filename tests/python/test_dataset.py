@@ -112,3 +112,23 @@ def test_the_tar_layout_reads_like_the_files_layout_and_streams_in_id_order(data
         assert pack.getnames()[0] == "00000004.cloud.pcd"
         member = pack.extractfile("00000004.trajectory.csv").read()
     assert member == support.read_bytes(f"{support.SMOKE}/trajectories/00000/00000004.csv")
+
+
+def test_stored_features_are_what_describe_gives_for_the_files(tmp_path):
+    out = str(tmp_path / "described")
+    support.cli("generate", support.SMOKE_SCENARIO, "--features", "agsf,vfh-contact+action", "--layout", "tar",
+                "--out", out, "--jobs", "2")
+    d = agpush.Dataset(out)
+    X, y, ids = d.features("agsf")
+    assert X.dtype == np.float32 and X.shape == (len(ids), 35)
+    np.testing.assert_array_equal(ids, d.ids(valid_only=True))
+    samples = d.samples()
+    assert list(y) == [samples["label"][list(samples["id"]).index(i)] for i in ids]
+    for k, sample_id in enumerate(ids[:3]):
+        points, viewpoint = d.cloud(int(sample_id))
+        values = agpush.describe(points, viewpoint, trajectory=d.trajectory(int(sample_id)), descriptors=["agsf"])["agsf"]
+        # The binding rebuilds the camera pose from the viewpoint array: the
+        # same values to float rounding (evaluate's are bit-equal, a C++ test).
+        np.testing.assert_allclose(X[k], values, rtol=1e-5, atol=1e-6)
+    with pytest.raises(ValueError, match="stores no agvfh features"):
+        d.features("agvfh")

@@ -50,6 +50,8 @@ std::optional<GenerateRequest> ParseGenerateArgs(const std::vector<std::string>&
       ->capture_default_str();
   command.AddInteger("--pack-size", &r.options.pack_size, "samples per pack with --layout tar (default 1000)",
                      std::int64_t{1}, std::int64_t{pipeline::kMaxSamplesPerPack});
+  app.add_option("--features", r.options.features,
+                 "descriptors to compute and store per pack as samples are made (e.g. agosf-3,agvfh; see describe)");
   bool no_depth = false, profile = false;
   app.add_flag("--no-depth", no_depth, "write no depth PNGs");
   command.AddInteger("--png-compression", &r.options.png_compression, "depth PNG deflate level 0-9 (default 1)", 0, 9);
@@ -97,7 +99,8 @@ int RunGenerate(const std::vector<std::string>& argv) {
     std::cerr << "profile (worker seconds, share):\n";
     for (const auto& [name, t] : {std::pair{"setup and model", p.setup}, {"physics", p.physics}, {"render + noise", p.render},
                                   {"depth PNG", p.depth_png}, {"back-projection", p.back_project},
-                                  {"segmentation", p.segment}, {"cloud PCD", p.cloud_pcd}, {"CSVs and row", p.csv}}) {
+                                  {"segmentation", p.segment}, {"cloud PCD", p.cloud_pcd}, {"CSVs and row", p.csv},
+                                  {"describe", p.describe}}) {
       char line[128];
       std::snprintf(line, sizeof(line), "  %-18s %9.3f s %6.1f %%\n", name, t, 100 * t / total);
       std::cerr << line;

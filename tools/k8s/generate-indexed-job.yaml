@@ -22,12 +22,14 @@ spec:
           command: ["/bin/sh", "-c"]
           args:
             - exec agpush generate /agpush/scenarios/random.yaml --count 1000000 --jobs 2
-                --layout "$LAYOUT" --out /data/run/shard-$(printf %05d "$JOB_COMPLETION_INDEX")
+                --layout "$LAYOUT" --features "$FEATURES" --out /data/run/shard-$(printf %05d "$JOB_COMPLETION_INDEX")
           env:
             - name: AGPUSH_NUM_SHARDS
               value: "100"
             - name: LAYOUT            # tar: packs of 1000 samples, shards by packs (files: one file per sample file)
               value: "tar"
+            - name: FEATURES          # descriptor matrices stored per pack as samples are made
+              value: "agosf-3,agvfh"
             - name: LP_NUM_THREADS
               value: "0"
           resources:

@@ -15,6 +15,7 @@ agpush_add_library(pipeline SOURCES
   src/dataset/consistency.cc
   src/dataset/convert.cc
   src/dataset/derived_folder.cc
+  src/dataset/feature_packs.cc
   src/dataset/inspect.cc
   src/dataset/layout.cc
   src/dataset/merge.cc
@@ -29,6 +30,7 @@ agpush_add_library(pipeline SOURCES
   src/dataset/targets.cc
   src/evaluation/cloud_statistics.cc
   src/evaluation/compare.cc
+  src/evaluation/describe_sample.cc
   src/evaluation/evaluation.cc
   src/evaluation/feature_cache.cc
   src/evaluation/feature_table.cc

@@ -10,7 +10,9 @@
 # Optional: SEED (master seed), COUNT (first N samples), JOBS (threads per
 # task, default: the CPUs Slurm gave it), NO_DEPTH=1, LAYOUT=tar (packs of
 # PACK_SIZE samples, default 1000; shards then hold whole packs p with
-# p mod N == I, and the merge links one file per pack).
+# p mod N == I, and the merge links one file per pack), FEATURES=agosf-3,agvfh
+# (descriptor matrices stored per pack as the samples are made, so the
+# merged dataset is ready to train on).
 #SBATCH --job-name=agpush-generate
 #SBATCH --cpus-per-task=2
 #SBATCH --output=agpush-generate-%A_%a.out
@@ -25,6 +27,7 @@ args=(generate "$SCENARIO" --out "$OUT/shard-$(printf %05d "$shard")" --jobs "${
 [ -n "${NO_DEPTH:-}" ] && args+=(--no-depth)
 [ -n "${LAYOUT:-}" ] && args+=(--layout "$LAYOUT")
 [ -n "${PACK_SIZE:-}" ] && args+=(--pack-size "$PACK_SIZE")
+[ -n "${FEATURES:-}" ] && args+=(--features "$FEATURES")
 # One rasteriser thread per worker renders fastest when tasks share a node.
 export LP_NUM_THREADS=0
 exec "$AGPUSH" "${args[@]}"

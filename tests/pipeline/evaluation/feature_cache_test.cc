@@ -1,8 +1,8 @@
 #include "agpush/pipeline/evaluation/feature_cache.h"
 
-#include <gtest/gtest.h>
+#include "agpush/base/npy.h"
 
-#include <cstring>
+#include <gtest/gtest.h>
 
 namespace agpush::pipeline {
 namespace {
@@ -17,12 +17,14 @@ CachedDescriptor TwoByThree() {
 
 const std::vector<std::int64_t> kIds = {3, 7};
 
-TEST(FeatureCache, RoundTripsExactly) {
-  const std::string bytes = FormatFeatureCache("agvfh", kIds, TwoByThree());
-  const std::string text = "AGPUSH-FEATURES 1\ndescriptor agvfh\nrows 2 cols 3\nfailed 1\n7 no contact: the line misses\n";
-  ASSERT_EQ(bytes.substr(0, text.size()), text);
-  EXPECT_EQ(bytes.size(), text.size() + 2 * 8 + 6 * 4);
-  const auto back = ParseFeatureCache(bytes, "agvfh", kIds, 3);
+TEST(FeatureCache, RoundTripsExactlyAsNumpyFiles) {
+  const FeatureCacheFiles f = FormatFeatureCache(kIds, TwoByThree());
+  EXPECT_EQ(f.failed, "id,reason\n00000007,\"no contact: the line misses\"\n");
+  const base::NpyArray m = base::DecodeNpy(f.matrix, "m");
+  EXPECT_EQ(m.shape, (std::vector<std::int64_t>{2, 3}));
+  EXPECT_EQ(base::NpyFloat32Values(m, "m"), (std::vector<float>{1, 2, 3, 4.5f, -5, 6}));  // row-major
+  EXPECT_EQ(base::NpyInt64Values(base::DecodeNpy(f.ids, "i"), "i"), kIds);
+  const auto back = ParseFeatureCache(f, kIds, 3);
   ASSERT_TRUE(back);
   EXPECT_EQ(back->X, TwoByThree().X);
   ASSERT_EQ(back->failed.size(), 1u);
@@ -30,20 +32,23 @@ TEST(FeatureCache, RoundTripsExactly) {
 }
 
 TEST(FeatureCache, AnythingElseIsAMiss) {
-  const std::string bytes = FormatFeatureCache("agvfh", kIds, TwoByThree());
-  EXPECT_FALSE(ParseFeatureCache(bytes, "agosf-3", kIds, 3));             // another descriptor
-  EXPECT_FALSE(ParseFeatureCache(bytes, "agvfh", {3, 8}, 3));             // other samples
-  EXPECT_FALSE(ParseFeatureCache(bytes, "agvfh", {3}, 3));                // fewer samples
-  EXPECT_FALSE(ParseFeatureCache(bytes, "agvfh", kIds, 4));               // another width
-  EXPECT_FALSE(ParseFeatureCache(bytes.substr(0, bytes.size() - 1), "agvfh", kIds, 3));  // truncated
-  EXPECT_FALSE(ParseFeatureCache(bytes + "x", "agvfh", kIds, 3));                          // trailing bytes
-  std::string huge = bytes;
-  huge.replace(huge.find("failed 1"), 8, "failed 99999999999999999999");
-  EXPECT_FALSE(ParseFeatureCache(huge, "agvfh", kIds, 3));
-  std::string negative = bytes;
-  negative.replace(negative.find("\n7 "), 3, "\n-7 ");
-  EXPECT_FALSE(ParseFeatureCache(negative, "agvfh", kIds, 3));
-  EXPECT_FALSE(ParseFeatureCache("", "agvfh", kIds, 3));
+  const FeatureCacheFiles f = FormatFeatureCache(kIds, TwoByThree());
+  EXPECT_FALSE(ParseFeatureCache(f, {3, 8}, 3));  // other samples
+  EXPECT_FALSE(ParseFeatureCache(f, {3}, 3));     // fewer samples
+  EXPECT_FALSE(ParseFeatureCache(f, kIds, 4));    // another width
+  FeatureCacheFiles cut = f;
+  cut.matrix.pop_back();
+  EXPECT_FALSE(ParseFeatureCache(cut, kIds, 3));  // truncated
+  FeatureCacheFiles longer = f;
+  longer.matrix += "x";
+  EXPECT_FALSE(ParseFeatureCache(longer, kIds, 3));  // trailing bytes
+  FeatureCacheFiles stranger = f;
+  stranger.failed = "id,reason\n00000005,\"not one of the ids\"\n";
+  EXPECT_FALSE(ParseFeatureCache(stranger, kIds, 3));
+  FeatureCacheFiles negative = f;
+  negative.failed = "id,reason\n-7,x\n";
+  EXPECT_FALSE(ParseFeatureCache(negative, kIds, 3));
+  EXPECT_FALSE(ParseFeatureCache({}, kIds, 3));
 }
 
 }  // namespace

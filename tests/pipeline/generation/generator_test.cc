@@ -2,7 +2,11 @@
 
 #include "agpush/base/files.h"
 #include "agpush/features/object_cloud.h"
+#include "agpush/features/trajectory.h"
+#include "agpush/pipeline/dataset/feature_packs.h"
 #include "agpush/pipeline/dataset/layout.h"
+#include "agpush/pipeline/evaluation/describe_sample.h"
+#include "agpush/pipeline/generation/sample.h"
 #include "agpush/pipeline/dataset/samples_csv.h"
 #include "agpush/pipeline/generation/scenario.h"
 #include "agpush/sim/object_model.h"
@@ -169,6 +173,53 @@ TEST(Generator, ClutterKeepsTheSegmentedObjectAndCountsItsDistractors) {
                   .norm(),
               0.01)
         << "sample " << i;
+  }
+}
+
+// --features describes the cloud as its PCD gives it back (VIEWPOINT to 6
+// significant digits, points as float), which is what evaluate reads: the
+// stored rows equal the descriptors of the stored files bit for bit, for the
+// VFH family (whose viewpoint component reads the camera pose) too. The pose
+// a reader loads is not the simulator's: describing the in-memory sample
+// would describe something no reader sees.
+TEST(Generator, StoredFeaturesDescribeTheFilesAReaderLoads) {
+  const Scenario scenario = LoadScenario(test::SourcePath("scenarios/smoke.yaml"));
+  const std::string dir = test::MakeScratchDir();
+  GenerateOptions o = Options(dir);
+  o.count = 5;
+  o.features = "vfh-origin,vfh-contact+action,agsf";
+  GenerateDataset(scenario, o);
+  const auto specs = features::ParseDescriptorList(o.features);
+  const DatasetLayout layout{dir};
+  const auto rows = ReadSamplesCsv(layout.SamplesCsv().string());
+  std::vector<std::int64_t> valid;
+  for (const auto& r : rows) {
+    if (r.valid()) valid.push_back(r.index);
+  }
+  ASSERT_EQ(valid.size(), 5u);
+  const sim::Catalogue catalogue = sim::LoadCatalogue(scenario.catalogue);
+  const SceneSettings scene = SceneSettingsFor(scenario);
+  ModelCache models(catalogue);
+  sim::DepthRenderer renderer(scene.intrinsics);
+  const features::DescriptorOptions defaults;
+
+  for (std::size_t s = 0; s < specs.size(); ++s) {
+    const StoredFeatures stored = ReadStoredFeatures(layout, 5, FeatureStoresOf({specs[s]}).front(), valid);
+    EXPECT_TRUE(stored.failed.empty());
+    for (std::size_t k = 0; k < valid.size(); ++k) {
+      const auto cloud = features::LoadObjectCloud(layout.Cloud(valid[k]).string());
+      const auto trajectory = features::LoadTrajectoryCsv(layout.Trajectory(valid[k]).string());
+      const auto from_files = DescribeSample(cloud, trajectory, {specs[s]}, defaults).front();
+      ASSERT_EQ(from_files.failure, "");
+      const Eigen::RowVectorXf row = stored.X.row(static_cast<Eigen::Index>(k));
+      EXPECT_EQ(row, Eigen::Map<const Eigen::RowVectorXf>(from_files.values.data(), specs[s].dims))
+          << specs[s].name << " sample " << valid[k];
+      if (s > 0) continue;
+      const SimulatedSample sim = SimulateSample(scenario, catalogue, scene, valid[k], &models, &renderer);
+      ASSERT_EQ(sim.cloud->size(), cloud.points->size());
+      EXPECT_GT((cloud.X_WC.translation() - scene.X_WC.translation()).norm(), 0.0) << valid[k];
+      EXPECT_LT((cloud.X_WC.translation() - scene.X_WC.translation()).norm(), 1e-5) << valid[k];
+    }
   }
 }
 

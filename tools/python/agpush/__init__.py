@@ -1,7 +1,8 @@
 """agpush from Python: the same C++ code as the `agpush` CLI, with numpy arrays.
 
 Descriptors:  describe, descriptor_names, feature_names, read_cloud
-Datasets:     Dataset, write_cloud, write_depth_png, write_trajectory, write_poses
+Datasets:     Dataset (samples, cloud, depth, features, iter_samples), write_cloud,
+              write_depth_png, write_trajectory, write_poses
 Learning:     train, load_model, Model (predict, predict_proba, plan, save)
 Simulation:   simulate, Simulator
 

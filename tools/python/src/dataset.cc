@@ -8,10 +8,12 @@
 #include "agpush/pipeline/dataset/layout.h"
 #include "agpush/pipeline/dataset/poses_csv.h"
 #include "agpush/pipeline/dataset/reader.h"
+#include "agpush/pipeline/evaluation/describe_sample.h"
 #include "agpush/sim/depth_image.h"
 
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <functional>
 #include <map>
 #include <stdexcept>
@@ -61,6 +63,44 @@ class PyDataset {
     return a;
   }
   std::vector<std::string> Classes() const { return dataset_.ClassNames(); }
+
+  // generate --features: (X float32 (n, dims), y labels, ids int64) of the
+  // valid samples that could be described, in id order.
+  py::tuple Features(const std::string& name) const {
+    const features::DescriptorSpec spec = features::ParseDescriptorName(name);
+    if (!dataset_.meta ||
+        std::find(dataset_.meta->features.begin(), dataset_.meta->features.end(), spec.name) == dataset_.meta->features.end()) {
+      throw std::invalid_argument(path() + " stores no " + spec.name + " features (generate --features); stored: " +
+                                  (dataset_.meta && !dataset_.meta->features.empty()
+                                       ? [&] {
+                                           std::string s;
+                                           for (const auto& f : dataset_.meta->features) s += (s.empty() ? "" : ",") + f;
+                                           return s;
+                                         }()
+                                       : std::string("none")));
+    }
+    std::vector<std::int64_t> valid;
+    for (std::size_t k : dataset_.valid) valid.push_back(dataset_.rows[k].index);
+    pipeline::StoredFeatures stored;
+    {
+      py::gil_scoped_release release;
+      stored = pipeline::ReadStoredFeatures(dataset_.layout, dataset_.meta->count,
+                                            pipeline::FeatureStoresOf({spec}).front(), valid);
+    }
+    std::vector<std::size_t> keep;
+    for (std::size_t k = 0; k < valid.size(); ++k) {
+      if (!stored.failed.count(valid[k])) keep.push_back(k);
+    }
+    py::array_t<float> X({static_cast<py::ssize_t>(keep.size()), static_cast<py::ssize_t>(spec.dims)});
+    py::array_t<std::int64_t> ids(static_cast<py::ssize_t>(keep.size()));
+    py::list labels;
+    for (std::size_t r = 0; r < keep.size(); ++r) {
+      for (int c = 0; c < spec.dims; ++c) X.mutable_at(static_cast<py::ssize_t>(r), c) = stored.X(static_cast<Eigen::Index>(keep[r]), c);
+      ids.mutable_at(static_cast<py::ssize_t>(r)) = valid[keep[r]];
+      labels.append(sim::ToString(dataset_.rows[dataset_.valid[keep[r]]].label));
+    }
+    return py::make_tuple(X, py::module_::import("numpy").attr("array")(labels, "dtype"_a = "U"), ids);
+  }
 
  private:
   // A sample id: its index, or the 8-digit id of the file names.
@@ -160,7 +200,9 @@ void BindDataset(py::module_& m) {
       .def("cloud", &PyDataset::Cloud, py::arg("id"), "(points (N, 3) float32, viewpoint 7-vector)")
       .def("trajectory", &PyDataset::Trajectory, py::arg("id"), "(M, 4) t, x, y, z")
       .def("poses", &PyDataset::Poses, py::arg("id"), "(M, 8) t, x, y, z, qw, qx, qy, qz")
-      .def("depth", &PyDataset::Depth, py::arg("id"), "(H, W) uint16 millimetres, 0 = invalid");
+      .def("depth", &PyDataset::Depth, py::arg("id"), "(H, W) uint16 millimetres, 0 = invalid")
+      .def("features", &PyDataset::Features, py::arg("name"),
+           "(X float32 (n, dims), y labels, ids int64) stored by generate --features, in id order");
   m.def("write_cloud", &WriteCloud, py::arg("path"), py::arg("points"), py::arg("viewpoint"),
         "A cloud as generate writes it: binary_compressed PCD, VIEWPOINT = viewpoint, atomically.");
   m.def("write_depth_png", &WriteDepth, py::arg("path"), py::arg("depth"), py::arg("level") = 1,

@@ -3,6 +3,7 @@
 #include "agpush/base/files.h"
 #include "agpush/pipeline/dataset/consistency.h"
 #include "agpush/pipeline/dataset/derived_folder.h"
+#include "agpush/pipeline/dataset/feature_packs.h"
 #include "agpush/pipeline/dataset/meta.h"
 #include "agpush/pipeline/dataset/sample_source.h"
 #include "agpush/pipeline/dataset/samples_writer.h"
@@ -58,6 +59,8 @@ ConvertSummary ConvertDataset(const std::string& dir, StorageLayout to, const st
     if (to == StorageLayout::kTar) packs.Append(row.index, members);
     ++summary.samples;
   }
+  // Stored features regrouped into the new layout's packs.
+  if (!meta.features.empty()) MergeStoredFeatures(out, meta.count, {in}, ReadFeatureStores(in, meta.features));
   for (const char* name : {"samples.csv", "cameras.csv"}) {
     // Copied, not linked: generate appends to a samples.csv in place.
     if (fs::is_regular_file(in.root / name, ec)) {

@@ -4,6 +4,7 @@
 #include "agpush/features/object_cloud.h"
 #include "agpush/features/trajectory.h"
 #include "agpush/pipeline/dataset/consistency.h"
+#include "agpush/pipeline/dataset/feature_packs.h"
 #include "agpush/pipeline/dataset/layout.h"
 #include "agpush/pipeline/dataset/meta.h"
 #include "agpush/pipeline/dataset/reader.h"
@@ -100,6 +101,17 @@ InspectReport InspectDataset(const std::string& dir) {
     } else if (have_meta && meta.depth && row.points > 0) {
       Problem(&r, source->Where(row.index, SampleFile::kDepth) + ": missing");
     }
+  }
+  if (have_meta && !meta.features.empty()) {
+    std::vector<std::int64_t> valid;
+    for (const SampleRow& row : rows) {
+      if (row.valid()) valid.push_back(row.index);
+    }
+    Check(&r, [&] {
+      for (const FeatureStore& store : ReadFeatureStores(layout, meta.features)) {
+        Check(&r, [&] { ReadStoredFeatures(layout, meta.count, store, valid); });
+      }
+    });
   }
   return r;
 }

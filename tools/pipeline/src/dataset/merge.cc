@@ -3,6 +3,7 @@
 #include "agpush/base/files.h"
 #include "agpush/pipeline/dataset/consistency.h"
 #include "agpush/pipeline/dataset/derived_folder.h"
+#include "agpush/pipeline/dataset/feature_packs.h"
 #include "agpush/pipeline/dataset/layout.h"
 #include "agpush/pipeline/dataset/meta.h"
 #include "agpush/pipeline/dataset/samples_csv.h"
@@ -149,6 +150,11 @@ MergeSummary MergeDatasets(const std::string& out_dir, const std::vector<std::st
       LinkOrCopy(from, to);
       ++summary.files;
     }
+  }
+  if (!first.features.empty()) {
+    std::vector<DatasetLayout> layouts;
+    for (const auto& s : shards) layouts.push_back(s.layout);
+    MergeStoredFeatures(out, first.count, layouts, ReadFeatureStores(shards.front().layout, first.features));
   }
   base::WriteFileAtomically(out.SamplesCsv().string(), csv);
   DatasetMeta meta = first;

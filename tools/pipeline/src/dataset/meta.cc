@@ -34,6 +34,14 @@ std::string DatasetMeta::DifferenceFrom(const DatasetMeta& o) const {
     };
     return "depth PNG encoder " + png(*this) + " vs " + png(o);
   }
+  if (features != o.features || features_options != o.features_options) {
+    auto list = [](const DatasetMeta& m) {
+      std::string s;
+      for (const auto& f : m.features) s += (s.empty() ? "" : ",") + f;
+      return s.empty() ? std::string("none") : s + " (options " + m.features_options + ")";
+    };
+    return "features " + list(*this) + " vs " + list(o);
+  }
   if (scenario_hash != o.scenario_hash) return "scenario (hash " + scenario_hash + " vs " + o.scenario_hash + ")";
   return "";
 }
@@ -69,6 +77,13 @@ void WriteDatasetMeta(const std::string& path, const DatasetMeta& m) {
     root["depth_png"]["level"] = m.depth_png_level;
     root["depth_png"].SetStyle(YAML::EmitterStyle::Flow);
   }
+  if (!m.features.empty()) {
+    YAML::Node f;
+    f.SetStyle(YAML::EmitterStyle::Flow);
+    for (const auto& d : m.features) f["descriptors"].push_back(d);
+    f["options"] = m.features_options;
+    root["features"] = f;
+  }
   root["source"] = m.source;
   if (m.camera) {
     YAML::Node c;
@@ -92,7 +107,7 @@ DatasetMeta ReadDatasetMeta(const std::string& path) {
   const YAML::Node root = yaml::ParseYaml(base::ReadTextFile(path, "dataset"), path);
   const yaml::YamlReader r(path);
   r.CheckKeys(root, {"format", "agpush_version", "git_describe", "created", "scenario_file", "scenario_hash", "seed",
-                     "count", "layout", "pack_size", "shard", "depth", "depth_png", "source", "camera", "scenario"},
+                     "count", "layout", "pack_size", "shard", "depth", "depth_png", "features", "source", "camera", "scenario"},
               "dataset.yaml");
   const std::string c = "dataset.yaml";
   if (r.Scalar<std::string>(r.Required(root, "format", c), c, "format") != "agpush-dataset 1") {
@@ -132,6 +147,13 @@ DatasetMeta ReadDatasetMeta(const std::string& path) {
     r.CheckKeys(png, {"encoder", "level"}, "depth_png");
     m.depth_png_encoder = r.Scalar<std::string>(r.Required(png, "encoder", "depth_png"), "depth_png", "encoder");
     m.depth_png_level = r.Scalar<int>(r.Required(png, "level", "depth_png"), "depth_png", "level");
+  }
+  if (const YAML::Node f = root["features"]) {
+    r.CheckKeys(f, {"descriptors", "options"}, "features");
+    const YAML::Node list = r.Required(f, "descriptors", "features");
+    if (!list.IsSequence()) r.Fail(list, "features: descriptors must be a list");
+    for (const auto& d : list) m.features.push_back(r.Scalar<std::string>(d, "features", "descriptors"));
+    m.features_options = r.Scalar<std::string>(r.Required(f, "options", "features"), "features", "options");
   }
   if (root["source"]) m.source = r.Scalar<std::string>(root["source"], c, "source");
   if (const YAML::Node cam = root["camera"]) {

@@ -44,6 +44,7 @@ Dataset ReadDataset(const std::string& dir) {
   }
   d.rows = pipeline::ReadSamplesCsv(d.layout.SamplesCsv().string());
   RequireConsistentDataset(d.layout, d.rows);
+  if (fs::exists(d.layout.DatasetYaml(), ec)) d.meta = ReadDatasetMeta(d.layout.DatasetYaml().string());
   d.source = SampleSource::Open(d.layout);
   d.layout = d.source->layout();
   for (std::size_t k = 0; k < d.rows.size(); ++k) {

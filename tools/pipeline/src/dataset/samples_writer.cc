@@ -1,6 +1,7 @@
 #include "agpush/pipeline/dataset/samples_writer.h"
 
 #include "agpush/base/files.h"
+#include "agpush/pipeline/dataset/feature_packs.h"
 
 #include <unistd.h>
 
@@ -46,8 +47,13 @@ void PackAppender::Append(std::int64_t position, const std::vector<PackMember>& 
 }
 
 SamplesWriter::SamplesWriter(const DatasetLayout& layout, const IndexSequence& sequence, bool dimensions,
-                             PackAppender* packs)
-    : layout_(layout), sequence_(sequence), dimensions_(dimensions), packs_(packs), file_(nullptr, &std::fclose) {
+                             PackAppender* packs, FeatureAppender* features)
+    : layout_(layout),
+      sequence_(sequence),
+      dimensions_(dimensions),
+      packs_(packs),
+      features_(features),
+      file_(nullptr, &std::fclose) {
   const fs::path csv = layout_.SamplesCsv();
   std::error_code ec;
   fs::create_directories(layout_.PendingDir(), ec);
@@ -102,7 +108,7 @@ SamplesWriter::SamplesWriter(const DatasetLayout& layout, const IndexSequence& s
     if (pos < next_ || packs_) {
       fs::remove(entry.path(), ec);
     } else {
-      buffer_[pos] = Waiting{row_line, {}};
+      buffer_[pos] = Waiting{row_line, {}, {}, true};
     }
   }
   std::lock_guard<std::mutex> lock(mutex_);
@@ -126,13 +132,14 @@ std::size_t SamplesWriter::waiting() const {
   return buffer_.size();
 }
 
-void SamplesWriter::Complete(const SampleRow& row, std::vector<PackMember> members) {
+void SamplesWriter::Complete(const SampleRow& row, std::vector<PackMember> members,
+                             std::vector<DescriptorResult> features) {
   const std::int64_t pos = sequence_.PositionOf(row.index);
   if (pos < 0) throw std::invalid_argument("sample " + SampleId(row.index) + " is not in this dataset's id sequence");
   const std::string line = FormatSampleRow(row, dimensions_);
   if (!packs_) base::WriteFileAtomically(layout_.Pending(row.index).string(), line + "\n");
   std::lock_guard<std::mutex> lock(mutex_);
-  buffer_[pos] = Waiting{line, std::move(members)};
+  buffer_[pos] = Waiting{line, std::move(members), std::move(features), false};
   AppendContiguousLocked();
 }
 
@@ -140,6 +147,7 @@ void SamplesWriter::AppendContiguousLocked() {
   const fs::path csv = layout_.SamplesCsv();
   while (!buffer_.empty() && buffer_.begin()->first == next_) {
     if (packs_) packs_->Append(next_, buffer_.begin()->second.members);
+    if (features_ && !buffer_.begin()->second.recovered) features_->Append(next_, buffer_.begin()->second.features);
     const std::string line = buffer_.begin()->second.line + "\n";
     const long before = std::ftell(file_.get());
     errno = 0;

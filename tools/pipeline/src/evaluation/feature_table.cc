@@ -1,5 +1,6 @@
 #include "agpush/pipeline/evaluation/feature_table.h"
 
+#include "agpush/pipeline/evaluation/describe_sample.h"
 #include "agpush/pipeline/evaluation/feature_cache.h"
 #include "agpush/base/hash.h"
 #include "agpush/base/parallel.h"
@@ -23,7 +24,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-
+// A cache entry's files: <stem>.npy, <stem>.ids.npy (written last: the entry
+// is complete when it exists) and <stem>.failed.csv.
+fs::path WithSuffix(const fs::path& stem, const char* suffix) { return stem.string() + suffix; }
 
 std::vector<std::int64_t> ValidIds(const Dataset& d) {
   std::vector<std::int64_t> ids;
@@ -37,30 +40,34 @@ void WarnUnusableCache(const fs::path& path, const std::string& why) {
   std::cerr << "agpush: warning: feature cache " << path.string() << ": " << why << "; going on without it\n";
 }
 
-void WriteCache(const fs::path& path, const std::string& descriptor, const Dataset& d, const CachedDescriptor& c) {
+void WriteCache(const fs::path& stem, const Dataset& d, const CachedDescriptor& c) {
   std::error_code ec;
-  fs::create_directories(path.parent_path(), ec);
-  if (ec) return WarnUnusableCache(path.parent_path(), "cannot create the folder: " + ec.message());
+  fs::create_directories(stem.parent_path(), ec);
+  if (ec) return WarnUnusableCache(stem.parent_path(), "cannot create the folder: " + ec.message());
   try {
-    base::RemoveOrphanedTemporaries(path.parent_path().string());
-    base::WriteFileAtomically(path.string(), FormatFeatureCache(descriptor, ValidIds(d), c));
+    base::RemoveOrphanedTemporaries(stem.parent_path().string());
+    const FeatureCacheFiles files = FormatFeatureCache(ValidIds(d), c);
+    base::WriteFileAtomically(WithSuffix(stem, ".failed.csv").string(), files.failed);
+    base::WriteFileAtomically(WithSuffix(stem, ".npy").string(), files.matrix);
+    base::WriteFileAtomically(WithSuffix(stem, ".ids.npy").string(), files.ids);
   } catch (const std::exception& e) {
-    WarnUnusableCache(path, e.what());
+    WarnUnusableCache(stem, e.what());
   }
 }
 
-bool ReadCache(const fs::path& path, const std::string& descriptor, const Dataset& d, int dims, CachedDescriptor* c) {
+bool ReadCache(const fs::path& stem, const Dataset& d, int dims, CachedDescriptor* c) {
   std::error_code ec;
-  if (!fs::exists(path, ec)) return false;
-  if (!fs::is_regular_file(path, ec)) {
-    WarnUnusableCache(path, "not a file");
-    return false;
-  }
+  const fs::path ids = WithSuffix(stem, ".ids.npy");
+  if (!fs::exists(ids, ec)) return false;
   std::optional<CachedDescriptor> parsed;
   try {
-    parsed = ParseFeatureCache(base::ReadTextFile(path.string(), "feature cache"), descriptor, ValidIds(d), dims);
+    FeatureCacheFiles files;
+    files.matrix = base::ReadTextFile(WithSuffix(stem, ".npy").string(), "feature cache");
+    files.ids = base::ReadTextFile(ids.string(), "feature cache");
+    files.failed = base::ReadTextFile(WithSuffix(stem, ".failed.csv").string(), "feature cache");
+    parsed = ParseFeatureCache(files, ValidIds(d), dims);
   } catch (const std::exception& e) {
-    WarnUnusableCache(path, e.what());
+    WarnUnusableCache(stem, e.what());
     return false;
   }
   if (!parsed) return false;
@@ -74,22 +81,44 @@ void ComputeMissing(const Dataset& d, std::size_t row, const std::vector<feature
                     const std::vector<std::size_t>& missing, const FeatureTableOptions& options,
                     std::vector<CachedDescriptor>* values, std::size_t k, std::vector<std::string>* failures) {
   const std::int64_t index = d.rows[row].index;
+  std::vector<features::DescriptorSpec> todo;
+  for (std::size_t m : missing) todo.push_back(specs[m]);
   try {
-    const auto cloud = d.source->Cloud(index);
-    const auto trajectory = d.source->Trajectory(index);
-    const auto input = features::PrepareDescriptorInput(cloud, trajectory, std::nullopt, options.descriptors.normals,
-                                                        options.descriptors.push);
+    const auto results = DescribeSample(d.source->Cloud(index), d.source->Trajectory(index), todo, options.descriptors);
     for (std::size_t m = 0; m < missing.size(); ++m) {
-      try {
-        (*values)[missing[m]].X.row(static_cast<Eigen::Index>(k)) =
-            features::ComputeDescriptor(input, specs[missing[m]], options.descriptors).transpose();
-      } catch (const std::exception& e) {
-        (*failures)[m] = e.what();
+      if (!results[m].failure.empty()) {
+        (*failures)[m] = results[m].failure;
+        continue;
       }
+      (*values)[missing[m]].X.row(static_cast<Eigen::Index>(k)) =
+          Eigen::Map<const Eigen::RowVectorXf>(results[m].values.data(), static_cast<Eigen::Index>(results[m].values.size()));
     }
   } catch (const std::exception& e) {
+    // The files themselves cannot be read (DescribeSample never throws).
     for (auto& f : *failures) f = e.what();
   }
+}
+
+// The matrices `generate --features` stored with the dataset, when they were
+// computed with these options; another options key is a note and the values
+// are computed afresh. Stored files that disagree with the dataset are an
+// error naming the file (ReadStoredFeatures), never a silent recompute.
+bool ReadDatasetFeatures(const Dataset& d, const features::DescriptorSpec& spec, const FeatureTableOptions& options,
+                         CachedDescriptor* c) {
+  if (!d.meta || std::find(d.meta->features.begin(), d.meta->features.end(), spec.name) == d.meta->features.end()) {
+    return false;
+  }
+  const std::string key = DescriptorOptionsKey(options.descriptors);
+  if (d.meta->features_options != key) {
+    std::cerr << "agpush: note: " << FeatureDir(d.layout, spec.name).string() << " holds " << spec.name
+              << " for other descriptor options (" << d.meta->features_options << ", these are " << key
+              << "); computing them afresh\n";
+    return false;
+  }
+  StoredFeatures stored = ReadStoredFeatures(d.layout, d.meta->count, FeatureStoresOf({spec}).front(), ValidIds(d));
+  c->X = std::move(stored.X);
+  c->failed = std::move(stored.failed);
+  return true;
 }
 
 }  // namespace
@@ -139,7 +168,8 @@ FeatureTable BuildFeatureTable(const Dataset& d, const std::vector<features::Des
                                const FeatureTableOptions& options, const ProgressFn& progress) {
   options.Validate();
   CheckTableFitsInMemory(d, specs);
-  const std::string fingerprint = options.cache_dir.empty() ? "" : DatasetFingerprint(d);
+  // Hashing every cloud costs a read of the dataset: only when the cache is asked.
+  std::string fingerprint;
   const std::string options_hash = base::ContentHash(features::OptionsFingerprint(options.descriptors)).substr(0, 8);
   const std::size_t n = d.valid.size();
 
@@ -147,10 +177,12 @@ FeatureTable BuildFeatureTable(const Dataset& d, const std::vector<features::Des
   std::vector<fs::path> cache_paths(specs.size());
   std::vector<std::size_t> missing;
   for (std::size_t s = 0; s < specs.size(); ++s) {
+    if (ReadDatasetFeatures(d, specs[s], options, &values[s])) continue;
     if (!options.cache_dir.empty()) {
+      if (fingerprint.empty()) fingerprint = DatasetFingerprint(d);
       cache_paths[s] = fs::path(options.cache_dir) / fingerprint /
-                       (specs[s].name + "-v" + std::to_string(features::kDescriptorVersion) + "-" + options_hash + ".feat");
-      if (ReadCache(cache_paths[s], specs[s].name, d, specs[s].dims, &values[s])) continue;
+                       (specs[s].name + "-v" + std::to_string(features::kDescriptorVersion) + "-" + options_hash);
+      if (ReadCache(cache_paths[s], d, specs[s].dims, &values[s])) continue;
     }
     values[s] = CachedDescriptor{Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(n), specs[s].dims), {}};
     missing.push_back(s);
@@ -173,7 +205,7 @@ FeatureTable BuildFeatureTable(const Dataset& d, const std::vector<features::Des
       }
     }
     for (std::size_t s : missing) {
-      if (!options.cache_dir.empty()) WriteCache(cache_paths[s], specs[s].name, d, values[s]);
+      if (!options.cache_dir.empty()) WriteCache(cache_paths[s], d, values[s]);
     }
   }
 

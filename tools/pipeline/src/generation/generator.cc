@@ -6,7 +6,10 @@
 #include "agpush/pipeline/dataset/layout.h"
 #include "agpush/pipeline/dataset/meta.h"
 #include "agpush/pipeline/dataset/reader.h"
+#include "agpush/pipeline/dataset/feature_packs.h"
+#include "agpush/pipeline/dataset/sample_source.h"
 #include "agpush/pipeline/dataset/samples_writer.h"
+#include "agpush/pipeline/evaluation/describe_sample.h"
 #include "agpush/pipeline/generation/model_cache.h"
 #include "agpush/pipeline/generation/sample.h"
 #include "agpush/pipeline/version.h"
@@ -40,6 +43,8 @@ struct Context {
   GenerateOptions options;
   SceneSettings scene;
   std::optional<sim::DepthPngOptions> depth_png;  ///< unset: no depth images
+  std::vector<features::DescriptorSpec> specs;     ///< --features
+  features::DescriptorOptions descriptor_options;  ///< the documented defaults
 };
 
 DatasetMeta MetaFor(const Scenario& s, const GenerateOptions& o, std::int64_t total) {
@@ -56,6 +61,10 @@ DatasetMeta MetaFor(const Scenario& s, const GenerateOptions& o, std::int64_t to
   m.shard_count = o.shard_count;
   m.layout = o.layout;
   m.shard_by_packs = o.layout == StorageLayout::kTar;
+  if (!o.features.empty()) {
+    for (const auto& spec : features::ParseDescriptorList(o.features)) m.features.push_back(spec.name);
+    m.features_options = DescriptorOptionsKey(features::DescriptorOptions{});
+  }
   if (o.layout == StorageLayout::kTar) m.pack_size = o.pack_size;
   m.depth = o.write_depth;
   if (o.write_depth) {
@@ -88,10 +97,15 @@ class FolderLock {
 
 // A killed run leaves the temporary files of the samples it had in flight:
 // all of them lie in the buckets from the first sample not yet committed on,
-// but for dataset.yaml's, which lies in the root, and a pack being rebuilt.
+// but for dataset.yaml's, which lies in the root, a pack being rebuilt and
+// the stored features' files.
 void RemoveStaleTemporaries(const DatasetLayout& layout, std::int64_t first_index) {
   std::error_code ec;
-  for (const fs::path& dir : {layout.root, layout.PacksDir()}) {
+  std::vector<fs::path> dirs = {layout.root, layout.PacksDir()};
+  if (fs::is_directory(layout.root / "features", ec)) {
+    for (const auto& d : fs::directory_iterator(layout.root / "features", ec)) dirs.push_back(d.path());
+  }
+  for (const fs::path& dir : dirs) {
     if (!fs::is_directory(dir, ec)) continue;
     for (const auto& f : fs::directory_iterator(dir, ec)) {
       if (f.is_regular_file(ec) && f.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(f.path(), ec);
@@ -139,6 +153,7 @@ void GenerateProfile::Add(const GenerateProfile& o) {
   segment += o.segment;
   cloud_pcd += o.cloud_pcd;
   csv += o.csv;
+  describe += o.describe;
 }
 
 void GenerateOptions::Validate() const {
@@ -151,6 +166,13 @@ void GenerateOptions::Validate() const {
   }
   if (count && *count <= 0) throw std::invalid_argument("generate: GenerateOptions::count must be > 0, got " + std::to_string(*count));
   ToString(layout);  // throws for a value outside the enum
+  if (!features.empty()) {
+    try {
+      features::ParseDescriptorList(features);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("generate: GenerateOptions::features: ") + e.what());
+    }
+  }
   if (pack_size < 1 || pack_size > kMaxSamplesPerPack) {
     throw std::invalid_argument("generate: GenerateOptions::pack_size must be in [1, " + std::to_string(kMaxSamplesPerPack) +
                                 "], got " + std::to_string(pack_size));
@@ -182,6 +204,7 @@ Context MakeContext(const Scenario& scenario, const sim::Catalogue& catalogue, c
   c.options = options;
   c.scene = SceneSettingsFor(scenario);
   if (options.write_depth) c.depth_png = sim::DepthPngOptions{options.png_compression};
+  if (!options.features.empty()) c.specs = features::ParseDescriptorList(options.features);
   return c;
 }
 
@@ -302,6 +325,50 @@ PackResume PreparePacks(const Context& c, const IndexSequence& sequence, const s
   return resume;
 }
 
+// --features: the descriptors of a valid sample as a reader will load it,
+// from its encoded files (the PCD keeps 6 digits of VIEWPOINT and float
+// points), never from the in-memory doubles. Empty for an invalid sample.
+std::vector<DescriptorResult> DescribeEncoded(const Context& c, const SampleRow& row, const std::vector<EncodedFile>& files,
+                                              GenerateProfile* profile) {
+  if (c.specs.empty() || !row.valid()) return {};
+  const auto start = std::chrono::steady_clock::now();
+  const auto bytes = [&](SampleFile f) -> const std::string& {
+    for (const EncodedFile& e : files) {
+      if (e.file == f) return e.bytes;
+    }
+    throw std::logic_error("sample " + SampleId(row.index) + " is valid but has no " + MemberName(row.index, f));
+  };
+  const std::string id = SampleId(row.index);
+  const auto cloud = features::ParseObjectCloud(bytes(SampleFile::kCloud), "sample " + id + " cloud");
+  const auto trajectory = features::ParseTrajectoryCsv(bytes(SampleFile::kTrajectory), "sample " + id + " trajectory");
+  auto results = DescribeSample(cloud, trajectory, c.specs, c.descriptor_options);
+  profile->describe += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return results;
+}
+
+// A resume's committed samples whose feature packs are not yet stored, from
+// their files on disk (as restored above), handed to the appender in order.
+void DescribeCommitted(const Context& c, const IndexSequence& sequence, const std::vector<SampleRow>& committed,
+                       FeatureAppender* appender) {
+  const std::int64_t first = appender->FirstIncompletePosition();
+  const auto n = static_cast<std::int64_t>(committed.size()) - first;
+  if (n <= 0) return;
+  const SampleSource source(c.layout, c.options.layout);
+  std::vector<std::vector<DescriptorResult>> results(static_cast<std::size_t>(n));
+  base::ParallelFor(n, c.options.jobs, [&](std::int64_t k) {
+    const SampleRow& row = committed[static_cast<std::size_t>(first + k)];
+    if (!row.valid()) return;
+    results[static_cast<std::size_t>(k)] =
+        DescribeSample(source.Cloud(row.index), source.Trajectory(row.index), c.specs, c.descriptor_options);
+  });
+  for (std::int64_t k = 0; k < n; ++k) {
+    if (committed[static_cast<std::size_t>(first + k)].index != sequence.at(first + k)) {
+      throw std::logic_error("DescribeCommitted: samples.csv is not the sequence's prefix");
+    }
+    appender->Append(first + k, results[static_cast<std::size_t>(k)]);
+  }
+}
+
 // Generates the sequence's samples not yet committed, on the worker pool:
 // one renderer per worker slot, rows committed in id order by the writer.
 void GenerateSamples(const Context& c, const IndexSequence& sequence, const sim::Catalogue& catalogue,
@@ -318,12 +385,13 @@ void GenerateSamples(const Context& c, const IndexSequence& sequence, const sim:
     const SimulatedSample sample =
         SimulateSample(*c.scenario, *c.catalogue, c.scene, sequence.at(k), &models, renderer.get(), &profile);
     std::vector<EncodedFile> files = EncodeSampleFiles(sample, c.depth_png, &profile);
+    std::vector<DescriptorResult> described = DescribeEncoded(c, sample.row, files, &profile);
     std::vector<PackMember> members;
     if (c.options.layout == StorageLayout::kTar) members = PackMembersOf(sample.row.index, std::move(files));
     else WriteSampleFiles(c.layout, sample.row.index, files, &profile);
     const SampleRow& row = sample.row;
     const auto commit = std::chrono::steady_clock::now();
-    writer->Complete(row, std::move(members));
+    writer->Complete(row, std::move(members), std::move(described));
     profile.csv += std::chrono::duration<double>(std::chrono::steady_clock::now() - commit).count();
     std::lock_guard<std::mutex> lock(summary_mutex);
     summary->profile.Add(profile);
@@ -355,7 +423,9 @@ GenerateSummary GenerateDataset(const Scenario& scenario_in, const GenerateOptio
   // the packs are checked against the rows that really are committed.
   std::unique_ptr<PackAppender> packs;
   if (tar) packs = std::make_unique<PackAppender>(c.layout, sequence);
-  SamplesWriter writer(c.layout, sequence, UsesProceduralObjects(*c.scenario, catalogue), packs.get());
+  std::unique_ptr<FeatureAppender> stored;
+  if (!c.specs.empty()) stored = std::make_unique<FeatureAppender>(c.layout, sequence, FeatureStoresOf(c.specs));
+  SamplesWriter writer(c.layout, sequence, UsesProceduralObjects(*c.scenario, catalogue), packs.get(), stored.get());
   if (writer.next_position() < sequence.count) RemoveStaleTemporaries(c.layout, sequence.at(writer.next_position()));
   GenerateSummary summary;
   summary.progress.total = sequence.count;
@@ -370,6 +440,7 @@ GenerateSummary GenerateDataset(const Scenario& scenario_in, const GenerateOptio
   } else {
     summary.restored = RestoreMissingFiles(c, committed);
   }
+  if (stored) DescribeCommitted(c, sequence, committed, stored.get());
   GenerateSamples(c, sequence, catalogue, &writer, &summary, progress);
   if (writer.next_position() != sequence.count) {
     throw std::runtime_error(c.layout.SamplesCsv().string() + ": only " + std::to_string(writer.next_position()) + " of " +

@@ -20,6 +20,7 @@
 ///                                   # by packs (the tar layout): the packs p with p mod count == index
 /// depth: true
 /// depth_png: {encoder: agpush-libdeflate-1.14/none, level: 1}   # when depth is true
+/// features: {descriptors: [agosf-3, agvfh], options: v1-0123456789abcdef}   # generate --features only
 /// source: generated                 # or: imported (agpush import-real)
 /// camera: {width: 640, height: 480, fx: 570.3, fy: 570.3, cx: 319.5, cy: 239.5}
 ///                                   # the depth images' pinhole (imported: fitted to the organised cloud)
@@ -31,6 +32,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace agpush::pipeline {
 
@@ -55,6 +57,11 @@ struct DatasetMeta {
   /// depend on both, so resume and merge refuse to mix them.
   std::string depth_png_encoder;
   int depth_png_level = 0;
+  /// `generate --features`: the descriptors stored in DIR/features/
+  /// (feature_packs.h) and the fingerprint of the options they were computed
+  /// with ("v<descriptor version>-<hash>"); empty when none.
+  std::vector<std::string> features;
+  std::string features_options;
   std::string source = "generated";
   std::string scenario_yaml;  ///< the resolved scenario, as YAML text
 

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@ struct Dataset {
   pipeline::DatasetLayout layout;
   /// Its per-sample files, in whichever layout dataset.yaml records.
   std::shared_ptr<const SampleSource> source;
+  std::optional<DatasetMeta> meta;  ///< dataset.yaml, when there is one
   std::vector<pipeline::SampleRow> rows;  ///< every row of samples.csv, in id order
   std::vector<std::size_t> valid;    ///< positions in `rows` of the valid samples
   /// The labels its valid rows hold, in sim::ClassLabels() order: the

@@ -20,6 +20,7 @@
 /// else past the last appended row is simply not done and is generated again,
 /// identically, by the deterministic generator.
 
+#include "agpush/pipeline/dataset/descriptor_result.h"
 #include "agpush/pipeline/dataset/layout.h"
 #include "agpush/pipeline/dataset/samples_csv.h"
 #include "agpush/pipeline/dataset/tar_pack.h"
@@ -70,6 +71,8 @@ class PackAppender {
   std::unique_ptr<PackWriter> writer_;
 };
 
+class FeatureAppender;
+
 class SamplesWriter {
  public:
   /// Opens (creating, or recovering) DIR/samples.csv for `sequence`. Throws
@@ -81,8 +84,11 @@ class SamplesWriter {
   /// hands to it, in id order, before their rows; no pending rows are kept
   /// then (a pending row means its files are on disk, which members in the
   /// reorder buffer are not).
+  /// `features`: `generate --features`, whose results Complete() receives
+  /// and hands to it in id order, before the row (rows recovered from
+  /// .pending/ have none: the generator describes them again).
   SamplesWriter(const DatasetLayout& layout, const IndexSequence& sequence, bool dimensions = false,
-                PackAppender* packs = nullptr);
+                PackAppender* packs = nullptr, FeatureAppender* features = nullptr);
   ~SamplesWriter();
   SamplesWriter(const SamplesWriter&) = delete;
   SamplesWriter& operator=(const SamplesWriter&) = delete;
@@ -93,7 +99,8 @@ class SamplesWriter {
   bool IsCommitted(std::int64_t position) const;
   /// Commits a finished sample (thread-safe). Throws std::runtime_error on a
   /// write failure (e.g. a full disk); rows already appended stay valid.
-  void Complete(const SampleRow& row, std::vector<PackMember> members = {});
+  void Complete(const SampleRow& row, std::vector<PackMember> members = {},
+                std::vector<DescriptorResult> features = {});
   /// Rows committed but waiting for a lower id.
   std::size_t waiting() const;
 
@@ -104,9 +111,12 @@ class SamplesWriter {
   IndexSequence sequence_;
   bool dimensions_ = false;
   PackAppender* packs_ = nullptr;
+  FeatureAppender* features_ = nullptr;
   struct Waiting {
     std::string line;
     std::vector<PackMember> members;
+    std::vector<DescriptorResult> features;
+    bool recovered = false;  ///< from .pending/: its features are described again by the generator
   };
   mutable std::mutex mutex_;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file_;

@@ -1,17 +1,15 @@
 #pragma once
 /// @file
-/// The bytes of one cached descriptor matrix (a .feat file of the feature
-/// table's cache, see feature_table.h):
+/// One cached descriptor matrix of the feature table's cache (see
+/// feature_table.h), in the layout of a dataset's stored features
+/// (feature_packs.h), so that `numpy.load` reads either:
 ///
-///     AGPUSH-FEATURES 1
-///     descriptor <name>
-///     rows <R> cols <C>
-///     failed <F>
-///     <sample id> <reason>          (F lines)
-///     R int64 sample ids, then R×C float32 values row-major (native byte order)
+///     <stem>.npy         float32 (rows, cols): one row per valid sample, in id order (zero when it failed)
+///     <stem>.ids.npy     int64 (rows,): the sample ids
+///     <stem>.failed.csv  id,reason of the samples the descriptor failed on
 ///
-/// A cache is disposable: a file that does not parse, or that was written for
-/// other samples or another width, is a miss and the matrix is recomputed.
+/// A cache is disposable: files that do not parse, or that were written for
+/// other samples or another width, are a miss and the matrix is recomputed.
 
 #include <Eigen/Core>
 
@@ -30,14 +28,18 @@ struct CachedDescriptor {
   std::map<std::int64_t, std::string> failed;  ///< sample id → reason
 };
 
-/// The file's bytes for the samples `ids` (one per row of c.X). Newlines in a
-/// reason become spaces, so that every reason stays one line.
-std::string FormatFeatureCache(const std::string& descriptor, const std::vector<std::int64_t>& ids,
-                               const CachedDescriptor& c);
+/// The three files' bytes.
+struct FeatureCacheFiles {
+  std::string matrix, ids, failed;
+};
 
-/// The matrix, when `bytes` is a complete cache of `descriptor` for exactly
-/// `ids` with `cols` columns; std::nullopt otherwise. Never throws on content.
-std::optional<CachedDescriptor> ParseFeatureCache(const std::string& bytes, const std::string& descriptor,
-                                                  const std::vector<std::int64_t>& ids, int cols);
+/// The files for the samples `ids` (one per row of c.X). Newlines in a
+/// reason become spaces, so that every reason stays one line.
+FeatureCacheFiles FormatFeatureCache(const std::vector<std::int64_t>& ids, const CachedDescriptor& c);
+
+/// The matrix, when the files are a complete cache for exactly `ids` with
+/// `cols` columns; std::nullopt otherwise. Never throws on content.
+std::optional<CachedDescriptor> ParseFeatureCache(const FeatureCacheFiles& files, const std::vector<std::int64_t>& ids,
+                                                  int cols);
 
 }  // namespace agpush::pipeline

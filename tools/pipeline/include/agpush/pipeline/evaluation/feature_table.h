@@ -2,12 +2,16 @@
 /// @file
 /// Descriptor matrices for a dataset, computed once and cached.
 ///
-/// Each descriptor's matrix is cached in
-///   <cache_dir>/<dataset fingerprint>/<descriptor>-v<kDescriptorVersion>-<options hash>.feat
-/// The dataset fingerprint hashes samples.csv and the size and modification
-/// time of every valid sample's cloud and trajectory, so regenerating or
-/// editing the dataset, changing a descriptor's options, or bumping
-/// features::kDescriptorVersion all miss the cache.
+/// A descriptor the dataset stores (`generate --features`, feature_packs.h)
+/// with the same options is read from there. Otherwise each descriptor's
+/// matrix is cached in
+///   <cache_dir>/<dataset fingerprint>/<descriptor>-v<kDescriptorVersion>-<options hash>.npy
+/// with its .ids.npy and .failed.csv (feature_cache.h). The dataset
+/// fingerprint hashes samples.csv and the bytes of every valid sample's cloud
+/// and trajectory (not the files' times: a copied or converted dataset is the
+/// same dataset), so regenerating or editing the dataset, changing a
+/// descriptor's options, or bumping features::kDescriptorVersion all miss the
+/// cache.
 ///
 /// A sample whose push cannot be described (e.g. its trajectory never reaches
 /// the segmented cloud) is skipped for every descriptor of the table, with its

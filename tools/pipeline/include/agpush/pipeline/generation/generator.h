@@ -45,6 +45,10 @@ struct GenerateOptions {
   /// kTar: the per-sample files as members of DIR/packs/<pack>.tar.
   StorageLayout layout = StorageLayout::kFiles;
   std::int64_t pack_size = kSamplesPerPack;  ///< samples per pack (kTar)
+  /// Descriptors to compute for every valid sample as it is generated, from
+  /// its files as stored (DIR/features/, feature_packs.h); a list as
+  /// features::ParseDescriptorList takes it ("agosf-3,agvfh", "paper").
+  std::string features;
   std::optional<std::int64_t> count;   ///< generate only the first `count` ids of the scenario
   bool write_depth = true;             ///< DIR/depth/<bucket>/<id>.png
   int png_compression = 1;             ///< libdeflate level of the depth PNGs (0–9, sim::DepthPngOptions)
@@ -73,7 +77,8 @@ struct GenerateProfile {
   double segment = 0;
   double cloud_pcd = 0;    ///< writing the segmented cloud
   double csv = 0;          ///< trajectory, poses and the committed row
-  double total() const { return setup + physics + render + depth_png + back_project + segment + cloud_pcd + csv; }
+  double describe = 0;     ///< --features: the descriptors of the stored files
+  double total() const { return setup + physics + render + depth_png + back_project + segment + cloud_pcd + csv + describe; }
   void Add(const GenerateProfile& other);  ///< adds every slot
 };
 
