@@ -121,6 +121,24 @@ TEST(PacksCli, KilledRunsResumeToTheSameBytes) {
   }
 }
 
+// Ten times the samples (and packs) must not grow the peak memory beyond a
+// small constant: members wait in the bounded reorder buffer, a pack is
+// written as it fills, stored features hold one pack of rows.
+TEST(PacksCli, PeakMemoryDoesNotGrowWithTheSampleCount) {
+  const std::string dir = test::MakeScratchDir();
+  auto peak_kb = [&](int count) {
+    const int pid = test::SpawnCommand({Agpush(), "generate", test::SourcePath("scenarios/random.yaml"), "--out",
+                                        dir + "/n" + std::to_string(count), "--count", std::to_string(count), "--jobs",
+                                        "2", "--layout", "tar", "--pack-size", "10", "--features", "agsf"});
+    const auto end = test::WaitForProcess(pid);
+    EXPECT_EQ(end.exit_code, 0);
+    return end.max_rss_kb;
+  };
+  const long small = peak_kb(12), large = peak_kb(120);
+  EXPECT_EQ(test::ListFiles(dir + "/n120/packs").size(), 12u);
+  EXPECT_LT(large - small, 30 * 1024) << small << " kB vs " << large << " kB";
+}
+
 // A committed sample whose pack was damaged or lost is simulated again and
 // its pack rewritten, to the same bytes.
 TEST(PacksCli, ResumeRebuildsADamagedOrLostPack) {
