@@ -280,6 +280,19 @@ TEST(BadInput, SeedsAndCountsAreCheckedIntegers) {
               dir + "/s.yaml:2: the scenario: seed: '-1' is out of range [0, 18446744073709551615]");
 }
 
+TEST(BadInput, LayoutPackSizeAndFeaturesAreChecked) {
+  const std::string dir = test::MakeScratchDir();
+  const std::string generate = "generate " + test::SourcePath("scenarios/smoke.yaml") + " --count 1 --out " + dir + "/out";
+  ExpectError(generate + " --layout zip", "generate: --layout: unknown layout 'zip' (known: files, tar)");
+  ExpectError(generate + " --layout tar --pack-size 0", "generate: --pack-size: '0' is out of range [1, 100000]");
+  ExpectError(generate + " --pack-size 10", "generate: the pack size (--pack-size) applies to the tar layout only");
+  ExpectError(generate + " --features agsf,nosuch", "generate: --features: unknown descriptor 'nosuch'");
+  EXPECT_FALSE(fs::exists(dir + "/out"));
+  ExpectError("convert " + test::TestDataPath("real/dataset") + " --layout rar --out " + dir + "/c",
+              "convert: --layout: unknown layout 'rar' (known: files, tar)");
+  EXPECT_FALSE(fs::exists(dir + "/c"));
+}
+
 TEST(BadInput, CountsHaveDocumentedBounds) {
   const std::string dir = test::MakeScratchDir();
   const std::string model = CopyModel(dir);

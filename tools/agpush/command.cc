@@ -46,4 +46,12 @@ void Command::Require(const CLI::Option* option) {
   if (option->count() == 0) throw std::invalid_argument("missing required " + option->get_name());
 }
 
+pipeline::StorageLayout LayoutFromFlag(const std::string& command, const std::string& text) {
+  try {
+    return pipeline::StorageLayoutFromString(text, "layout");
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(command + ": --layout: " + e.what());
+  }
+}
+
 }  // namespace agpush::cli

@@ -8,6 +8,7 @@
 /// `--help` prints the flags with their descriptions on stdout.
 
 #include "agpush/base/numbers.h"
+#include "agpush/pipeline/dataset/layout.h"
 
 #include <CLI/CLI.hpp>
 
@@ -56,5 +57,9 @@ class Command {
   std::string name_;
   CLI::App app_;
 };
+
+/// --layout's word: "<command>: --layout: unknown layout 'zip' (known:
+/// files, tar)" otherwise.
+pipeline::StorageLayout LayoutFromFlag(const std::string& command, const std::string& text);
 
 }  // namespace agpush::cli

@@ -23,7 +23,7 @@ int RunConvert(const std::vector<std::string>& argv) {
   Command::Require(dir_option);
   Command::Require(layout_option);
   Command::Require(out_option);
-  const pipeline::StorageLayout to = pipeline::StorageLayoutFromString(layout, "convert: --layout");
+  const pipeline::StorageLayout to = LayoutFromFlag("convert", layout);
   RefuseOverlappingFolders("convert", "--out", out, {{"DIR", dir, InputPath::Kind::kDataset}});
   const auto s = pipeline::ConvertDataset(dir, to, out, pack_size);
   std::cerr << "agpush convert: " << s.samples << " samples (" << s.files << " files) into " << out << " ("

@@ -2,6 +2,7 @@
 #include "agpush/output_paths.h"
 #include "agpush/subcommands.h"
 
+#include "agpush/features/registry.h"
 #include "agpush/pipeline/generation/generator.h"
 #include "agpush/progress.h"
 #include "agpush/shard_environment.h"
@@ -64,7 +65,14 @@ std::optional<GenerateRequest> ParseGenerateArgs(const std::vector<std::string>&
   if (seed_option->count()) r.options.seed = seed;
   if (count_option->count()) r.options.count = count;
   r.options.write_depth = !no_depth;
-  r.options.layout = pipeline::StorageLayoutFromString(layout, "generate: --layout");
+  r.options.layout = LayoutFromFlag("generate", layout);
+  if (!r.options.features.empty()) {
+    try {
+      features::ParseDescriptorList(r.options.features);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("generate: --features: ") + e.what());
+    }
+  }
   r.profile = profile;
   r.shard = shard_option->count() ? ShardFromFlag(shard) : ShardFromEnvironment();
   r.options.shard_index = r.shard.index;

@@ -21,6 +21,9 @@ ConvertSummary ConvertDataset(const std::string& dir, StorageLayout to, const st
   if (!fs::is_regular_file(in.DatasetYaml(), ec)) throw std::invalid_argument("convert: " + dir + ": not a dataset (no dataset.yaml)");
   DatasetMeta meta = ReadDatasetMeta(in.DatasetYaml().string());
   in = meta.LayoutAt(dir);
+  if (to != StorageLayout::kTar && pack_size != kSamplesPerPack) {
+    throw std::invalid_argument("convert: the pack size (--pack-size) applies to the tar layout only");
+  }
   if (pack_size < 1 || pack_size > kMaxSamplesPerPack) {
     throw std::invalid_argument("convert: pack size " + std::to_string(pack_size) + " is out of range [1, " +
                                 std::to_string(kMaxSamplesPerPack) + "]");

@@ -177,6 +177,10 @@ void GenerateOptions::Validate() const {
     throw std::invalid_argument("generate: GenerateOptions::pack_size must be in [1, " + std::to_string(kMaxSamplesPerPack) +
                                 "], got " + std::to_string(pack_size));
   }
+  // The files layout's stored features come in packs of its buckets.
+  if (layout != StorageLayout::kTar && pack_size != kSamplesPerPack) {
+    throw std::invalid_argument("generate: the pack size (--pack-size) applies to the tar layout only");
+  }
   if (png_compression < 0 || png_compression > 9)
     throw std::invalid_argument("generate: GenerateOptions::png_compression must be in [0, 9], got " + std::to_string(png_compression));
 }
