@@ -60,6 +60,8 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(CONSOLE_BRIDGE REQUIRED IMPORTED_TARGET console_bridge)
 # Simplifies scanned visual meshes for the committed catalogue (mesh_files.h).
 find_package(meshoptimizer REQUIRED)
+# The descriptors' kd-tree (features/neighbour_search.h): single-threaded, no OpenMP.
+find_package(nanoflann REQUIRED)
 find_package(AgpushOpenCV REQUIRED COMPONENTS core imgproc imgcodecs ml)  # imgcodecs: tests and benchmarks only
 
 add_subdirectory(tools/base)

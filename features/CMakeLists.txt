@@ -6,6 +6,7 @@ agpush_add_library(features SOURCES
   src/gfpfh.cc
   src/grounding.cc
   src/grsd.cc
+  src/neighbour_search.cc
   src/object_cloud.cc
   src/octree_cells.cc
   src/pcd_file.cc
@@ -18,5 +19,6 @@ agpush_add_library(features SOURCES
 )
 # PCL and Eigen types appear in the public headers, so they are PUBLIC.
 target_link_libraries(agpush_features PUBLIC agpush::base Eigen3::Eigen ${PCL_LIBRARIES})
+target_link_libraries(agpush_features PRIVATE nanoflann::nanoflann)
 target_include_directories(agpush_features SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_compile_definitions(agpush_features PUBLIC ${PCL_DEFINITIONS})

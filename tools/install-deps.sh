@@ -11,7 +11,8 @@
 # python3-numpy build the Python module (tools/python), python3-pytest tests it.
 # libarchive-dev writes and reads the tar layout's packs. liburdfdom-dev reads
 # URDFs for `agpush catalogue import`, libmeshoptimizer-dev
-# simplifies the visual meshes it copies.
+# simplifies the visual meshes it copies. libnanoflann-dev is the kd-tree of
+# the descriptors' neighbour search.
 # Idempotent: packages already present are skipped, and `apt-get update` runs
 # at most once, only when something is missing.
 set -euo pipefail
@@ -27,6 +28,7 @@ PACKAGES=(
   libdeflate-dev libpng-dev zlib1g-dev libisal-dev pngcheck python3-pil
   libyaml-cpp-dev
   liburdfdom-dev libmeshoptimizer-dev libarchive-dev
+  libnanoflann-dev
   libcli11-dev
   libgtest-dev libgmock-dev
   libbenchmark-dev

@@ -36,7 +36,7 @@ std::string WhyDegenerate(const pcl::PointCloud<pcl::PointXYZ>& points, const pc
 }  // namespace
 
 pcl::PointCloud<pcl::Normal>::Ptr EstimateNormals(const ObjectCloud& cloud,
-                                                  const pcl::search::KdTree<pcl::PointXYZ>::Ptr& tree,
+                                                  const NeighbourSearch::Ptr& tree,
                                                   const NormalOptions& options) {
   options.Validate();
   if (cloud.points->size() < static_cast<std::size_t>(options.k)) {
@@ -45,9 +45,10 @@ pcl::PointCloud<pcl::Normal>::Ptr EstimateNormals(const ObjectCloud& cloud,
   }
   // pcl::NormalEstimation's plane fit and viewpoint flip, with one change:
   // a tie for the k-th neighbour is broken by point index, and neighbours at
-  // equal distance are summed in index order. PCL leaves both to the kd-tree's
-  // shape, so a rigidly moved copy of a cloud could get other neighbours and
-  // visibly different normals; here it gets the same ones.
+  // equal distance are summed in index order (NeighbourSearch's order). PCL
+  // leaves both to the kd-tree's shape, so a rigidly moved copy of a cloud
+  // could get other neighbours and visibly different normals; here it gets
+  // the same ones.
   if (tree->getInputCloud() != cloud.points) tree->setInputCloud(cloud.points);
   const auto& points = *cloud.points;
   const std::size_t n = points.size();
@@ -55,29 +56,10 @@ pcl::PointCloud<pcl::Normal>::Ptr EstimateNormals(const ObjectCloud& cloud,
   const float vx = static_cast<float>(vp.x()), vy = static_cast<float>(vp.y()), vz = static_cast<float>(vp.z());
   auto normals = std::make_shared<pcl::PointCloud<pcl::Normal>>();
   normals->resize(n);
-  pcl::Indices nn, order, chosen(static_cast<std::size_t>(options.k));
+  pcl::Indices chosen;
   std::vector<float> d2;
   for (std::size_t i = 0; i < n; ++i) {
-    int fetch = options.k + 1;
-    int found = 0;
-    while (true) {
-      found = tree->nearestKSearch(static_cast<int>(i), std::min<int>(fetch, static_cast<int>(n)), nn, d2);
-      if (found <= options.k || d2[static_cast<std::size_t>(options.k - 1)] < d2[static_cast<std::size_t>(found - 1)] ||
-          static_cast<std::size_t>(found) == n) {
-        break;
-      }
-      fetch *= 2;
-    }
-    order.resize(static_cast<std::size_t>(found));
-    for (int j = 0; j < found; ++j) order[static_cast<std::size_t>(j)] = j;
-    std::sort(order.begin(), order.end(), [&](int a, int b) {
-      return d2[static_cast<std::size_t>(a)] < d2[static_cast<std::size_t>(b)] ||
-             (d2[static_cast<std::size_t>(a)] == d2[static_cast<std::size_t>(b)] &&
-              nn[static_cast<std::size_t>(a)] < nn[static_cast<std::size_t>(b)]);
-    });
-    const int used = std::min(found, options.k);
-    chosen.resize(static_cast<std::size_t>(used));
-    for (int j = 0; j < used; ++j) chosen[static_cast<std::size_t>(j)] = nn[static_cast<std::size_t>(order[static_cast<std::size_t>(j)])];
+    tree->nearestKSearch(points[i], options.k, chosen, d2);
     auto& out = (*normals)[i];
     Eigen::Vector4f plane;
     pcl::computePointNormal(points, chosen, plane, out.curvature);  // NaN when degenerate
@@ -99,7 +81,7 @@ DescriptorInput PrepareCloudInput(const ObjectCloud& cloud, const NormalOptions&
   ValidateObjectCloud(cloud);
   DescriptorInput in;
   in.cloud = cloud;
-  in.tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
+  in.tree = std::make_shared<NeighbourSearch>();
   in.tree->setInputCloud(cloud.points);
   in.normals = EstimateNormals(cloud, in.tree, normal_options);
   return in;

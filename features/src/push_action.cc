@@ -15,7 +15,7 @@ std::string Vec(const Eigen::Vector3d& v) {
 }
 
 // Distance from q to the nearest cloud point, and that point's index.
-std::pair<double, int> Nearest(const pcl::search::KdTree<pcl::PointXYZ>& tree, const Eigen::Vector3d& q) {
+std::pair<double, int> Nearest(const pcl::search::Search<pcl::PointXYZ>& tree, const Eigen::Vector3d& q) {
   pcl::PointXYZ p(static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z()));
   pcl::Indices idx(1);
   std::vector<float> d2(1);
@@ -48,7 +48,7 @@ Eigen::Isometry3d MakeActionFrame(const Eigen::Vector3d& p_Wc, const Eigen::Vect
   return X_WA;
 }
 
-PushAction PlannedPushAction(const ObjectCloud& cloud, const pcl::search::KdTree<pcl::PointXYZ>& tree,
+PushAction PlannedPushAction(const ObjectCloud& cloud, const pcl::search::Search<pcl::PointXYZ>& tree,
                              const Eigen::Vector3d& contact_W, const Eigen::Vector2d& direction_xy,
                              const PushActionOptions& options) {
   options.Validate();
@@ -70,7 +70,7 @@ PushAction PlannedPushAction(const ObjectCloud& cloud, const pcl::search::KdTree
   return push;
 }
 
-PushAction EstimatePushAction(const ObjectCloud& cloud, const pcl::search::KdTree<pcl::PointXYZ>& tree,
+PushAction EstimatePushAction(const ObjectCloud& cloud, const pcl::search::Search<pcl::PointXYZ>& tree,
                               const Trajectory& trajectory, const std::optional<Eigen::Vector3d>& contact_W,
                               const PushActionOptions& options) {
   options.Validate();

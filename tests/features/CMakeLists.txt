@@ -1,5 +1,5 @@
 foreach(name
-    action_features agosf agsf descriptor_input gfpfh grounding grsd object_cloud pcd_file
+    action_features agosf agsf descriptor_input gfpfh grounding grsd neighbour_search object_cloud pcd_file
     octree_cells omsegi pfh push_action registry trajectory vfh)
   agpush_add_test(${name} LIBS agpush::features agpush_features_test_support)
 endforeach()

@@ -1,5 +1,7 @@
 #include "agpush/features/push_action.h"
 
+#include "agpush/features/neighbour_search.h"
+
 #include "features/synthetic_clouds.h"
 #include "support/test_data.h"
 
@@ -13,7 +15,7 @@ namespace {
 
 struct Scene {
   ObjectCloud cloud;
-  pcl::search::KdTree<pcl::PointXYZ> tree;
+  NeighbourSearch tree;
 };
 
 std::unique_ptr<Scene> MakeScene(const ObjectCloud& cloud) {

@@ -11,13 +11,14 @@
 /// it. One difference from pcl::NormalEstimation: ties for the k-th nearest
 /// neighbour are broken by point index, so that a rigidly moved cloud gets the
 /// same neighbourhoods (PCL leaves ties to the kd-tree's shape). Without ties
-/// the normals equal pcl::NormalEstimation's bit for bit.
+/// the normals equal pcl::NormalEstimation's bit for bit. The neighbours come
+/// from NeighbourSearch, in (squared distance, index) order.
 
+#include "agpush/features/neighbour_search.h"
 #include "agpush/features/push_action.h"
 
 #include <Eigen/Core>
 #include <pcl/point_types.h>
-#include <pcl/search/kdtree.h>
 
 #include <optional>
 
@@ -30,7 +31,7 @@ struct NormalOptions {
 
 struct DescriptorInput {
   ObjectCloud cloud;                                   ///< the input cloud (table frame W)
-  pcl::search::KdTree<pcl::PointXYZ>::Ptr tree;        ///< indexes cloud.points
+  NeighbourSearch::Ptr tree;                           ///< indexes cloud.points
   pcl::PointCloud<pcl::Normal>::Ptr normals;           ///< one per point, unit, finite, oriented to the camera
   PushAction push;
   Eigen::Matrix3Xf p_A;       ///< points in the action frame A, one column per point
@@ -45,7 +46,7 @@ struct DescriptorInput {
 /// cloud has fewer than k points, or when a neighbourhood is degenerate (all
 /// its points coincide) so that no normal exists there.
 pcl::PointCloud<pcl::Normal>::Ptr EstimateNormals(const ObjectCloud& cloud,
-                                                  const pcl::search::KdTree<pcl::PointXYZ>::Ptr& tree,
+                                                  const NeighbourSearch::Ptr& tree,
                                                   const NormalOptions& options);
 
 /// The push-independent part of a DescriptorInput: the validated cloud, its

@@ -20,7 +20,7 @@
 #include "agpush/features/object_cloud.h"
 #include "agpush/features/trajectory.h"
 
-#include <pcl/search/kdtree.h>
+#include <pcl/search/search.h>
 
 #include <optional>
 
@@ -46,7 +46,7 @@ struct PushAction {
 /// contact_distance of the cloud, the explicit contact is too far from the
 /// cloud, fewer than 2 samples or too little motion follow the contact, or the
 /// push is too vertical.
-PushAction EstimatePushAction(const ObjectCloud& cloud, const pcl::search::KdTree<pcl::PointXYZ>& tree,
+PushAction EstimatePushAction(const ObjectCloud& cloud, const pcl::search::Search<pcl::PointXYZ>& tree,
                               const Trajectory& trajectory, const std::optional<Eigen::Vector3d>& contact_W,
                               const PushActionOptions& options);
 
@@ -55,7 +55,7 @@ PushAction EstimatePushAction(const ObjectCloud& cloud, const pcl::search::KdTre
 /// (direction_xy, 0). Throws std::invalid_argument when the point is farther
 /// than max_explicit_contact_offset from the cloud (naming the distance) or
 /// the direction is zero or not finite. contact_sample is 0.
-PushAction PlannedPushAction(const ObjectCloud& cloud, const pcl::search::KdTree<pcl::PointXYZ>& tree,
+PushAction PlannedPushAction(const ObjectCloud& cloud, const pcl::search::Search<pcl::PointXYZ>& tree,
                              const Eigen::Vector3d& contact_W, const Eigen::Vector2d& direction_xy,
                              const PushActionOptions& options);
 
