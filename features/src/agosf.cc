@@ -4,11 +4,18 @@
 
 namespace agpush::features {
 
-Eigen::VectorXf ComputeAgosf(const DescriptorInput& input, int levels, Grounding grounding, const AgosfOptions& options) {
-  const int n_cells = OctreeCellCount(levels);
-  const Eigen::Vector3f origin = GroundingOrigin_A(input, grounding);
+Eigen::MatrixXi AgosfCells(const DescriptorInput& input, int levels) {
   // The box is translation-equivariant, so both groundings share the cells.
-  const Eigen::MatrixXi cells = AssignOctreeCells(input.p_A, TightBox(input.p_A), levels);
+  return AssignOctreeCells(input.p_A, TightBox(input.p_A), levels);
+}
+
+Eigen::VectorXf ComputeAgosf(const DescriptorInput& input, int levels, Grounding grounding, const AgosfOptions& options) {
+  return ComputeAgosf(input, AgosfCells(input, levels), levels, GroundingOrigin_A(input, grounding), options);
+}
+
+Eigen::VectorXf ComputeAgosf(const DescriptorInput& input, const Eigen::MatrixXi& cells, int levels,
+                             const Eigen::Vector3f& origin, const AgosfOptions& options) {
+  const int n_cells = OctreeCellCount(levels);
 
   Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(kAgosfValuesPerCell, n_cells);
   for (Eigen::Index j = 0; j < input.p_A.cols(); ++j) {

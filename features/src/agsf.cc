@@ -7,8 +7,10 @@ constexpr int kValuesPerPart = 5;
 }  // namespace
 
 Eigen::VectorXf ComputeAgsf(const DescriptorInput& input, Grounding grounding) {
-  const Eigen::Vector3f c_A = GroundingOrigin_A(input, Grounding::kCentroid);
-  const Eigen::Vector3f origin = GroundingOrigin_A(input, grounding);
+  return ComputeAgsf(input, GroundingOrigin_A(input, Grounding::kCentroid), GroundingOrigin_A(input, grounding));
+}
+
+Eigen::VectorXf ComputeAgsf(const DescriptorInput& input, const Eigen::Vector3f& c_A, const Eigen::Vector3f& origin) {
   Eigen::Matrix<double, kValuesPerPart, kParts> sums = Eigen::Matrix<double, kValuesPerPart, kParts>::Zero();
   for (Eigen::Index j = 0; j < input.p_A.cols(); ++j) {
     const Eigen::Vector3f p = input.p_A.col(j);

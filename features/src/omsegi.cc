@@ -4,12 +4,20 @@
 
 namespace agpush::features {
 
-Eigen::VectorXf ComputeOmsEgi(const DescriptorInput& input, int levels) {
-  const int n_cells = OctreeCellCount(levels);
+Eigen::MatrixXi OmsEgiCells(const DescriptorInput& input, int levels) {
   const std::size_t n = input.size();
   Eigen::Matrix3Xf p_W(3, static_cast<Eigen::Index>(n));
   for (std::size_t i = 0; i < n; ++i) p_W.col(static_cast<Eigen::Index>(i)) = (*input.cloud.points)[i].getVector3fMap();
-  const Eigen::MatrixXi cells = AssignOctreeCells(p_W, EnclosingCube(p_W), levels);
+  return AssignOctreeCells(p_W, EnclosingCube(p_W), levels);
+}
+
+Eigen::VectorXf ComputeOmsEgi(const DescriptorInput& input, int levels) {
+  return ComputeOmsEgi(input, OmsEgiCells(input, levels), levels);
+}
+
+Eigen::VectorXf ComputeOmsEgi(const DescriptorInput& input, const Eigen::MatrixXi& cells, int levels) {
+  const int n_cells = OctreeCellCount(levels);
+  const std::size_t n = input.size();
 
   Eigen::MatrixXf hist = Eigen::MatrixXf::Zero(8, n_cells);
   for (std::size_t i = 0; i < n; ++i) {

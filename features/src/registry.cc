@@ -8,6 +8,8 @@
 #include "agpush/features/omsegi.h"
 
 #include <algorithm>
+#include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -15,8 +17,52 @@
 namespace agpush::features {
 namespace {
 
-Eigen::VectorXf Pfh(const DescriptorInput& in, int, const DescriptorOptions& o, PfhQuery q) { return ComputePfh(in, q, o.pfh); }
-Eigen::VectorXf Vfh(const DescriptorInput& in, const DescriptorOptions& o, VfhViewpoint v) { return ComputeVfh(in, v, o.vfh); }
+// What several descriptors of one sample share, each part computed on first
+// use. Octree cells are made once at the deepest level any spec asks for.
+struct SharedWork {
+  SharedWork(const DescriptorInput& input, const DescriptorOptions& descriptor_options)
+      : in(input), options(descriptor_options) {}
+  const DescriptorInput& in;
+  const DescriptorOptions& options;
+  int action_levels = 0, world_levels = 0;
+  std::optional<PfhPairSet> pfh;
+  std::optional<VfhShape> vfh;
+  std::optional<Eigen::MatrixXi> action_cells, world_cells;
+  std::optional<Eigen::Vector3f> centroid_A;
+
+  const PfhPairSet& Pfh() {
+    if (!pfh) pfh = CountPfhPairs(in, options.pfh);
+    return *pfh;
+  }
+  const VfhShape& Vfh() {
+    if (!vfh) vfh = ComputeVfhShape(in, options.vfh);
+    return *vfh;
+  }
+  const Eigen::MatrixXi& ActionCells(int levels) {
+    if (!action_cells) action_cells = AgosfCells(in, std::max(levels, action_levels));
+    return *action_cells;
+  }
+  const Eigen::MatrixXi& WorldCells(int levels) {
+    if (!world_cells) world_cells = OmsEgiCells(in, std::max(levels, world_levels));
+    return *world_cells;
+  }
+  Eigen::Vector3f Origin(Grounding g) {
+    if (g == Grounding::kAction) return GroundingOrigin_A(in, g);
+    if (!centroid_A) centroid_A = GroundingOrigin_A(in, Grounding::kCentroid);
+    return *centroid_A;
+  }
+};
+
+using Compute = Eigen::VectorXf (*)(int levels, SharedWork& work);
+
+Eigen::VectorXf Pfh(SharedWork& w, PfhQuery q) {
+  const auto [point, normal] = PfhQueryPoint(w.in, q);
+  return PfhWithQuery(w.Pfh(), point, normal);
+}
+Eigen::VectorXf Agosf(int l, SharedWork& w, Grounding g) {
+  return ComputeAgosf(w.in, w.ActionCells(l), l, w.Origin(g), w.options.agosf);
+}
+Eigen::VectorXf Agsf(SharedWork& w, Grounding g) { return ComputeAgsf(w.in, w.Origin(Grounding::kCentroid), w.Origin(g)); }
 
 // One row per descriptor family: everything the registry knows of it.
 struct Family {
@@ -25,7 +71,7 @@ struct Family {
   int dims;     ///< fixed families only
   const char* help;
   std::vector<std::string> (*feature_names)(const std::string& prefix, int levels);
-  Eigen::VectorXf (*compute)(const DescriptorInput& input, int levels, const DescriptorOptions& options);
+  Compute compute;
 };
 
 // In `agpush describe --list` order.
@@ -33,43 +79,39 @@ const std::vector<Family>& Families() {
   static const std::vector<Family> kFamilies = {
       {"pfh-centroid", false, kPfhDims, "PFH over the pair set, query = centroid with its mean normal",
        [](const std::string& p, int) { return PfhFeatureNames(p); },
-       [](const DescriptorInput& in, int l, const DescriptorOptions& o) { return Pfh(in, l, o, PfhQuery::kCentroid); }},
+       [](int, SharedWork& w) { return Pfh(w, PfhQuery::kCentroid); }},
       {"pfh-contact", false, kPfhDims, "PFH over the pair set, query = contact point with the push vector",
        [](const std::string& p, int) { return PfhFeatureNames(p); },
-       [](const DescriptorInput& in, int l, const DescriptorOptions& o) { return Pfh(in, l, o, PfhQuery::kContact); }},
+       [](int, SharedWork& w) { return Pfh(w, PfhQuery::kContact); }},
       {"gfpfh", false, kGfpfhDims, "PCL GFPFH over agpush's normal/curvature surface classes",
        [](const std::string& p, int) { return GfpfhFeatureNames(p); },
-       [](const DescriptorInput& in, int, const DescriptorOptions& o) { return ComputeGfpfh(in, o.gfpfh); }},
+       [](int, SharedWork& w) { return ComputeGfpfh(w.in, w.options.gfpfh); }},
       {"grsd", false, kGrsdDims, "PCL GRSD, 2 cm radius", [](const std::string& p, int) { return GrsdFeatureNames(p); },
-       [](const DescriptorInput& in, int, const DescriptorOptions& o) { return ComputeGrsd(in, o.grsd); }},
+       [](int, SharedWork& w) { return ComputeGrsd(w.in, w.options.grsd); }},
       {"vfh-origin", false, kVfhDims, "PCL VFH (<=1.10 binning), viewpoint = camera position",
        [](const std::string& p, int) { return VfhFeatureNames(p); },
-       [](const DescriptorInput& in, int, const DescriptorOptions& o) { return Vfh(in, o, VfhViewpoint::kCamera); }},
+       [](int, SharedWork& w) { return ComputeVfh(w.in, w.Vfh(), VfhViewpoint::kCamera); }},
       {"vfh-contact", false, kVfhDims, "the same, viewpoint = contact point",
        [](const std::string& p, int) { return VfhFeatureNames(p); },
-       [](const DescriptorInput& in, int, const DescriptorOptions& o) { return Vfh(in, o, VfhViewpoint::kContact); }},
+       [](int, SharedWork& w) { return ComputeVfh(w.in, w.Vfh(), VfhViewpoint::kContact); }},
       {"agvfh", false, kVfhDims, "action-grounded VFH (paper Sec. II)",
        [](const std::string& p, int) { return VfhFeatureNames(p); },
-       [](const DescriptorInput& in, int, const DescriptorOptions& o) { return ComputeAgvfh(in, o.vfh); }},
+       [](int, SharedWork& w) { return ComputeAgvfh(w.in, w.options.vfh); }},
       {"agsf", false, kAgsfDims, "action-grounded shape feature (reconstruction of [3])",
        [](const std::string& p, int) { return AgsfFeatureNames(p); },
-       [](const DescriptorInput& in, int, const DescriptorOptions&) { return ComputeAgsf(in, Grounding::kAction); }},
+       [](int, SharedWork& w) { return Agsf(w, Grounding::kAction); }},
       {"non-agsf", false, kAgsfDims, "non-grounded AGSF (origin at the centroid)",
        [](const std::string& p, int) { return AgsfFeatureNames(p); },
-       [](const DescriptorInput& in, int, const DescriptorOptions&) { return ComputeAgsf(in, Grounding::kCentroid); }},
+       [](int, SharedWork& w) { return Agsf(w, Grounding::kCentroid); }},
       {"omsegi", true, 0, "OMS-EGI, D levels (omsegi-2 72, omsegi-3 584)", OmsEgiFeatureNames,
-       [](const DescriptorInput& in, int l, const DescriptorOptions&) { return ComputeOmsEgi(in, l); }},
+       [](int l, SharedWork& w) { return ComputeOmsEgi(w.in, w.WorldCells(l), l); }},
       {"agosf", true, 0, "action-grounded octree shape features (agosf-2 72, agosf-3 584)", AgosfFeatureNames,
-       [](const DescriptorInput& in, int l, const DescriptorOptions& o) {
-         return ComputeAgosf(in, l, Grounding::kAction, o.agosf);
-       }},
+       [](int l, SharedWork& w) { return Agosf(l, w, Grounding::kAction); }},
       {"non-agosf", true, 0, "non-grounded AGOSF (origin at the centroid)", AgosfFeatureNames,
-       [](const DescriptorInput& in, int l, const DescriptorOptions& o) {
-         return ComputeAgosf(in, l, Grounding::kCentroid, o.agosf);
-       }},
+       [](int l, SharedWork& w) { return Agosf(l, w, Grounding::kCentroid); }},
       {"action", false, kActionDims, "contact point and push vector in the table frame",
        [](const std::string&, int) { return std::vector<std::string>(); },
-       [](const DescriptorInput& in, int, const DescriptorOptions&) { return ComputeActionFeatures(in); }},
+       [](int, SharedWork& w) { return ComputeActionFeatures(w.in); }},
   };
   return kFamilies;
 }
@@ -218,10 +260,50 @@ std::vector<std::string> FeatureNames(const DescriptorSpec& spec) {
 
 Eigen::VectorXf ComputeDescriptor(const DescriptorInput& input, const DescriptorSpec& spec,
                                   const DescriptorOptions& options) {
-  const Eigen::VectorXf v = FindFamily(spec.base, spec.levels > 0, spec.name).compute(input, spec.levels, options);
-  if (!spec.with_action) return v;
-  Eigen::VectorXf out(v.size() + kActionDims);
-  out << v, ComputeActionFeatures(input);
+  return std::move(ComputeDescriptorsOrThrow(input, {spec}, options).front());
+}
+
+std::vector<Eigen::VectorXf> ComputeDescriptorsOrThrow(const DescriptorInput& input,
+                                                       const std::vector<DescriptorSpec>& specs,
+                                                       const DescriptorOptions& options) {
+  std::vector<Eigen::VectorXf> values;
+  for (auto& outcome : ComputeDescriptors(input, specs, options)) {
+    if (!outcome.failure.empty()) throw std::invalid_argument(outcome.failure);
+    values.push_back(std::move(outcome.values));
+  }
+  return values;
+}
+
+std::vector<DescriptorOutcome> ComputeDescriptors(const DescriptorInput& input, const std::vector<DescriptorSpec>& specs,
+                                                  const DescriptorOptions& options) {
+  SharedWork work(input, options);
+  for (const auto& spec : specs) {
+    if (spec.base == "omsegi") work.world_levels = std::max(work.world_levels, spec.levels);
+    if (spec.base == "agosf" || spec.base == "non-agosf") work.action_levels = std::max(work.action_levels, spec.levels);
+  }
+  // A base descriptor with and without "+action" is computed once.
+  std::map<std::pair<std::string, int>, DescriptorOutcome> bases;
+  std::vector<DescriptorOutcome> out(specs.size());
+  for (std::size_t s = 0; s < specs.size(); ++s) {
+    const DescriptorSpec& spec = specs[s];
+    const auto key = std::make_pair(spec.base, spec.levels);
+    auto it = bases.find(key);
+    if (it == bases.end()) {
+      DescriptorOutcome base;
+      try {
+        base.values = FindFamily(spec.base, spec.levels > 0, spec.name).compute(spec.levels, work);
+      } catch (const std::exception& e) {
+        base.failure = e.what();
+      }
+      it = bases.emplace(key, std::move(base)).first;
+    }
+    out[s] = it->second;
+    if (spec.with_action && out[s].failure.empty()) {
+      const Eigen::VectorXf action = ComputeActionFeatures(input);
+      out[s].values.conservativeResize(it->second.values.size() + kActionDims);
+      out[s].values.tail(kActionDims) = action;
+    }
+  }
   return out;
 }
 

@@ -57,7 +57,7 @@ Eigen::VectorXf Concatenate(const Eigen::VectorXf& shape, const Eigen::VectorXf&
 
 }  // namespace
 
-Eigen::VectorXf ComputeVfh(const DescriptorInput& input, VfhViewpoint viewpoint, const VfhOptions& options) {
+VfhShape ComputeVfhShape(const DescriptorInput& input, const VfhOptions& options) {
   const auto& cloud = *input.cloud.points;
   const auto& normals = *input.normals;
   Eigen::Vector4f centroid_p;
@@ -75,18 +75,25 @@ Eigen::VectorXf ComputeVfh(const DescriptorInput& input, VfhViewpoint viewpoint,
     }
     shape.Add(f1, f2, f3, f4);
   }
+  return {shape.histogram(), centroid_p};
+}
 
+Eigen::VectorXf ComputeVfh(const DescriptorInput& input, const VfhShape& shape, VfhViewpoint viewpoint) {
   const Eigen::Vector3d vp =
       viewpoint == VfhViewpoint::kCamera ? input.cloud.X_WC.translation() : input.push.p_Wc;
   Eigen::Vector4f d_vp_p = Eigen::Vector4f(static_cast<float>(vp.x()), static_cast<float>(vp.y()),
-                                           static_cast<float>(vp.z()), 0.f) - centroid_p;
+                                           static_cast<float>(vp.z()), 0.f) - shape.centroid;
   d_vp_p.normalize();
   Eigen::VectorXf view = Eigen::VectorXf::Zero(kViewBins);
-  for (const auto& n : normals) {
+  for (const auto& n : *input.normals) {
     const Eigen::Vector4f normal(n.normal[0], n.normal[1], n.normal[2], 0);
     AddViewBin(normal.dot(d_vp_p), &view);
   }
-  return Concatenate(shape.histogram(), view);
+  return Concatenate(shape.histogram, view);
+}
+
+Eigen::VectorXf ComputeVfh(const DescriptorInput& input, VfhViewpoint viewpoint, const VfhOptions& options) {
+  return ComputeVfh(input, ComputeVfhShape(input, options), viewpoint);
 }
 
 Eigen::VectorXf ComputeAgvfh(const DescriptorInput& input, const VfhOptions& options) {

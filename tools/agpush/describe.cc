@@ -67,12 +67,9 @@ int RunDescribe(const std::vector<std::string>& argv) {
   const features::DescriptorInput input =
       features::PrepareDescriptorInput(cloud, trajectory, contact, options.normals, options.push);
 
-  std::vector<Eigen::VectorXf> rows;
+  const std::vector<Eigen::VectorXf> rows = features::ComputeDescriptorsOrThrow(input, specs, options);
   int width = 0;
-  for (const auto& s : specs) {
-    rows.push_back(features::ComputeDescriptor(input, s, options));
-    width = std::max(width, static_cast<int>(rows.back().size()));
-  }
+  for (const auto& r : rows) width = std::max(width, static_cast<int>(r.size()));
   std::ostringstream out;
   out << "descriptor";
   for (int i = 0; i < width; ++i) out << ",v" << i;

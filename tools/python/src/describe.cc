@@ -45,7 +45,7 @@ py::dict Describe(const FloatArray& points, const DoubleArray& viewpoint, const 
     py::gil_scoped_release release;
     const features::DescriptorOptions options;
     const features::DescriptorInput input = PrepareInput(cloud, arguments, options);
-    for (const auto& s : specs) values.push_back(features::ComputeDescriptor(input, s, options));
+    values = features::ComputeDescriptorsOrThrow(input, specs, options);
   }
   py::dict out;
   for (std::size_t i = 0; i < specs.size(); ++i) out[py::str(specs[i].name)] = ToArray(values[i]);

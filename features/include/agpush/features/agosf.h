@@ -32,6 +32,15 @@ constexpr int kAgosfValuesPerCell = 8;
 /// The AGOSF vector for `levels` octree levels (1..kMaxOctreeLevels).
 Eigen::VectorXf ComputeAgosf(const DescriptorInput& input, int levels, Grounding grounding, const AgosfOptions& options);
 
+/// The same from shared parts: `cells`, AssignOctreeCells of p_A in its tight
+/// box with at least `levels` rows (the first `levels` are used: a shallower
+/// octree's cells are a deeper one's first rows), and the grounding origin in A.
+Eigen::VectorXf ComputeAgosf(const DescriptorInput& input, const Eigen::MatrixXi& cells, int levels,
+                             const Eigen::Vector3f& origin_A, const AgosfOptions& options);
+
+/// The cells ComputeAgosf uses: the tight box of p_A.
+Eigen::MatrixXi AgosfCells(const DescriptorInput& input, int levels);
+
 /// Names "<prefix>.l<level>.c<cell>.<value>", e.g. "agosf-3.l2.c17.centroid_x".
 std::vector<std::string> AgosfFeatureNames(const std::string& prefix, int levels);
 

@@ -29,6 +29,10 @@ constexpr int kAgsfDims = 35;
 
 Eigen::VectorXf ComputeAgsf(const DescriptorInput& input, Grounding grounding);
 
+/// The same from shared origins in A: the centroid (it splits the halves) and
+/// the grounding origin.
+Eigen::VectorXf ComputeAgsf(const DescriptorInput& input, const Eigen::Vector3f& centroid_A, const Eigen::Vector3f& origin_A);
+
 /// Names "<prefix>.<part>.<value>", e.g. "agsf.x_lo.centroid_x".
 std::vector<std::string> AgsfFeatureNames(const std::string& prefix);
 

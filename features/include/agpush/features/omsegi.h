@@ -22,6 +22,12 @@ namespace agpush::features {
 
 Eigen::VectorXf ComputeOmsEgi(const DescriptorInput& input, int levels);
 
+/// The same from shared cells (OmsEgiCells with at least `levels` rows).
+Eigen::VectorXf ComputeOmsEgi(const DescriptorInput& input, const Eigen::MatrixXi& cells, int levels);
+
+/// The cells ComputeOmsEgi uses: the cube enclosing the cloud in the table frame.
+Eigen::MatrixXi OmsEgiCells(const DescriptorInput& input, int levels);
+
 /// Names "<prefix>.l<level>.c<cell>.n<signs>", e.g. "omsegi-3.l1.c5.n+-+".
 std::vector<std::string> OmsEgiFeatureNames(const std::string& prefix, int levels);
 

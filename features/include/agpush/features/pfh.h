@@ -18,7 +18,9 @@
 
 #include "agpush/features/descriptor_input.h"
 
+#include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace agpush::features {
@@ -36,9 +38,32 @@ constexpr int kPfhDims = kPfhSubdivisions * kPfhSubdivisions * kPfhSubdivisions;
 /// Indices into the cloud of the subsample (see the file comment).
 std::vector<int> PfhSubsample(const DescriptorInput& input, int max_pair_points);
 
+/// The bin (0..124) pcl::PFHEstimation gives the pair (p1, n1), (p2, n2), or
+/// -1 when PCL skips it (coincident points, or p2 − p1 parallel to the normal).
+int PfhPairBin(const Eigen::Vector4f& p1, const Eigen::Vector4f& n1, const Eigen::Vector4f& p2, const Eigen::Vector4f& n2);
+
 /// The PFH of every pair among `points` with `normals` (w components ignored),
 /// pairs (i, j) for j < i, exactly as pcl::PFHEstimation::computePointPFHSignature.
 Eigen::VectorXf PfhOverAllPairs(const std::vector<Eigen::Vector4f>& points, const std::vector<Eigen::Vector4f>& normals);
+
+/// The part of a PFH that does not depend on the query point: the subsample
+/// and the bin counts of every pair within it. Both PFH rows of a sample share
+/// it; only the pairs with their query point differ.
+struct PfhPairSet {
+  std::vector<Eigen::Vector4f> points, normals;  ///< the subsample, in PfhSubsample order
+  std::array<int, kPfhDims> counts{};            ///< pairs (i, j), j < i, of the subsample per bin
+};
+
+PfhPairSet CountPfhPairs(const DescriptorInput& input, const PfhOptions& options);
+
+/// The query point and its normal (w = 1 and 0).
+std::pair<Eigen::Vector4f, Eigen::Vector4f> PfhQueryPoint(const DescriptorInput& input, PfhQuery query);
+
+/// The PFH of the pair set {query} ∪ subsample. Equal to PfhOverAllPairs of
+/// that set bit for bit: every pair adds the same increment, so a bin's value
+/// is that increment added count times, whatever the order of the pairs.
+Eigen::VectorXf PfhWithQuery(const PfhPairSet& pairs, const Eigen::Vector4f& query_point,
+                             const Eigen::Vector4f& query_normal);
 
 Eigen::VectorXf ComputePfh(const DescriptorInput& input, PfhQuery query, const PfhOptions& options);
 

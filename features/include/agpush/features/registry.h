@@ -68,4 +68,24 @@ std::vector<std::string> FeatureNames(const DescriptorSpec& spec);
 Eigen::VectorXf ComputeDescriptor(const DescriptorInput& input, const DescriptorSpec& spec,
                                   const DescriptorOptions& options);
 
+/// One spec's values, or why it failed (empty values then).
+struct DescriptorOutcome {
+  Eigen::VectorXf values;
+  std::string failure;
+};
+
+/// Every spec of one sample, each equal bit for bit to ComputeDescriptor's,
+/// with the work they have in common done once: a base descriptor with and
+/// without `+action`, the PFH subsample and its pairs, the VFH shape bins, the
+/// octree cells of each frame (at the deepest level asked for) and the
+/// centroid in the action frame. A spec that fails does not stop the others.
+std::vector<DescriptorOutcome> ComputeDescriptors(const DescriptorInput& input, const std::vector<DescriptorSpec>& specs,
+                                                  const DescriptorOptions& options);
+
+/// ComputeDescriptors' values; the first failure, in spec order, is thrown as
+/// std::invalid_argument.
+std::vector<Eigen::VectorXf> ComputeDescriptorsOrThrow(const DescriptorInput& input,
+                                                       const std::vector<DescriptorSpec>& specs,
+                                                       const DescriptorOptions& options);
+
 }  // namespace agpush::features

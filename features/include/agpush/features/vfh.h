@@ -55,6 +55,19 @@ struct VfhOptions {
 
 constexpr int kVfhDims = 308;
 
+/// The viewpoint-free part of a VFH: the 180 shape bins (pairs of the
+/// centroid with each point) and the centroid. `vfh-origin` and `vfh-contact`
+/// of one sample share it.
+struct VfhShape {
+  Eigen::VectorXf histogram;
+  Eigen::Vector4f centroid;
+};
+
+VfhShape ComputeVfhShape(const DescriptorInput& input, const VfhOptions& options);
+
+/// The shape bins followed by the 128 viewpoint bins.
+Eigen::VectorXf ComputeVfh(const DescriptorInput& input, const VfhShape& shape, VfhViewpoint viewpoint);
+
 Eigen::VectorXf ComputeVfh(const DescriptorInput& input, VfhViewpoint viewpoint, const VfhOptions& options);
 Eigen::VectorXf ComputeAgvfh(const DescriptorInput& input, const VfhOptions& options);
 

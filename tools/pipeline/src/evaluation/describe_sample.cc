@@ -16,13 +16,11 @@ std::vector<DescriptorResult> DescribeSample(const features::ObjectCloud& cloud,
   std::vector<DescriptorResult> results(specs.size());
   try {
     const auto input = features::PrepareDescriptorInput(cloud, trajectory, std::nullopt, options.normals, options.push);
+    const auto outcomes = features::ComputeDescriptors(input, specs, options);
     for (std::size_t s = 0; s < specs.size(); ++s) {
-      try {
-        const Eigen::VectorXf v = features::ComputeDescriptor(input, specs[s], options);
-        results[s].values.assign(v.data(), v.data() + v.size());
-      } catch (const std::exception& e) {
-        results[s].failure = e.what();
-      }
+      const Eigen::VectorXf& v = outcomes[s].values;
+      results[s].values.assign(v.data(), v.data() + v.size());
+      results[s].failure = outcomes[s].failure;
     }
   } catch (const std::exception& e) {
     for (auto& r : results) r.failure = e.what();
