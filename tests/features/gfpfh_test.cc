@@ -3,8 +3,10 @@
 #include "features/synthetic_clouds.h"
 
 #include "support/expect_throws_message.h"
+#include "support/test_data.h"
 
 #include <gtest/gtest.h>
+#include <pcl/features/gfpfh.h>
 #include <pcl/octree/octree_search.h>
 
 namespace agpush::features {
@@ -20,6 +22,49 @@ std::vector<double> ClassShares(const DescriptorInput& in) {
   for (auto c : GfpfhSurfaceClasses(in, {})) count[c] += 1.0;
   for (double& c : count) c /= static_cast<double>(in.size());
   return count;
+}
+
+// pcl::GFPFHEstimation itself over agpush's classes: what ComputeGfpfh
+// reimplements without PCL's per-line allocations and repeated leaf lookups.
+Eigen::VectorXf PclGfpfh(const DescriptorInput& in, const GfpfhOptions& options) {
+  const auto classes = GfpfhSurfaceClasses(in, options);
+  auto labels = std::make_shared<pcl::PointCloud<pcl::PointXYZL>>();
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const auto& p = (*in.cloud.points)[i];
+    pcl::PointXYZL l;
+    l.x = p.x;
+    l.y = p.y;
+    l.z = p.z;
+    l.label = classes[i];
+    labels->push_back(l);
+  }
+  pcl::GFPFHEstimation<pcl::PointXYZ, pcl::PointXYZL, pcl::GFPFHSignature16> gfpfh;
+  gfpfh.setInputCloud(in.cloud.points);
+  gfpfh.setInputLabels(labels);
+  gfpfh.setOctreeLeafSize(options.octree_leaf);
+  gfpfh.setNumberOfClasses(kGfpfhClasses);
+  gfpfh.setSearchMethod(in.tree);
+  gfpfh.setKSearch(1);
+  pcl::PointCloud<pcl::GFPFHSignature16> out;
+  gfpfh.compute(out);
+  return Eigen::Map<const Eigen::VectorXf>(out[0].histogram, kGfpfhDims);
+}
+
+TEST(Gfpfh, EqualsPclsGfpfhEstimation) {
+  const ObjectCloud milk = LoadObjectCloud(test::SharedDataPath("kinect/milk_world.pcd"));
+  const DescriptorInput real = PrepareDescriptorInput(
+      milk, LoadTrajectoryCsv(test::SharedDataPath("kinect/milk_push.csv")), std::nullopt, {}, {});
+  for (const double leaf : {0.02, 0.01, 0.035}) {
+    GfpfhOptions options;
+    options.octree_leaf = leaf;
+    const Eigen::VectorXf ours = ComputeGfpfh(real, options);
+    EXPECT_EQ(ours, PclGfpfh(real, options)) << "leaf " << leaf;
+    EXPECT_GT(ours.sum(), 100.f) << "leaf " << leaf;
+  }
+  const DescriptorInput box = Input(test::SampleBoxFaces({-0.05, 0.7, 0}, {0.1, 0.12, 0.2}, 0.004),
+                                    test::LookAt({0, 0, 0.5}, {0, 0.75, 0.1}),
+                                    test::StraightPush({-0.1, 0.76, 0.1}, {1, 0, 0}, 0.004, 40));
+  EXPECT_EQ(ComputeGfpfh(box, {}), PclGfpfh(box, {}));
 }
 
 TEST(Gfpfh, PlaneIsAllUpFacing) {
