@@ -1,5 +1,8 @@
 // Descriptor cost on the real Kinect milk carton (13 704 points) and on a
 // 5 000-point subsample of it, next to PCL's own estimators in the same run.
+// With AGPUSH_BENCH_CLOUDS=DIR[:DIR...] (e.g. a dataset's clouds/ folder),
+// the neighbour search and the normals are also timed on the first 20 PCDs
+// of each folder (sets 2, 3, ...), per cloud.
 //
 //   build/tests/bench/features_bench [--benchmark_filter=...]
 //
@@ -8,6 +11,7 @@
 #include "ratio_reporter.h"
 
 #include "agpush/features/agosf.h"
+#include "agpush/features/neighbour_search.h"
 #include "agpush/features/registry.h"
 
 #include <benchmark/benchmark.h>
@@ -15,6 +19,13 @@
 #include <pcl/features/normal_3d.h>
 #include <pcl/features/pfh.h>
 #include <pcl/features/vfh.h>
+#include <pcl/search/kdtree.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <sstream>
 
 namespace agpush::bench {
 namespace {
@@ -52,6 +63,96 @@ const Scene& GetScene(int which) {
 }
 
 const char* kSceneNames[2] = {"milk", "5k"};
+
+// Cloud sets: 0 the carton, 1 its 5 k subsample, then AGPUSH_BENCH_CLOUDS's folders.
+std::vector<std::string> CloudFolders() {
+  std::vector<std::string> dirs;
+  const char* env = std::getenv("AGPUSH_BENCH_CLOUDS");
+  std::stringstream ss(env ? env : "");
+  for (std::string d; std::getline(ss, d, ':');) {
+    if (!d.empty()) dirs.push_back(d);
+  }
+  return dirs;
+}
+
+const std::vector<features::ObjectCloud>& CloudSet(int which) {
+  static std::map<int, std::vector<features::ObjectCloud>> sets;
+  auto& set = sets[which];
+  if (set.empty()) {
+    if (which < 2) {
+      set.push_back(GetScene(which).cloud);
+    } else {
+      std::vector<std::filesystem::path> files;
+      for (const auto& e : std::filesystem::recursive_directory_iterator(CloudFolders().at(static_cast<std::size_t>(which - 2)))) {
+        if (e.path().extension() == ".pcd") files.push_back(e.path());
+      }
+      std::sort(files.begin(), files.end());
+      for (std::size_t i = 0; i < files.size() && set.size() < 20; ++i) set.push_back(features::LoadObjectCloud(files[i]));
+    }
+  }
+  return set;
+}
+
+// Every point's 9 nearest, as the normals need them (build + one query per
+// point): PCL's KdTreeFLANN against NeighbourSearch.
+void KnnPclKdTree(benchmark::State& state) {
+  const auto& set = CloudSet(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    for (const auto& c : set) {
+      pcl::search::KdTree<pcl::PointXYZ> tree;
+      tree.setInputCloud(c.points);
+      pcl::Indices nn;
+      std::vector<float> d2;
+      for (std::size_t i = 0; i < c.points->size(); ++i) tree.nearestKSearch(static_cast<int>(i), 9, nn, d2);
+      benchmark::DoNotOptimize(nn.data());
+    }
+  }
+  state.counters["clouds"] = static_cast<double>(set.size());
+}
+
+void KnnAgpush(benchmark::State& state) {
+  const auto& set = CloudSet(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    for (const auto& c : set) {
+      features::NeighbourSearch search;
+      search.setInputCloud(c.points);
+      pcl::Indices nn;
+      std::vector<float> d2;
+      for (const auto& p : *c.points) search.nearestKSearch(p, 9, nn, d2);
+      benchmark::DoNotOptimize(nn.data());
+    }
+  }
+  state.counters["clouds"] = static_cast<double>(set.size());
+}
+
+// The normals, curvatures and index (PrepareCloudInput), and PCL's own
+// NormalEstimation on the same clouds.
+void Normals(benchmark::State& state) {
+  const auto& set = CloudSet(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    for (const auto& c : set) {
+      auto in = features::PrepareCloudInput(c, {});
+      benchmark::DoNotOptimize(in.normals->data());
+    }
+  }
+  state.counters["clouds"] = static_cast<double>(set.size());
+}
+
+void PclNormals(benchmark::State& state) {
+  const auto& set = CloudSet(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    for (const auto& c : set) {
+      pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
+      ne.setInputCloud(c.points);
+      ne.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
+      ne.setKSearch(9);
+      pcl::PointCloud<pcl::Normal> normals;
+      ne.compute(normals);
+      benchmark::DoNotOptimize(normals.data());
+    }
+  }
+  state.counters["clouds"] = static_cast<double>(set.size());
+}
 
 void PclNormalEstimation(benchmark::State& state) {
   const Scene& s = GetScene(static_cast<int>(state.range(0)));
@@ -162,6 +263,14 @@ void Register() {
   auto add = [](const std::string& name, auto fn) {
     benchmark::RegisterBenchmark(name.c_str(), fn)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
   };
+  auto sets = [](const std::string& name, auto fn) {
+    auto* b = benchmark::RegisterBenchmark(name.c_str(), fn)->Unit(benchmark::kMillisecond);
+    for (int i = 0; i < 2 + static_cast<int>(CloudFolders().size()); ++i) b->Arg(i);
+  };
+  sets("knn_pcl_kdtree", KnnPclKdTree);
+  sets("knn_agpush", KnnAgpush);
+  sets("normals_pcl", PclNormals);
+  sets("normals_agpush", Normals);
   add("pcl_normal_estimation", PclNormalEstimation);
   add("pcl_vfh", PclVfh);
   add("pcl_pfh_pairset", PclPfh);
@@ -182,6 +291,12 @@ int main(int argc, char** argv) {
   using agpush::bench::Ratio;
   agpush::bench::Register();
   std::vector<Ratio> ratios;
+  for (int i = 0; i < 2 + static_cast<int>(agpush::bench::CloudFolders().size()); ++i) {
+    const std::string a = "/" + std::to_string(i);
+    const std::string sc = " (set " + std::to_string(i) + ")";
+    ratios.push_back({"agpush 9-NN of every point / PCL KdTreeFLANN" + sc, "knn_agpush" + a, "knn_pcl_kdtree" + a, 0});
+    ratios.push_back({"agpush normals / pcl::NormalEstimation" + sc, "normals_agpush" + a, "normals_pcl" + a, 0});
+  }
   for (int i = 0; i < 2; ++i) {
     const std::string a = "/" + std::to_string(i), sc = std::string(" (") + agpush::bench::kSceneNames[i] + ")";
     ratios.push_back({"agvfh / pcl::VFHEstimation" + sc, "agvfh" + a, "pcl_vfh" + a, 1.0});

@@ -1,7 +1,9 @@
 #pragma once
 /// @file
-/// GFPFH, the Global Fast Point Feature Histogram (Rusu et al. 2009), by
-/// pcl::GFPFHEstimation over the object cloud.
+/// GFPFH, the Global Fast Point Feature Histogram (Rusu et al. 2009), over
+/// the object cloud: pcl::GFPFHEstimation's values, computed without its
+/// per-line allocations and repeated leaf lookups (each voxel's label is
+/// found once, on PCL's own octree keys).
 ///
 /// GFPFH needs a surface class per point; the paper does not say how its
 /// points were labelled. agpush's rule uses the shared k = 9 normals (oriented
@@ -12,11 +14,11 @@
 ///   2 inclined 0.5 <= n_z < cos 30°
 ///   3 side     −0.5 < n_z < 0.5           (walls facing the camera or sideways)
 ///   4 down     n_z <= −0.5
-/// PCL then builds an octree (leaf `octree_leaf`), labels each occupied leaf
+/// GFPFH then builds an octree (leaf `octree_leaf`), labels each occupied leaf
 /// by its dominant class, walks the line between every pair of occupied
 /// leaves, and histograms (16 bins, min..max) the histogram-intersection
 /// distance of each line's class-transition histogram to the mean one.
-/// The 2 cm leaf keeps the O(cells²) line walk at tens of milliseconds.
+/// The 2 cm leaf keeps the O(cells²) line walk at a few milliseconds.
 
 #include "agpush/features/descriptor_input.h"
 
