@@ -46,6 +46,7 @@ agpush_add_library(pipeline SOURCES
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cc
   src/generation/generator.cc
   src/generation/model_cache.cc
+  src/generation/object_split.cc
   src/generation/sample.cc
   src/generation/import_real.cc
   src/generation/scenario.cc
