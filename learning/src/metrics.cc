@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <random>
 #include <stdexcept>
 #include <string>
 
@@ -96,6 +97,42 @@ ProportionInterval WilsonInterval(std::int64_t successes, std::int64_t trials) {
   const double centre = (p + z * z / (2 * n)) / d;
   const double half = z * std::sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d;
   return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+ProportionInterval BootstrapMacroF1Interval(const std::vector<ConfusionMatrix>& confusions, int rounds,
+                                            std::uint64_t seed) {
+  if (confusions.empty()) throw std::invalid_argument("BootstrapMacroF1Interval: no confusion matrix");
+  if (rounds < 1) throw std::invalid_argument("BootstrapMacroF1Interval: rounds must be >= 1, got " + std::to_string(rounds));
+  // Each matrix's cells as a cumulative count, to map a uniform draw to a cell.
+  std::vector<std::vector<std::int64_t>> cumulative;
+  for (const auto& c : confusions) {
+    PooledF1(c);  // validates
+    std::vector<std::int64_t> cum;
+    std::int64_t total = 0;
+    for (Eigen::Index j = 0; j < c.size(); ++j) cum.push_back(total += c.data()[j]);
+    cumulative.push_back(std::move(cum));
+  }
+  std::mt19937_64 rng(seed);
+  std::vector<double> f1(static_cast<std::size_t>(rounds));
+  for (int r = 0; r < rounds; ++r) {
+    const std::size_t m = static_cast<std::size_t>(rng() % confusions.size());
+    const auto& cum = cumulative[m];
+    const auto n = static_cast<std::uint64_t>(cum.back());
+    ConfusionMatrix resampled = ConfusionMatrix::Zero(confusions[m].rows(), confusions[m].cols());
+    for (std::uint64_t k = 0; k < n; ++k) {
+      const auto draw = static_cast<std::int64_t>(rng() % n);
+      resampled.data()[std::upper_bound(cum.begin(), cum.end(), draw) - cum.begin()] += 1;
+    }
+    f1[static_cast<std::size_t>(r)] = PooledF1(resampled).macro_f1;
+  }
+  std::sort(f1.begin(), f1.end());
+  auto quantile = [&](double q) {
+    const double at = q * static_cast<double>(rounds - 1);
+    const auto lo = static_cast<std::size_t>(std::floor(at));
+    const std::size_t hi = std::min(lo + 1, f1.size() - 1);
+    return f1[lo] + (at - static_cast<double>(lo)) * (f1[hi] - f1[lo]);
+  };
+  return {quantile(0.025), quantile(0.975)};
 }
 
 }  // namespace agpush::learning

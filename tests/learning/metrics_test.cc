@@ -133,5 +133,32 @@ TEST(WilsonInterval, MatchesTheFormulaAndStaysInsideZeroOne) {
   EXPECT_THROW(WilsonInterval(0, 0), std::invalid_argument);
 }
 
+TEST(BootstrapMacroF1Interval, FollowsTheBinomialSpreadOfASymmetricTwoClassMatrix) {
+  // 80 of 100 right, errors split evenly: macro F1 = accuracy = 0.8, whose
+  // sampling spread is about sqrt(0.8 * 0.2 / 100) = 0.04.
+  ConfusionMatrix c(2, 2);
+  c << 40, 10, 10, 40;
+  const auto ci = BootstrapMacroF1Interval({c}, 4000, 7);
+  EXPECT_NEAR(ci.lo, 0.8 - 1.96 * 0.04, 0.012);
+  EXPECT_NEAR(ci.hi, 0.8 + 1.96 * 0.04, 0.012);
+  // Four times the samples halve it; the same seed repeats it exactly.
+  const auto wide = BootstrapMacroF1Interval({c * 4}, 4000, 7);
+  EXPECT_NEAR((wide.hi - wide.lo) / (ci.hi - ci.lo), 0.5, 0.06);
+  const auto again = BootstrapMacroF1Interval({c}, 4000, 7);
+  EXPECT_EQ(again.lo, ci.lo);
+  EXPECT_EQ(again.hi, ci.hi);
+}
+
+TEST(BootstrapMacroF1Interval, IsAPointForAPerfectClassifierAndRejectsBadInput) {
+  ConfusionMatrix perfect = ConfusionMatrix::Zero(3, 3);
+  perfect.diagonal() << 5, 7, 9;
+  const auto ci = BootstrapMacroF1Interval({perfect, perfect}, 200, 1);
+  EXPECT_EQ(ci.lo, 1.0);
+  EXPECT_EQ(ci.hi, 1.0);
+  EXPECT_THROW(BootstrapMacroF1Interval({}, 10, 1), std::invalid_argument);
+  EXPECT_THROW(BootstrapMacroF1Interval({perfect}, 0, 1), std::invalid_argument);
+  EXPECT_THROW(BootstrapMacroF1Interval({ConfusionMatrix::Zero(2, 2)}, 10, 1), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace agpush::learning

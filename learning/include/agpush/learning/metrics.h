@@ -57,4 +57,15 @@ struct ProportionInterval {
 };
 ProportionInterval WilsonInterval(std::int64_t successes, std::int64_t trials);
 
+/// A 95 % percentile-bootstrap interval of macro F1 over the test samples:
+/// each of `rounds` resamples draws one of the matrices (e.g. one per forest
+/// fit on the same test set) and then as many samples as it holds from its
+/// cells, with replacement (a sample is a (truth, prediction) pair, so
+/// resampling samples is resampling cells), and takes PooledF1's macro F1.
+/// Seeded std::mt19937_64 draws, the same on every platform. Throws
+/// std::invalid_argument for an empty list, rounds < 1 or a matrix PooledF1
+/// rejects.
+ProportionInterval BootstrapMacroF1Interval(const std::vector<ConfusionMatrix>& confusions, int rounds,
+                                            std::uint64_t seed);
+
 }  // namespace agpush::learning
