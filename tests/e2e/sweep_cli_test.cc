@@ -35,6 +35,20 @@ std::string TinyScenario(const std::string& dir) {
   return path;
 }
 
+// A sweep of kind unseen-objects goes to its own runner
+// (tests/pipeline/unseen_sweep_test.cc runs one); here only the dispatch.
+TEST(SweepCli, AnUnseenObjectsSweepCountsItsCellsAndRefusesOneCellAtATime) {
+  const std::string sweep = test::SourcePath("scenarios/sweeps/unseen-objects-small.yaml");
+  const auto cells = RunCommand(test::AgpushExecutable() + " sweep " + sweep + " --cells");
+  EXPECT_EQ(cells.exit_code, 0) << cells.err;
+  EXPECT_EQ(cells.out, "12\n");
+  const std::string dir = test::MakeScratchDir();
+  const auto one = RunCommand(test::AgpushExecutable() + " sweep " + sweep + " --cell 0 --out " + dir + "/out");
+  EXPECT_EQ(one.exit_code, 1);
+  EXPECT_NE(one.err.find("--cell: a sweep of kind unseen-objects runs its cells together"), std::string::npos) << one.err;
+  EXPECT_FALSE(fs::exists(dir + "/out"));
+}
+
 TEST(SweepCli, ACellGivesTheNumbersOfASingleEvaluate) {
   const std::string dir = test::MakeScratchDir();
   const std::string sweep = dir + "/sweep.yaml";

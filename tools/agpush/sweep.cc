@@ -3,11 +3,49 @@
 #include "agpush/subcommands.h"
 
 #include "agpush/progress.h"
+#include "agpush/base/files.h"
 #include "agpush/pipeline/sweep.h"
+#include "agpush/pipeline/unseen_sweep.h"
 
+#include <filesystem>
 #include <iostream>
+#include <optional>
 
 namespace agpush::cli {
+namespace {
+
+// The progress bar of either kind of sweep, made on the first report.
+std::function<void(const pipeline::SweepProgress&)> SweepBar(const std::string& name, std::unique_ptr<Progress>* bar) {
+  return [name, bar](const pipeline::SweepProgress& p) {
+    if (!*bar) *bar = std::make_unique<Progress>("sweep " + name, "cells", p.total);
+    (*bar)->Update(p.done, p.cell);
+  };
+}
+
+int Finish(const pipeline::SweepSummary& summary, const std::string& out, Progress* bar) {
+  if (bar) bar->Finish();
+  std::cerr << "agpush sweep: " << summary.cells << " cells (" << summary.computed << " computed, " << summary.reused
+            << " already in " << out << "/sweep.csv)\n";
+  return 0;
+}
+
+int RunUnseenSweep(const std::string& path, const std::string& out, const CLI::Option* out_option,
+                   std::optional<int> jobs, bool cells, bool one_cell) {
+  pipeline::UnseenSweep sweep = pipeline::LoadUnseenSweep(path);
+  if (cells) {
+    std::cout << sweep.cells() << "\n";
+    return 0;
+  }
+  if (one_cell) throw std::invalid_argument("sweep: --cell: a sweep of kind unseen-objects runs its cells together (they share one training dataset)");
+  if (jobs) sweep.evaluate.cv.jobs = sweep.evaluate.features.jobs = *jobs;
+  Command::Require(out_option);
+  RefuseOutputOverInputs("sweep", "--out", out, {{"SWEEP", path}});
+  std::unique_ptr<Progress> bar;
+  const auto summary = pipeline::RunUnseenSweep(sweep, out, SweepBar(sweep.name, &bar));
+  return Finish(summary, out, bar.get());
+}
+
+}  // namespace
 
 int RunSweep(const std::vector<std::string>& argv) {
   Command command("sweep",
@@ -29,6 +67,11 @@ int RunSweep(const std::vector<std::string>& argv) {
     std::cout << app.help();
     return 1;
   }
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec) && pipeline::IsUnseenSweepText(base::ReadTextFile(path, "sweep"))) {
+    return RunUnseenSweep(path, out, out_option, jobs_option->count() ? std::optional<int>(jobs) : std::nullopt, cells,
+                          cell_option->count() > 0);
+  }
   pipeline::Sweep sweep = pipeline::LoadSweep(path);
   if (cells) {
     std::cout << sweep.cells() << "\n";
@@ -42,14 +85,8 @@ int RunSweep(const std::vector<std::string>& argv) {
   Command::Require(out_option);
   RefuseOutputOverInputs("sweep", "--out", out, {{"SWEEP", path}});
   std::unique_ptr<Progress> bar;
-  const auto summary = pipeline::RunSweep(sweep, out, [&](const pipeline::SweepProgress& p) {
-    if (!bar) bar = std::make_unique<Progress>("sweep " + sweep.name, "cells", p.total);
-    bar->Update(p.done, p.cell);
-  }, cell);
-  if (bar) bar->Finish();
-  std::cerr << "agpush sweep: " << summary.cells << " cells (" << summary.computed << " computed, " << summary.reused
-            << " already in " << out << "/sweep.csv)\n";
-  return 0;
+  const auto summary = pipeline::RunSweep(sweep, out, SweepBar(sweep.name, &bar), cell);
+  return Finish(summary, out, bar.get());
 }
 
 }  // namespace agpush::cli
