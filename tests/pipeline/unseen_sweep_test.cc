@@ -4,6 +4,7 @@
 #include "agpush/base/files.h"
 #include "agpush/base/numbers.h"
 #include "agpush/learning/metrics.h"
+#include "agpush/learning/seeding.h"
 #include "agpush/pipeline/dataset/reader.h"
 #include "support/expect_throws_message.h"
 #include "support/test_data.h"
@@ -143,6 +144,14 @@ TEST(UnseenSweep, TheSmallSweepTrainsOnNestedSubsetsOfTrainingObjectsOnlyAndLeav
   const auto ci = learning::BootstrapMacroF1Interval(cv.per_fold, 1000, s.evaluate.cv.seed);
   EXPECT_EQ(rows[8][8], base::FormatG9(ci.lo));
   EXPECT_EQ(rows[8][9], base::FormatG9(ci.hi));
+  // R² of forward_m: the same rows, a regression forest with the cell's seed.
+  EXPECT_EQ(rows[0][13], "r2_forward_m");
+  const double r2 = HeldOutR2(train, a, *picked, test_set, b, 0, "forward_m", s.evaluate.forest,
+                              learning::FitSeed(s.evaluate.cv.seed, learning::FitKey("agsf/forward_m"), 0, 0));
+  EXPECT_EQ(rows[8][13], base::FormatG9(r2));
+  EXPECT_GT(r2, -1.0);
+  EXPECT_LT(r2, 1.0);
+  EXPECT_NE(rows[8][14], "");  // yaw
   EXPECT_TRUE(fs::exists(out + "/f1_vs_train_samples.png"));
 
   // A rerun reuses every cell and rewrites the same rows.

@@ -5,6 +5,9 @@
 #include "agpush/base/numbers.h"
 #include "agpush/learning/metrics.h"
 #include "agpush/learning/plots.h"
+#include "agpush/learning/regression_cv.h"
+#include "agpush/learning/seeding.h"
+#include "agpush/pipeline/dataset/targets.h"
 #include "agpush/pipeline/dataset/reader.h"
 #include "agpush/pipeline/generation/generator.h"
 #include "agpush/yaml/yaml_reader.h"
@@ -78,7 +81,9 @@ std::vector<Cell> Cells(const UnseenSweep& s) {
 
 const std::string kHeader =
     "cell,descriptor,train_objects,train_samples,status,samples,test_samples,f1,f1_ci95_low,f1_ci95_high,"
-    "accuracy,accuracy_ci95_low,accuracy_ci95_high,seconds";
+    "accuracy,accuracy_ci95_low,accuracy_ci95_high,r2_forward_m,r2_yaw_change_deg,seconds";
+
+const std::vector<std::string> kTargets = {"forward_m", "yaw_change_deg"};
 
 std::string GenerateSide(const UnseenSweep& s, const UnseenSide& side, const std::string& out_dir, const std::string& name) {
   GenerateOptions g;
@@ -114,6 +119,43 @@ FeatureTable Subtable(const FeatureTable& t, std::size_t d, const std::vector<st
   }
   return sub;
 }
+
+}  // namespace
+
+double HeldOutR2(const Dataset& train, const FeatureTable& train_table, const std::vector<std::size_t>& rows,
+                 const Dataset& test, const FeatureTable& test_table, std::size_t descriptor, const std::string& target,
+                 const learning::ForestOptions& forest, std::uint64_t seed) {
+  // Rows whose target is undefined (forward_m of a push with no extent in
+  // the table plane) sit out, on either side.
+  auto defined = [&](const Dataset& d, const FeatureTable& t, const std::vector<std::size_t>& candidates,
+                     Eigen::MatrixXf* X, Eigen::VectorXd* y) {
+    std::vector<std::size_t> keep;
+    std::vector<double> values;
+    for (const std::size_t r : candidates) {
+      const double v = RegressionTarget(d.rows[t.samples[r]], target);
+      if (std::isfinite(v)) {
+        keep.push_back(r);
+        values.push_back(v);
+      }
+    }
+    X->resize(static_cast<Eigen::Index>(keep.size()), t.descriptors[descriptor].X.cols());
+    for (std::size_t k = 0; k < keep.size(); ++k) {
+      X->row(static_cast<Eigen::Index>(k)) = t.descriptors[descriptor].X.row(static_cast<Eigen::Index>(keep[k]));
+    }
+    *y = Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+  };
+  std::vector<std::size_t> all_test(test_table.samples.size());
+  std::iota(all_test.begin(), all_test.end(), std::size_t{0});
+  Eigen::MatrixXf X_train, X_test;
+  Eigen::VectorXd y_train, y_test;
+  defined(train, train_table, rows, &X_train, &y_train);
+  defined(test, test_table, all_test, &X_test, &y_test);
+  if (y_train.size() < 2 || y_test.size() < 2) return std::nan("");
+  const learning::TrainedForest model = learning::TrainRegressionForest(X_train, y_train, forest, seed);
+  return learning::ComputeRegressionMetrics(y_test, model.PredictValue(X_test)).r2;
+}
+
+namespace {
 
 void WritePlot(const UnseenSweep& s, const std::vector<std::pair<Cell, double>>& f1, const std::string& out_dir) {
   std::map<std::string, learning::LineSeries> lines;
@@ -287,7 +329,7 @@ SweepSummary RunUnseenSweep(const UnseenSweep& s, const std::string& out_dir,
         std::size_t available = 0;
         for (const auto& o : row_objects) available += std::count(objects.begin(), objects.end(), o) > 0;
         row += ",left out: its " + std::to_string(n_objects) + " objects hold " + std::to_string(available) +
-               " describable samples," + std::to_string(available) + "," + std::to_string(test_table.samples.size()) + ",,,,,,,";
+               " describable samples," + std::to_string(available) + "," + std::to_string(test_table.samples.size()) + ",,,,,,,,,";
       } else {
         const std::size_t d = static_cast<std::size_t>(
             std::find(s.descriptors.begin(), s.descriptors.end(), c.descriptor) - s.descriptors.begin());
@@ -303,9 +345,14 @@ SweepSummary RunUnseenSweep(const UnseenSweep& s, const std::string& out_dir,
         // Over the test samples (the trials' fits see the same ones).
         const auto n_test = static_cast<std::int64_t>(test_table.samples.size());
         const auto acc = learning::WilsonInterval(std::llround(cv.accuracy * static_cast<double>(n_test)), n_test);
+        std::vector<double> r2;
+        for (const auto& target : kTargets) {
+          r2.push_back(HeldOutR2(train, train_table, *picked, test, test_table, d, target, s.evaluate.forest,
+                                 learning::FitSeed(s.evaluate.cv.seed, learning::FitKey(c.descriptor + "/" + target), 0, 0)));
+        }
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         row += ",ok," + std::to_string(picked->size()) + "," + std::to_string(test_table.samples.size());
-        for (const double v : {cv.pooled_f1.macro_f1, f1_ci.lo, f1_ci.hi, cv.accuracy, acc.lo, acc.hi, seconds}) {
+        for (const double v : {cv.pooled_f1.macro_f1, f1_ci.lo, f1_ci.hi, cv.accuracy, acc.lo, acc.hi, r2[0], r2[1], seconds}) {
           row += "," + base::FormatG9(v);
         }
       }

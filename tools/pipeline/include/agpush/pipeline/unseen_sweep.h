@@ -29,9 +29,11 @@
 /// samples (training rows used), test_samples, f1 (pooled over the trials'
 /// fits, as `agpush evaluate --test` computes it), f1_ci95_low/high (a
 /// bootstrap over the test samples, learning::BootstrapMacroF1Interval),
-/// accuracy, accuracy_ci95_low/high (Wilson, over the test samples), seconds. PNG: F1 against training samples, one
+/// accuracy, accuracy_ci95_low/high (Wilson, over the test samples),
+/// r2_forward_m and r2_yaw_change_deg (HeldOutR2), seconds. PNG: F1 against training samples, one
 /// line per descriptor and object count.
 
+#include "agpush/pipeline/dataset/reader.h"
 #include "agpush/pipeline/evaluation/evaluation.h"
 #include "agpush/pipeline/generation/object_split.h"
 #include "agpush/pipeline/generation/scenario.h"
@@ -77,6 +79,14 @@ UnseenSweep ParseUnseenSweep(const std::string& text, const std::string& source,
 std::optional<std::vector<std::size_t>> NestedTrainingRows(const std::vector<std::string>& row_objects,
                                                            const std::vector<std::string>& objects,
                                                            std::int64_t samples);
+
+/// R² on the test table of a regression forest trained on `rows` of the
+/// training table (descriptor `descriptor`) for a targets.h target, with
+/// `seed`; rows whose target is undefined sit out. NaN with fewer than 2
+/// rows on a side.
+double HeldOutR2(const Dataset& train, const FeatureTable& train_table, const std::vector<std::size_t>& rows,
+                 const Dataset& test, const FeatureTable& test_table, std::size_t descriptor, const std::string& target,
+                 const learning::ForestOptions& forest, std::uint64_t seed);
 
 /// Generates OUT/datasets/{train,test} once, then runs every cell not yet in
 /// OUT/sweep.csv and writes it and the plot.
