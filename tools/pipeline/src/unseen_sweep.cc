@@ -85,7 +85,8 @@ const std::string kHeader =
 
 const std::vector<std::string> kTargets = {"forward_m", "yaw_change_deg"};
 
-std::string GenerateSide(const UnseenSweep& s, const UnseenSide& side, const std::string& out_dir, const std::string& name) {
+std::string GenerateSide(const UnseenSweep& s, const UnseenSide& side, const std::string& out_dir, const std::string& name,
+                         std::size_t cells, const std::function<void(const SweepProgress&)>& progress) {
   GenerateOptions g;
   g.out_dir = (fs::path(out_dir) / "datasets" / name).string();
   g.layout = StorageLayout::kTar;
@@ -96,7 +97,13 @@ std::string GenerateSide(const UnseenSweep& s, const UnseenSide& side, const std
   std::string features;
   for (const auto& d : s.descriptors) features += (features.empty() ? "" : ",") + d;
   g.features = features;
-  GenerateDataset(side.scenario, g);
+  // Generating the training set is most of a large sweep's time: its count
+  // goes to the progress line.
+  GenerateDataset(side.scenario, g, [&](const GenerateProgress& p) {
+    if (progress) {
+      progress({0, cells, 0, "generating the " + name + " set: " + std::to_string(p.done) + "/" + std::to_string(p.total)});
+    }
+  });
   return g.out_dir;
 }
 
@@ -293,9 +300,8 @@ SweepSummary RunUnseenSweep(const UnseenSweep& s, const std::string& out_dir,
   }
   SweepSummary summary;
   summary.cells = cells.size();
-  if (progress) progress({0, cells.size(), 0, "generating the training and test datasets"});
-  const std::string train_dir = GenerateSide(s, s.train, out_dir, "train");
-  const std::string test_dir = GenerateSide(s, s.test, out_dir, "test");
+  const std::string train_dir = GenerateSide(s, s.train, out_dir, "train", cells.size(), progress);
+  const std::string test_dir = GenerateSide(s, s.test, out_dir, "test", cells.size(), progress);
   std::vector<features::DescriptorSpec> specs;
   for (const auto& d : s.descriptors) specs.push_back(features::ParseDescriptorName(d));
   const Dataset train = ReadDataset(train_dir), test = ReadDataset(test_dir);
