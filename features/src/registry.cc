@@ -29,6 +29,7 @@ struct SharedWork {
   std::optional<VfhShape> vfh;
   std::optional<Eigen::MatrixXi> action_cells, world_cells;
   std::optional<Eigen::Vector3f> centroid_A;
+  std::optional<Eigen::VectorXf> action;
 
   const PfhPairSet& Pfh() {
     if (!pfh) pfh = CountPfhPairs(in, options.pfh);
@@ -45,6 +46,10 @@ struct SharedWork {
   const Eigen::MatrixXi& WorldCells(int levels) {
     if (!world_cells) world_cells = OmsEgiCells(in, std::max(levels, world_levels));
     return *world_cells;
+  }
+  const Eigen::VectorXf& Action() {
+    if (!action) action = ComputeActionFeatures(in);
+    return *action;
   }
   Eigen::Vector3f Origin(Grounding g) {
     if (g == Grounding::kAction) return GroundingOrigin_A(in, g);
@@ -299,9 +304,8 @@ std::vector<DescriptorOutcome> ComputeDescriptors(const DescriptorInput& input, 
     }
     out[s] = it->second;
     if (spec.with_action && out[s].failure.empty()) {
-      const Eigen::VectorXf action = ComputeActionFeatures(input);
       out[s].values.conservativeResize(it->second.values.size() + kActionDims);
-      out[s].values.tail(kActionDims) = action;
+      out[s].values.tail(kActionDims) = work.Action();
     }
   }
   return out;

@@ -124,12 +124,11 @@ std::vector<std::string> ReadList(const YamlReader& r, const YAML::Node& n, cons
     const YAML::Node v = n[i];
     const std::string what = axis + "[" + std::to_string(i) + "]";
     if (axis == "descriptors") {
-      for (const auto& name : ExpandDescriptorRange(r.Scalar<std::string>(v, "grid", what))) {
-        try {
-          out.push_back(features::ParseDescriptorName(name).name);
-        } catch (const std::invalid_argument& e) {
-          r.Fail(v, "grid: " + what + ": " + e.what());
-        }
+      const std::string value = r.Scalar<std::string>(v, "grid", what);
+      try {
+        for (const auto& name : DescriptorAxisNames(value)) out.push_back(name);
+      } catch (const std::invalid_argument& e) {
+        r.Fail(v, "grid: " + what + ": " + e.what());
       }
     } else if (axis == "noise.model") {
       const std::string m = r.Scalar<std::string>(v, "grid", what);
@@ -239,6 +238,12 @@ std::vector<std::string> ExpandDescriptorRange(const std::string& name) {
   std::vector<std::string> out;
   for (int d = lo; d <= hi; ++d) out.push_back(m[1].str() + "-" + std::to_string(d) + m[4].str());
   return out;
+}
+
+std::vector<std::string> DescriptorAxisNames(const std::string& value) {
+  std::vector<std::string> names;
+  for (const auto& name : ExpandDescriptorRange(value)) names.push_back(features::ParseDescriptorName(name).name);
+  return names;
 }
 
 std::pair<double, double> ConfidenceInterval95(const std::vector<double>& v) {

@@ -227,12 +227,11 @@ UnseenSweep ParseUnseenSweep(const std::string& text, const std::string& source,
     return n;
   };
   for (const YAML::Node& v : list("descriptors")) {
-    for (const auto& name : ExpandDescriptorRange(r.Scalar<std::string>(v, "grid", "descriptors"))) {
-      try {
-        s.descriptors.push_back(features::ParseDescriptorName(name).name);
-      } catch (const std::invalid_argument& e) {
-        r.Fail(v, std::string("grid: descriptors: ") + e.what());
-      }
+    const std::string value = r.Scalar<std::string>(v, "grid", "descriptors");
+    try {
+      for (const auto& name : DescriptorAxisNames(value)) s.descriptors.push_back(name);
+    } catch (const std::invalid_argument& e) {
+      r.Fail(v, std::string("grid: descriptors: ") + e.what());
     }
   }
   const int n_train = static_cast<int>(s.split.Names(SplitSide::kTrain).size());
@@ -332,8 +331,9 @@ SweepSummary RunUnseenSweep(const UnseenSweep& s, const std::string& out_dir,
       const auto picked = NestedTrainingRows(row_objects, objects, c.samples);
       row = std::to_string(i) + "," + c.descriptor + "," + ObjectsText(c.objects) + "," + std::to_string(c.samples);
       if (!picked) {
+        const std::set<std::string> chosen(objects.begin(), objects.end());
         std::size_t available = 0;
-        for (const auto& o : row_objects) available += std::count(objects.begin(), objects.end(), o) > 0;
+        for (const auto& o : row_objects) available += chosen.count(o);
         row += ",left out: its " + std::to_string(n_objects) + " objects hold " + std::to_string(available) +
                " describable samples," + std::to_string(available) + "," + std::to_string(test_table.samples.size()) + ",,,,,,,,,";
       } else {

@@ -65,6 +65,10 @@ Sweep ParseSweep(const std::string& text, const std::string& source, const std::
 /// names are kept. Throws std::invalid_argument for a bad range.
 std::vector<std::string> ExpandDescriptorRange(const std::string& name);
 
+/// A descriptors axis value as canonical names: the range expanded, each
+/// name through features::ParseDescriptorName (whose errors it throws).
+std::vector<std::string> DescriptorAxisNames(const std::string& value);
+
 struct SweepProgress {
   std::size_t done = 0, total = 0, skipped = 0;
   std::string cell;  ///< what runs now
