@@ -46,10 +46,12 @@ Importances ImportancesOf(const TrainedForest& trained) {
 
 ConfusionMatrix FitAndTest(const Eigen::MatrixXf& X_train, const std::vector<int>& y_train,
                            const Eigen::MatrixXf& X_test, const std::vector<int>& y_test, int n_classes,
-                           ForestOptions forest, std::uint64_t seed, Importances* importance) {
+                           ForestOptions forest, std::uint64_t seed, Importances* importance,
+                           const std::function<void(const TrainedForest&)>& observe = {}) {
   forest.compute_importance = importance != nullptr;
   const TrainedForest trained = TrainForest(X_train, y_train, n_classes, forest, seed);
   if (importance) *importance = ImportancesOf(trained);
+  if (observe) observe(trained);
   return CountConfusion(y_test, trained.Predict(X_test), n_classes);
 }
 
@@ -282,7 +284,8 @@ CvResult RunGroupedCv(const Eigen::MatrixXf& X, const std::vector<int>& y, const
 
 CvResult EvaluateTrainTest(const Eigen::MatrixXf& X_train, const std::vector<int>& y_train,
                            const Eigen::MatrixXf& X_test, const std::vector<int>& y_test, int n_classes,
-                           const ForestOptions& forest, const CvOptions& options, std::uint64_t fit_key) {
+                           const ForestOptions& forest, const CvOptions& options, std::uint64_t fit_key,
+                           const FitObserver& observe) {
   const auto start = std::chrono::steady_clock::now();
   forest.Validate();
   options.Validate();
@@ -299,8 +302,10 @@ CvResult EvaluateTrainTest(const Eigen::MatrixXf& X_train, const std::vector<int
     return FullFitImportance(X_train, y_train, n_classes, forest, FitSeed(options.seed, fit_key, -1, -1));
   };
   auto fit = [&](int trial, Importances* importance) {
+    std::function<void(const TrainedForest&)> seen;
+    if (observe) seen = [&, trial](const TrainedForest& f) { observe(trial, f); };
     return FitAndTest(X_train, y_train, X_test, y_test, n_classes, forest, FitSeed(options.seed, fit_key, trial, 0),
-                      importance);
+                      importance, seen);
   };
   std::vector<ConfusionMatrix> per_fold;
   Importances importance =

@@ -1,4 +1,4 @@
-foreach(name sweep unseen_sweep version)
+foreach(name sweep unseen_plan_eval unseen_sweep version)
   agpush_add_test(${name} LIBS agpush::pipeline agpush_pipeline_test_support)
 endforeach()
 add_subdirectory(catalogue)

@@ -6,6 +6,8 @@
 #include "agpush/learning/metrics.h"
 #include "agpush/learning/seeding.h"
 #include "agpush/pipeline/dataset/reader.h"
+#include "agpush/pipeline/model/plan_evaluation.h"
+#include "agpush/pipeline/unseen_plan_eval.h"
 #include "support/expect_throws_message.h"
 #include "support/test_data.h"
 
@@ -44,7 +46,8 @@ std::string ErrorOf(const std::string& text) {
 TEST(UnseenSweep, ParsesTheCommittedSweepsAndNamesWhatIsWrong) {
   const UnseenSweep full = LoadUnseenSweep(test::SourcePath("scenarios/sweeps/unseen-objects.yaml"));
   EXPECT_EQ(full.cells(), 4u * 4u * 6u);
-  EXPECT_EQ(full.train.count, 100000);
+  EXPECT_EQ(full.train.count, 125000);
+  EXPECT_EQ(full.plan_trials, 200);
   EXPECT_EQ(full.train_objects.back(), std::nullopt);
   EXPECT_TRUE(IsUnseenSweepText(base::ReadTextFile(test::SourcePath(kSmall), "sweep")));
   EXPECT_FALSE(IsUnseenSweepText(base::ReadTextFile(test::SourcePath("scenarios/sweeps/noise.yaml"), "sweep")));
@@ -153,6 +156,54 @@ TEST(UnseenSweep, TheSmallSweepTrainsOnNestedSubsetsOfTrainingObjectsOnlyAndLeav
   EXPECT_LT(r2, 1.0);
   EXPECT_NE(rows[8][14], "");  // yaw
   EXPECT_TRUE(fs::exists(out + "/f1_vs_train_samples.png"));
+  EXPECT_TRUE(fs::exists(out + "/planned_success_vs_train_samples.png"));
+
+  // Its plan-eval columns by hand: the cell's forest (one trial) as a model
+  // file would hold it, and agpush plan-eval's own loop on the test scenario
+  // (scenes simulated and candidates described afresh, one descriptor).
+  ASSERT_EQ(s.evaluate.cv.trials, 1);
+  const std::vector<sim::Label> test_classes = [&] {
+    auto c = b.classes;
+    std::sort(c.begin(), c.end());
+    return c;
+  }();
+  std::vector<int> y;
+  for (const int l : sub.labels) {
+    const sim::Label label = sub.classes[static_cast<std::size_t>(l)];
+    y.push_back(static_cast<int>(std::find(report.classes.begin(), report.classes.end(), sim::ToString(label)) -
+                                 report.classes.begin()));
+  }
+  Model model{ModelHeader{}, learning::TrainForest(sub.descriptors[0].X, y, static_cast<int>(report.classes.size()),
+                                                   s.evaluate.forest,
+                                                   learning::FitSeed(s.evaluate.cv.seed, learning::FitKey("agsf"), 0, 0))};
+  model.header.descriptor = "agsf";
+  model.header.descriptor_fingerprint = DescriptorFingerprint({});
+  model.header.classes = report.classes;
+  model.header.features = sub.descriptors[0].feature_names;
+  model.header.seed = s.train.scenario.seed;
+  PlanEvalOptions plan_options;
+  plan_options.trials = s.plan_trials;
+  plan_options.plan = PlanOptions::ForCandidates(s.plan_candidates);
+  plan_options.allow_unseen = true;
+  for (const sim::Label l : test_classes) plan_options.goals.push_back(sim::ToString(l));
+  const PlanEvalResult by_hand = RunPlanEval(s.test.scenario, model, "cell 7", plan_options);
+  int scenes = 0;
+  for (const auto& t : by_hand.trials) scenes += t.failure.empty();
+  ASSERT_GT(scenes, 5);
+  EXPECT_EQ(rows[0][15], "plan_scenes");
+  EXPECT_EQ(rows[8][15], std::to_string(scenes));
+  const PlanEvalRow pooled = PooledPlanEvalRow(by_hand);
+  EXPECT_EQ(pooled.trials, scenes * static_cast<int>(test_classes.size()));
+  std::vector<std::string> expected;
+  for (const auto& [k, n] : {std::pair{pooled.planned, pooled.trials}, {pooled.random, pooled.trials},
+                             {pooled.oracle, pooled.trials}, {pooled.planned_when_oracle, pooled.oracle}}) {
+    const auto w = learning::WilsonInterval(k, n);
+    for (const double v : {static_cast<double>(k) / n, w.lo, w.hi}) expected.push_back(base::FormatG9(v));
+  }
+  EXPECT_EQ(std::vector<std::string>(rows[8].begin() + 16, rows[8].begin() + 28), expected);
+  EXPECT_EQ(rows[0][25], "planned_given_oracle");
+  EXPECT_EQ(base::ReadTextFile(out + "/plan-eval/cell-7.csv", "csv"), FormatPlanEvalCsv(SummarisePlanEval(by_hand)));
+  EXPECT_EQ(rows[11][16], "");  // a left-out cell has no plan-eval
 
   // A rerun reuses every cell and rewrites the same rows.
   const std::string before = base::ReadTextFile(out + "/sweep.csv", "csv");

@@ -51,6 +51,7 @@ agpush_add_library(pipeline SOURCES
   src/generation/import_real.cc
   src/generation/scenario.cc
   src/sweep.cc
+  src/unseen_plan_eval.cc
   src/unseen_sweep.cc
   src/version.cc
   ${CMAKE_CURRENT_BINARY_DIR}/git_describe.cc

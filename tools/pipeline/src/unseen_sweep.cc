@@ -2,6 +2,7 @@
 
 #include "agpush/base/csv.h"
 #include "agpush/base/files.h"
+#include "agpush/base/hash.h"
 #include "agpush/base/numbers.h"
 #include "agpush/learning/metrics.h"
 #include "agpush/learning/plots.h"
@@ -10,6 +11,7 @@
 #include "agpush/pipeline/dataset/targets.h"
 #include "agpush/pipeline/dataset/reader.h"
 #include "agpush/pipeline/generation/generator.h"
+#include "agpush/pipeline/unseen_plan_eval.h"
 #include "agpush/yaml/yaml_reader.h"
 
 #include <chrono>
@@ -67,8 +69,29 @@ struct Cell {
   std::string descriptor;
   std::optional<int> objects;
   std::int64_t samples = 0;
-  std::string Key() const { return descriptor + "|" + ObjectsText(objects) + "|" + std::to_string(samples); }
 };
+
+std::string CellKey(const std::string& descriptor, const std::string& objects, const std::string& samples,
+                    const std::string& settings) {
+  return descriptor + "|" + objects + "|" + samples + "|" + settings;
+}
+
+// Everything but the grid that a cell's numbers depend on.
+std::string SettingsHash(const UnseenSweep& s) {
+  const auto& f = s.evaluate.forest;
+  std::string text;
+  for (const UnseenSide* side : {&s.train, &s.test}) {
+    text += ScenarioHash(side->scenario) + "/" + std::to_string(side->scenario.seed) + "/" + std::to_string(side->count) + ";";
+  }
+  for (const auto v : {static_cast<std::int64_t>(f.backend), std::int64_t{f.trees}, std::int64_t{f.max_depth},
+                       std::int64_t{f.min_samples_per_node}, std::int64_t{f.mtry}, std::int64_t{s.evaluate.cv.trials},
+                       static_cast<std::int64_t>(s.evaluate.cv.seed), std::int64_t{s.plan_trials},
+                       std::int64_t{s.plan_candidates}}) {
+    text += std::to_string(v) + ",";
+  }
+  for (const auto& o : s.split.Names(SplitSide::kTrain)) text += o + ",";
+  return base::ContentHash(text);
+}
 
 // Descriptors fastest, so that one subset's rows serve its descriptors in turn.
 std::vector<Cell> Cells(const UnseenSweep& s) {
@@ -81,7 +104,33 @@ std::vector<Cell> Cells(const UnseenSweep& s) {
 
 const std::string kHeader =
     "cell,descriptor,train_objects,train_samples,status,samples,test_samples,f1,f1_ci95_low,f1_ci95_high,"
-    "accuracy,accuracy_ci95_low,accuracy_ci95_high,r2_forward_m,r2_yaw_change_deg,seconds";
+    "accuracy,accuracy_ci95_low,accuracy_ci95_high,r2_forward_m,r2_yaw_change_deg,plan_scenes,planned,planned_lo,"
+    "planned_hi,random,random_lo,random_hi,oracle,oracle_lo,oracle_hi,planned_given_oracle,planned_given_oracle_lo,"
+    "planned_given_oracle_hi,seconds,settings";
+constexpr std::size_t kF1Column = 7, kPlannedGivenOracleColumn = 25, kSettingsColumn = 29;
+
+// plan_scenes and the four rates with their intervals, or empty columns.
+std::string PlanColumns(const std::optional<PlanEvalResult>& result) {
+  if (!result) return std::string(13, ',');
+  int scenes = 0;
+  for (const PlanEvalTrial& t : result->trials) scenes += t.failure.empty();
+  const PlanEvalRow pooled = PooledPlanEvalRow(*result);
+  const PlanEvalRow* r = &pooled;
+  std::string out = "," + std::to_string(scenes);
+  auto rate = [&](int k, int n) {
+    if (n == 0) {
+      out += ",,,";
+      return;
+    }
+    const auto ci = learning::WilsonInterval(k, n);
+    for (const double v : {static_cast<double>(k) / n, ci.lo, ci.hi}) out += "," + base::FormatG9(v);
+  };
+  rate(r->planned, r->trials);
+  rate(r->random, r->trials);
+  rate(r->oracle, r->trials);
+  rate(r->planned_when_oracle, r->oracle);
+  return out;
+}
 
 const std::vector<std::string> kTargets = {"forward_m", "yaw_change_deg"};
 
@@ -164,9 +213,11 @@ double HeldOutR2(const Dataset& train, const FeatureTable& train_table, const st
 
 namespace {
 
-void WritePlot(const UnseenSweep& s, const std::vector<std::pair<Cell, double>>& f1, const std::string& out_dir) {
+void WritePlot(const UnseenSweep& s, const std::vector<std::pair<Cell, double>>& values, const std::string& file,
+               const std::string& title, const std::string& y_label, const std::string& out_dir) {
   std::map<std::string, learning::LineSeries> lines;
-  for (const auto& [cell, value] : f1) {
+  for (const auto& [cell, value] : values) {
+    if (!std::isfinite(value)) continue;
     auto& l = lines[cell.descriptor + ", " + ObjectsText(cell.objects) + " objects"];
     l.name = cell.descriptor + ", " + ObjectsText(cell.objects) + " objects";
     l.x.push_back(std::log10(static_cast<double>(cell.samples)));
@@ -175,8 +226,8 @@ void WritePlot(const UnseenSweep& s, const std::vector<std::pair<Cell, double>>&
   std::vector<learning::LineSeries> series;
   for (auto& [_, l] : lines) series.push_back(l);
   if (series.empty()) return;
-  learning::WriteLinePlotPng((fs::path(out_dir) / "f1_vs_train_samples.png").string(),
-                             s.name + ": macro-F1 on unseen objects", "log10 training samples", "F1", series);
+  learning::WriteLinePlotPng((fs::path(out_dir) / file).string(), s.name + ": " + title, "log10 training samples",
+                             y_label, series);
 }
 
 }  // namespace
@@ -193,7 +244,8 @@ bool IsUnseenSweepText(const std::string& text) {
 UnseenSweep ParseUnseenSweep(const std::string& text, const std::string& source, const std::string& base_dir) {
   const YAML::Node root = yaml::ParseYaml(text, source);
   const YamlReader r(source);
-  r.CheckKeys(root, {"kind", "name", "description", "split", "train", "test", "evaluate", "grid"}, "the sweep");
+  r.CheckKeys(root, {"kind", "name", "description", "split", "train", "test", "evaluate", "plan_eval", "grid"},
+              "the sweep");
   if (r.Scalar<std::string>(r.Required(root, "kind", "the sweep"), "the sweep", "kind") != kKind) {
     r.Fail(root["kind"], std::string("kind must be ") + kKind);
   }
@@ -218,6 +270,11 @@ UnseenSweep ParseUnseenSweep(const std::string& text, const std::string& source,
     if (e["trees"]) s.evaluate.forest.trees = r.Integer(e["trees"], "evaluate", "trees", 1, learning::kMaxTrees);
     if (e["seed"]) s.evaluate.cv.seed = r.Scalar<std::uint64_t>(e["seed"], "evaluate", "seed");
     if (e["jobs"]) s.evaluate.cv.jobs = s.evaluate.features.jobs = r.Scalar<int>(e["jobs"], "evaluate", "jobs");
+  }
+  if (const YAML::Node p = root["plan_eval"]) {
+    r.CheckKeys(p, {"trials", "candidates"}, "plan_eval");
+    if (p["trials"]) s.plan_trials = r.Integer(p["trials"], "plan_eval", "trials", 0, kMaxPlanEvalTrials);
+    if (p["candidates"]) s.plan_candidates = r.Integer(p["candidates"], "plan_eval", "candidates", 1, kMaxCandidates);
   }
   const YAML::Node grid = r.Required(root, "grid", "the sweep");
   r.CheckKeys(grid, {"descriptors", "train_objects", "train_samples"}, "grid");
@@ -279,6 +336,113 @@ std::optional<std::vector<std::size_t>> NestedTrainingRows(const std::vector<std
   return picked;
 }
 
+namespace {
+
+// The test dataset's classes in sim::Label order: the plan-eval goals.
+std::vector<std::string> GoalsOf(const FeatureTable& test) {
+  std::vector<sim::Label> classes = test.classes;
+  std::sort(classes.begin(), classes.end());
+  std::vector<std::string> goals;
+  for (const sim::Label l : classes) goals.push_back(sim::ToString(l));
+  return goals;
+}
+
+// What every computed cell needs.
+struct SweepData {
+  std::string train_dir, test_dir;
+  Dataset train, test;
+  FeatureTable train_table, test_table;
+  std::vector<std::string> row_objects;  // per training row
+  std::optional<SharedPlanEval> plan;
+};
+
+SweepData LoadSweepData(const UnseenSweep& s, const std::string& out_dir, std::size_t cells,
+                        const std::function<void(const SweepProgress&)>& progress) {
+  SweepData d;
+  d.train_dir = GenerateSide(s, s.train, out_dir, "train", cells, progress);
+  d.test_dir = GenerateSide(s, s.test, out_dir, "test", cells, progress);
+  std::vector<features::DescriptorSpec> specs;
+  for (const auto& name : s.descriptors) specs.push_back(features::ParseDescriptorName(name));
+  d.train = ReadDataset(d.train_dir);
+  d.test = ReadDataset(d.test_dir);
+  d.train_table = BuildFeatureTable(d.train, specs, s.evaluate.features);
+  d.test_table = BuildFeatureTable(d.test, specs, s.evaluate.features);
+  for (const std::size_t r : d.train_table.samples) d.row_objects.push_back(d.train.rows[r].object);
+  if (s.plan_trials > 0) {
+    PlanOptions plan = PlanOptions::ForCandidates(s.plan_candidates);
+    plan.descriptors = s.evaluate.features.descriptors;
+    d.plan = PrepareSharedPlanEval(s.test.scenario, s.plan_trials, plan, specs, GoalsOf(d.test_table),
+                                   s.evaluate.cv.jobs, [&](std::size_t done, std::size_t total) {
+                                     if (progress) {
+                                       progress({0, cells, 0, "plan-eval scenes (simulated, then described): " +
+                                                                  std::to_string(done) + "/" + std::to_string(total)});
+                                     }
+                                   });
+  }
+  return d;
+}
+
+// One cell's row after `cell,descriptor,train_objects,train_samples`.
+std::string ComputeCell(const UnseenSweep& s, const SweepData& d, const Cell& c, std::size_t index,
+                        const std::string& out_dir, const std::string& settings) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<std::string> all_objects = s.split.Names(SplitSide::kTrain);
+  const std::size_t n_objects = c.objects ? static_cast<std::size_t>(*c.objects) : all_objects.size();
+  const std::vector<std::string> objects(all_objects.begin(), all_objects.begin() + static_cast<std::ptrdiff_t>(n_objects));
+  const auto picked = NestedTrainingRows(d.row_objects, objects, c.samples);
+  const std::string n_test = std::to_string(d.test_table.samples.size());
+  if (!picked) {
+    const std::set<std::string> chosen(objects.begin(), objects.end());
+    std::size_t available = 0;
+    for (const auto& o : d.row_objects) available += chosen.count(o);
+    return ",left out: its " + std::to_string(n_objects) + " objects hold " + std::to_string(available) +
+           " describable samples," + std::to_string(available) + "," + n_test + std::string(22, ',') + "," + settings;
+  }
+  const std::size_t k = static_cast<std::size_t>(
+      std::find(s.descriptors.begin(), s.descriptors.end(), c.descriptor) - s.descriptors.begin());
+  EvaluateOptions options = s.evaluate;
+  options.descriptors = c.descriptor;
+  options.protocol = Protocol::kTrainTest;
+  std::optional<CellVotes> votes;
+  if (d.plan) votes.emplace(*d.plan, k, s.evaluate.cv.trials);
+  const EvaluationReport report = EvaluateTrainTest(
+      Subtable(d.train_table, k, &*picked), Subtable(d.test_table, k, nullptr), d.train_dir, d.test_dir, options, {},
+      [&](std::size_t, int trial, const learning::TrainedForest& forest) {
+        if (votes) votes->Add(trial, forest);
+      });
+  const learning::CvResult& cv = report.results.front().cv;
+  // Over the test samples, one forest fit (trial) per resample: the test set,
+  // not the forest's seed, is what limits these numbers.
+  const auto f1_ci = learning::BootstrapMacroF1Interval(cv.per_fold, 1000, s.evaluate.cv.seed);
+  // Over the test samples (the trials' fits see the same ones).
+  const auto n = static_cast<std::int64_t>(d.test_table.samples.size());
+  const auto acc = learning::WilsonInterval(std::llround(cv.accuracy * static_cast<double>(n)), n);
+  std::vector<double> r2;
+  for (const auto& target : kTargets) {
+    r2.push_back(HeldOutR2(d.train, d.train_table, *picked, d.test, d.test_table, k, target, s.evaluate.forest,
+                           learning::FitSeed(s.evaluate.cv.seed, learning::FitKey(c.descriptor + "/" + target), 0, 0)));
+  }
+  std::optional<PlanEvalResult> plan;
+  if (votes) {
+    plan = ScoreSharedPlanEval(*d.plan, votes->Mean(), report.classes);
+    const fs::path dir = fs::path(out_dir) / "plan-eval";
+    fs::create_directories(dir);
+    base::WriteFileAtomically((dir / ("cell-" + std::to_string(index) + ".csv")).string(),
+                              FormatPlanEvalCsv(SummarisePlanEval(*plan)));
+  }
+  std::string row = ",ok," + std::to_string(picked->size()) + "," + n_test;
+  for (const double v : {cv.pooled_f1.macro_f1, f1_ci.lo, f1_ci.hi, cv.accuracy, acc.lo, acc.hi, r2[0], r2[1]}) {
+    row += "," + base::FormatG9(v);
+  }
+  row += PlanColumns(plan);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return row + "," + base::FormatG9(seconds) + "," + settings;
+}
+
+double Number(const std::string& text) { return text.empty() ? std::nan("") : std::strtod(text.c_str(), nullptr); }
+
+}  // namespace
+
 SweepSummary RunUnseenSweep(const UnseenSweep& s, const std::string& out_dir,
                             const std::function<void(const SweepProgress&)>& progress) {
   std::error_code ec;
@@ -286,6 +450,7 @@ SweepSummary RunUnseenSweep(const UnseenSweep& s, const std::string& out_dir,
   if (ec) throw std::runtime_error(out_dir + ": cannot create: " + ec.message());
   const fs::path csv_path = fs::path(out_dir) / "sweep.csv";
   const std::vector<Cell> cells = Cells(s);
+  const std::string settings = SettingsHash(s);
   std::map<std::string, std::string> done;  // cell key -> its row
   if (fs::exists(csv_path)) {
     std::istringstream in(base::ReadTextFile(csv_path.string(), "sweep"));
@@ -294,83 +459,42 @@ SweepSummary RunUnseenSweep(const UnseenSweep& s, const std::string& out_dir,
     if (line != kHeader) throw std::runtime_error(csv_path.string() + ": its columns are not this sweep's; use another output folder");
     while (std::getline(in, line)) {
       const auto f = base::SplitCsvLine(line);
-      if (f.size() > 3) done[f[1] + "|" + f[2] + "|" + f[3]] = line;
+      if (f.size() > kSettingsColumn) done[CellKey(f[1], f[2], f[3], f[kSettingsColumn])] = line;
     }
   }
   SweepSummary summary;
   summary.cells = cells.size();
-  const std::string train_dir = GenerateSide(s, s.train, out_dir, "train", cells.size(), progress);
-  const std::string test_dir = GenerateSide(s, s.test, out_dir, "test", cells.size(), progress);
-  std::vector<features::DescriptorSpec> specs;
-  for (const auto& d : s.descriptors) specs.push_back(features::ParseDescriptorName(d));
-  const Dataset train = ReadDataset(train_dir), test = ReadDataset(test_dir);
-  const FeatureTable train_table = BuildFeatureTable(train, specs, s.evaluate.features);
-  const FeatureTable test_table = BuildFeatureTable(test, specs, s.evaluate.features);
-  std::vector<std::string> row_objects;
-  for (const std::size_t r : train_table.samples) row_objects.push_back(train.rows[r].object);
-  const std::vector<std::string> train_objects = s.split.Names(SplitSide::kTrain);
-
+  std::optional<SweepData> data;  // only when some cell is not reused
   std::vector<std::string> rows;
-  std::vector<std::pair<Cell, double>> f1;
-  auto write_csv = [&] {
-    std::string text = kHeader + "\n";
-    for (const auto& r : rows) text += r + "\n";
-    base::WriteFileAtomically(csv_path.string(), text);
-  };
+  std::vector<std::pair<Cell, double>> f1, planned;
   for (std::size_t i = 0; i < cells.size(); ++i) {
     const Cell& c = cells[i];
     if (progress) progress({i, cells.size(), summary.reused, c.descriptor + " " + ObjectsText(c.objects) + " objects " + std::to_string(c.samples)});
-    const auto start = std::chrono::steady_clock::now();
+    const std::string head = std::to_string(i) + "," + c.descriptor + "," + ObjectsText(c.objects) + "," + std::to_string(c.samples);
     std::string row;
-    if (const auto it = done.find(c.Key()); it != done.end()) {
-      row = it->second;
+    if (const auto it = done.find(CellKey(c.descriptor, ObjectsText(c.objects), std::to_string(c.samples), settings));
+        it != done.end()) {
+      row = std::to_string(i) + it->second.substr(it->second.find(','));  // renumbered if the grid changed
       ++summary.reused;
     } else {
-      const std::size_t n_objects = c.objects ? static_cast<std::size_t>(*c.objects) : train_objects.size();
-      const std::vector<std::string> objects(train_objects.begin(), train_objects.begin() + static_cast<std::ptrdiff_t>(n_objects));
-      const auto picked = NestedTrainingRows(row_objects, objects, c.samples);
-      row = std::to_string(i) + "," + c.descriptor + "," + ObjectsText(c.objects) + "," + std::to_string(c.samples);
-      if (!picked) {
-        const std::set<std::string> chosen(objects.begin(), objects.end());
-        std::size_t available = 0;
-        for (const auto& o : row_objects) available += chosen.count(o);
-        row += ",left out: its " + std::to_string(n_objects) + " objects hold " + std::to_string(available) +
-               " describable samples," + std::to_string(available) + "," + std::to_string(test_table.samples.size()) + ",,,,,,,,,";
-      } else {
-        const std::size_t d = static_cast<std::size_t>(
-            std::find(s.descriptors.begin(), s.descriptors.end(), c.descriptor) - s.descriptors.begin());
-        EvaluateOptions options = s.evaluate;
-        options.descriptors = c.descriptor;
-        options.protocol = Protocol::kTrainTest;
-        const EvaluationReport report = EvaluateTrainTest(Subtable(train_table, d, &*picked), Subtable(test_table, d, nullptr),
-                                                          train_dir, test_dir, options);
-        const learning::CvResult& cv = report.results.front().cv;
-        // Over the test samples, one forest fit (trial) per resample: the
-        // test set, not the forest's seed, is what limits these numbers.
-        const auto f1_ci = learning::BootstrapMacroF1Interval(cv.per_fold, 1000, s.evaluate.cv.seed);
-        // Over the test samples (the trials' fits see the same ones).
-        const auto n_test = static_cast<std::int64_t>(test_table.samples.size());
-        const auto acc = learning::WilsonInterval(std::llround(cv.accuracy * static_cast<double>(n_test)), n_test);
-        std::vector<double> r2;
-        for (const auto& target : kTargets) {
-          r2.push_back(HeldOutR2(train, train_table, *picked, test, test_table, d, target, s.evaluate.forest,
-                                 learning::FitSeed(s.evaluate.cv.seed, learning::FitKey(c.descriptor + "/" + target), 0, 0)));
-        }
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        row += ",ok," + std::to_string(picked->size()) + "," + std::to_string(test_table.samples.size());
-        for (const double v : {cv.pooled_f1.macro_f1, f1_ci.lo, f1_ci.hi, cv.accuracy, acc.lo, acc.hi, r2[0], r2[1], seconds}) {
-          row += "," + base::FormatG9(v);
-        }
-      }
+      if (!data) data = LoadSweepData(s, out_dir, cells.size(), progress);
+      row = head + ComputeCell(s, *data, c, i, out_dir, settings);
       ++summary.computed;
     }
     const auto fields = base::SplitCsvLine(row);
-    if (fields[4] == "ok") f1.push_back({c, std::strtod(fields[7].c_str(), nullptr)});
+    if (fields[4] == "ok") {
+      f1.push_back({c, Number(fields[kF1Column])});
+      planned.push_back({c, Number(fields[kPlannedGivenOracleColumn])});
+    }
     rows.push_back(row);
-    write_csv();
+    std::string text = kHeader + "\n";
+    for (const auto& r : rows) text += r + "\n";
+    base::WriteFileAtomically(csv_path.string(), text);
   }
   if (progress) progress({cells.size(), cells.size(), summary.reused, ""});
-  WritePlot(s, f1, out_dir);
+  WritePlot(s, f1, "f1_vs_train_samples.png", "macro-F1 on unseen objects", "F1", out_dir);
+  WritePlot(s, planned, "planned_success_vs_train_samples.png", "planned success on unseen objects (oracle succeeds)",
+            "planned success", out_dir);
   return summary;
 }
 

@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -106,10 +107,14 @@ CvResult RunGroupedCv(const Eigen::MatrixXf& X, const std::vector<int>& y, const
 /// real. `options.trials` fits with seeds FitSeed(seed, fit_key, trial, 0)
 /// give per_fold (one matrix per trial) and the pooled metrics; importance
 /// as in RunRepeatedCv, from the training set. options.folds is not used.
-/// Throws std::invalid_argument for bad options, mismatched column counts,
-/// a training set with fewer than two classes, or the errors above.
+/// `observe(trial, forest)`, when given, sees each trial's forest before it
+/// is dropped (to score other rows with it), from worker threads, several at
+/// once. Throws std::invalid_argument for bad options, mismatched column
+/// counts, a training set with fewer than two classes, or the errors above.
+using FitObserver = std::function<void(int trial, const TrainedForest& forest)>;
 CvResult EvaluateTrainTest(const Eigen::MatrixXf& X_train, const std::vector<int>& y_train,
                            const Eigen::MatrixXf& X_test, const std::vector<int>& y_test, int n_classes,
-                           const ForestOptions& forest, const CvOptions& options, std::uint64_t fit_key = 0);
+                           const ForestOptions& forest, const CvOptions& options, std::uint64_t fit_key = 0,
+                           const FitObserver& observe = {});
 
 }  // namespace agpush::learning

@@ -156,7 +156,7 @@ EvaluationReport EvaluateTrainTest(const std::string& train_dir, const std::stri
 
 EvaluationReport EvaluateTrainTest(const FeatureTable& a, const FeatureTable& b, const std::string& train_dir,
                                    const std::string& test_dir, const EvaluateOptions& options,
-                                   const DescriptorProgressFn& progress) {
+                                   const DescriptorProgressFn& progress, const TrainTestObserver& observe) {
   options.Validate();
   EvaluationReport report;
   report.protocol = Protocol::kTrainTest;
@@ -179,7 +179,11 @@ EvaluationReport EvaluateTrainTest(const FeatureTable& a, const FeatureTable& b,
     const auto start = Clock::now();
     learning::CvResult cv = learning::EvaluateTrainTest(a.descriptors[s].X, y_train, b.descriptors[s].X, y_test,
                                                         n_classes, options.forest, options.cv,
-                                                        learning::FitKey(a.descriptors[s].spec.name));
+                                                        learning::FitKey(a.descriptors[s].spec.name),
+                                                        observe ? learning::FitObserver([&, s](int trial, const learning::TrainedForest& f) {
+                                                          observe(s, trial, f);
+                                                        })
+                                                                : learning::FitObserver());
     report.results.push_back(Finish(a.descriptors[s], std::move(cv), options, start));
   }
   if (progress) progress(a.descriptors.size(), a.descriptors.size(), "");

@@ -52,36 +52,134 @@ void CheckSeenObjects(const Model& model, const std::string& model_path, const s
                               trained + "); pass --allow-unseen to plan on them anyway");
 }
 
-// What one worker needs to run a trial.
-struct TrialContext {
+// What one worker needs to simulate a scene.
+struct SceneContext {
   const Scenario* scenario = nullptr;
   const sim::Catalogue* catalogue = nullptr;
-  const Model* model = nullptr;
-  std::string model_path;
   SceneSettings scene;
   PlanOptions plan;
-  std::vector<int> goal_classes;
 };
 
-// Every candidate along its own line in the trial's scene.
+// Every candidate along its own line in the scene.
 void ExecuteCandidates(const sim::ObjectModel& object, const SampleSetup& setup,
-                       const std::vector<sim::Distractor>& distractors, const sim::SimOptions& sim, PlanEvalTrial* trial) {
-  for (const PushCandidate& c : trial->candidates) {
+                       const std::vector<sim::Distractor>& distractors, const sim::SimOptions& sim, PlanEvalScene* scene) {
+  for (const PushCandidate& c : scene->candidates) {
     const sim::ExplicitLine line{c.contact_W, Eigen::Vector3d(c.direction_xy.x(), c.direction_xy.y(), 0)};
     const sim::PushOutcome outcome = sim::SimulatePush(object, sim::WithExplicitLine(setup.push, line), sim, distractors);
     const bool valid = outcome.status == sim::SampleStatus::kValid;
-    trial->outcomes.push_back(valid ? outcome.label : sim::Label::kUnknown);
-    trial->reasons.push_back(valid ? sim::InvalidReason::kNone : outcome.reason);
+    scene->outcomes.push_back(valid ? outcome.label : sim::Label::kUnknown);
+    scene->reasons.push_back(valid ? sim::InvalidReason::kNone : outcome.reason);
   }
 }
 
-void ChooseForGoals(const TrialContext& c, std::uint64_t sample_seed, PlanEvalTrial* trial) {
-  const auto n = static_cast<int>(trial->candidates.size());
-  for (std::size_t g = 0; g < c.goal_classes.size(); ++g) {
-    const int goal = c.goal_classes[g];
+PlanEvalScene SimulateScene(const SceneContext& c, int t, std::int64_t index, ModelCache* models,
+                            sim::DepthRenderer* renderer) {
+  PlanEvalScene scene;
+  scene.trial = t;
+  scene.scene = index;
+  const SampleSetup setup = SampleSetupFor(*c.scenario, *c.catalogue, index);
+  scene.object = setup.object;
+  scene.sample_seed = setup.seed;
+  const auto object = models->Get(setup.object, setup.scale, setup.mass, setup.dims);
+  const PlacedDistractors distractors = models->Distractors(*object, setup.push, setup.distractors);
+  const sim::SettledObject settled = sim::SettleObject(*object, setup.push, c.scene.sim, distractors.placed);
+  if (settled.reason != sim::InvalidReason::kNone) {
+    scene.failure = sim::ToString(settled.reason);
+    return scene;
+  }
+  std::mt19937_64 rng(setup.depth_noise_seed);
+  const sim::DepthImage depth = sim::RenderNoisyDepth(
+      *renderer, SceneItems(*object, settled.X_WO_settled, distractors, settled.distractors_settled), c.scene.X_WC,
+      c.scene.noise, rng);
+  const auto cloud_W = sim::BackProject(depth, c.scene.intrinsics, c.scene.X_WC);
+  sim::SegmentationResult seg =
+      sim::SegmentObject(cloud_W, c.scene.X_WC, sim::OpticalAxisLine(c.scene.X_WC), c.scene.segmentation);
+  if (!seg.ok) {
+    scene.failure = sim::ToString(seg.reason);
+    return scene;
+  }
+  scene.cloud = std::move(seg.object);
+  try {
+    scene.candidates = CandidatePushes(scene.cloud, c.plan);
+  } catch (const std::invalid_argument&) {
+    // The options were checked before the scenes: only a cloud no candidate
+    // line meets is left.
+    scene.failure = "no_candidate";
+    return scene;
+  }
+  const auto start = Clock::now();
+  ExecuteCandidates(*object, setup, distractors.placed, c.scene.sim, &scene);
+  scene.oracle_seconds = Since(start);
+  return scene;
+}
+
+// Runs `f(t, scene)` for every scene index over `jobs` workers, each with
+// its own renderer; `progress` after each.
+template <typename F>
+void ForEachScene(const SceneContext& c, const std::vector<std::int64_t>& scenes, int jobs, const ProgressFn& progress,
+                  F f) {
+  ConfigureRasterizerOnce();
+  ModelCache models(*c.catalogue);
+  std::mutex progress_mutex;
+  std::size_t done = 0;
+  std::vector<std::unique_ptr<sim::DepthRenderer>> renderers(
+      static_cast<std::size_t>(base::ResolveJobs(jobs, static_cast<std::int64_t>(scenes.size()))));
+  base::ParallelForWorkers(static_cast<std::int64_t>(scenes.size()), jobs, [&](std::int64_t t, int worker) {
+    auto& renderer = renderers[static_cast<std::size_t>(worker)];
+    if (!renderer) renderer = std::make_unique<sim::DepthRenderer>(c.scene.intrinsics);
+    f(static_cast<std::size_t>(t),
+      SimulateScene(c, static_cast<int>(t), scenes[static_cast<std::size_t>(t)], &models, renderer.get()));
+    if (!progress) return;
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    progress(++done, scenes.size());
+  });
+}
+
+SceneContext ContextFor(const Scenario& scenario, const sim::Catalogue& catalogue, const PlanOptions& plan) {
+  SceneContext c;
+  c.scenario = &scenario;
+  c.catalogue = &catalogue;
+  c.scene = SceneSettingsFor(scenario);
+  c.plan = plan;
+  return c;
+}
+
+// The model's plan on a simulated scene.
+PlanEvalTrial ScoreScene(PlanEvalScene scene, const Model& model, const features::DescriptorSpec& spec,
+                         const PlanOptions& plan, const std::vector<int>& goal_classes) {
+  PlanEvalTrial trial;
+  trial.trial = scene.trial;
+  trial.scene = scene.scene;
+  trial.object = scene.object;
+  trial.failure = scene.failure;
+  if (!trial.failure.empty()) return trial;
+  const auto start = Clock::now();
+  const auto rows = DescribeCandidates(scene.cloud, scene.candidates, {spec}, plan);
+  if (!rows.front().failure.empty()) {
+    trial.failure = "no_candidate";  // as a cloud no candidate meets: nothing can be planned
+    return trial;
+  }
+  trial.candidates = std::move(scene.candidates);
+  ScoreCandidates(model.forest, rows.front().X, &trial.candidates);
+  trial.plan_seconds = Since(start);
+  trial.outcomes = std::move(scene.outcomes);
+  trial.reasons = std::move(scene.reasons);
+  trial.oracle_seconds = scene.oracle_seconds;
+  trial.goals = ChooseForGoals(trial.candidates, goal_classes, scene.sample_seed);
+  return trial;
+}
+
+}  // namespace
+
+std::vector<GoalTrial> ChooseForGoals(const std::vector<PushCandidate>& scored, const std::vector<int>& goal_classes,
+                                      std::uint64_t sample_seed) {
+  const auto n = static_cast<int>(scored.size());
+  std::vector<GoalTrial> out;
+  for (std::size_t g = 0; g < goal_classes.size(); ++g) {
+    const int goal = goal_classes[g];
     GoalTrial choice;
     for (int k = 0; k < n; ++k) {  // the first of the highest: RankCandidates' order
-      const double p = trial->candidates[static_cast<std::size_t>(k)].probabilities[goal];
+      const double p = scored[static_cast<std::size_t>(k)].probabilities[goal];
       if (choice.planned < 0 || p > choice.planned_probability) {
         choice.planned = k;
         choice.planned_probability = p;
@@ -89,53 +187,21 @@ void ChooseForGoals(const TrialContext& c, std::uint64_t sample_seed, PlanEvalTr
     }
     std::mt19937_64 rng(SubSeed(sample_seed, kPlanRandomStream + g));
     choice.random = std::uniform_int_distribution<int>(0, n - 1)(rng);
-    trial->goals.push_back(choice);
+    out.push_back(choice);
   }
+  return out;
 }
 
-PlanEvalTrial RunTrial(const TrialContext& c, int t, std::int64_t scene, ModelCache* models,
-                       sim::DepthRenderer* renderer) {
-  PlanEvalTrial trial;
-  trial.trial = t;
-  trial.scene = scene;
-  const SampleSetup setup = SampleSetupFor(*c.scenario, *c.catalogue, scene);
-  trial.object = setup.object;
-  const auto object = models->Get(setup.object, setup.scale, setup.mass, setup.dims);
-  const PlacedDistractors distractors = models->Distractors(*object, setup.push, setup.distractors);
-  const sim::SettledObject settled = sim::SettleObject(*object, setup.push, c.scene.sim, distractors.placed);
-  if (settled.reason != sim::InvalidReason::kNone) {
-    trial.failure = sim::ToString(settled.reason);
-    return trial;
-  }
-  std::mt19937_64 rng(setup.depth_noise_seed);
-  const sim::DepthImage depth = sim::RenderNoisyDepth(
-      *renderer, SceneItems(*object, settled.X_WO_settled, distractors, settled.distractors_settled), c.scene.X_WC,
-      c.scene.noise, rng);
-  const auto cloud_W = sim::BackProject(depth, c.scene.intrinsics, c.scene.X_WC);
-  const sim::SegmentationResult seg =
-      sim::SegmentObject(cloud_W, c.scene.X_WC, sim::OpticalAxisLine(c.scene.X_WC), c.scene.segmentation);
-  if (!seg.ok) {
-    trial.failure = sim::ToString(seg.reason);
-    return trial;
-  }
-  auto start = Clock::now();
-  try {
-    trial.candidates = ScorePushCandidates(*c.model, c.model_path, seg.object, c.plan).candidates;
-  } catch (const std::invalid_argument&) {
-    // The model and options were checked before the trials: only a cloud no
-    // candidate line meets is left.
-    trial.failure = "no_candidate";
-    return trial;
-  }
-  trial.plan_seconds = Since(start);
-  start = Clock::now();
-  ExecuteCandidates(*object, setup, distractors.placed, c.scene.sim, &trial);
-  trial.oracle_seconds = Since(start);
-  ChooseForGoals(c, setup.seed, &trial);
-  return trial;
+std::vector<PlanEvalScene> SimulatePlanEvalScenes(const Scenario& scenario, const std::vector<std::int64_t>& scenes,
+                                                  const PlanOptions& plan, int jobs, const ProgressFn& progress) {
+  plan.Validate();
+  if (jobs < 0) throw std::invalid_argument("plan-eval: jobs must be >= 0, got " + std::to_string(jobs));
+  const sim::Catalogue catalogue = sim::LoadCatalogue(scenario.catalogue);
+  const SceneContext c = ContextFor(scenario, catalogue, plan);
+  std::vector<PlanEvalScene> out(scenes.size());
+  ForEachScene(c, scenes, jobs, progress, [&](std::size_t t, PlanEvalScene scene) { out[t] = std::move(scene); });
+  return out;
 }
-
-}  // namespace
 
 void PlanEvalOptions::Validate() const {
   if (trials < 1 || trials > kMaxPlanEvalTrials) {
@@ -198,29 +264,13 @@ PlanEvalResult RunPlanEval(const Scenario& scenario_in, const Model& model, cons
     CheckSeenObjects(model, model_path, {objects.begin(), objects.end()});
   }
 
-  TrialContext c;
-  c.scenario = &scenario;
-  c.catalogue = &catalogue;
-  c.model = &model;
-  c.model_path = model_path;
-  c.scene = SceneSettingsFor(scenario);
-  c.plan = options.plan;
-  for (const std::string& g : result.goals) c.goal_classes.push_back(GoalClassIndex(model, g));
-  ConfigureRasterizerOnce();
-  ModelCache models(catalogue);
+  std::vector<int> goal_classes;
+  for (const std::string& g : result.goals) goal_classes.push_back(GoalClassIndex(model, g));
+  const features::DescriptorSpec spec = features::ParseDescriptorName(model.header.descriptor);
+  const SceneContext c = ContextFor(scenario, catalogue, options.plan);
   result.trials.resize(scenes.size());
-  std::mutex progress_mutex;
-  std::size_t done = 0;
-  std::vector<std::unique_ptr<sim::DepthRenderer>> renderers(
-      static_cast<std::size_t>(base::ResolveJobs(options.jobs, static_cast<std::int64_t>(scenes.size()))));
-  base::ParallelForWorkers(static_cast<std::int64_t>(scenes.size()), options.jobs, [&](std::int64_t t, int worker) {
-    auto& renderer = renderers[static_cast<std::size_t>(worker)];
-    if (!renderer) renderer = std::make_unique<sim::DepthRenderer>(c.scene.intrinsics);
-    result.trials[static_cast<std::size_t>(t)] =
-        RunTrial(c, static_cast<int>(t), scenes[static_cast<std::size_t>(t)], &models, renderer.get());
-    if (!progress) return;
-    std::lock_guard<std::mutex> lock(progress_mutex);
-    progress(++done, scenes.size());
+  ForEachScene(c, scenes, options.jobs, progress, [&](std::size_t t, PlanEvalScene scene) {
+    result.trials[t] = ScoreScene(std::move(scene), model, spec, options.plan, goal_classes);
   });
   return result;
 }

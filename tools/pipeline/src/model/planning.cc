@@ -121,18 +121,9 @@ int GoalClassIndex(const Model& model, const std::string& goal) {
   return static_cast<int>(it - classes.begin());
 }
 
-ScoredCandidates ScorePushCandidates(const Model& model, const std::string& model_path,
-                                     const features::ObjectCloud& cloud, const PlanOptions& options) {
+std::vector<PushCandidate> CandidatePushes(const features::ObjectCloud& cloud, const PlanOptions& options) {
   options.Validate();
-  CheckClassificationModel(model, model_path);
-  CheckModelMatchesBuild(model.header, model_path, options.descriptors);
-  ScoredCandidates scored;
-  auto t = Clock::now();
-  features::DescriptorInput input = features::PrepareCloudInput(cloud, options.descriptors.normals);
-  scored.normals_seconds = Since(t);
-  t = Clock::now();
-  std::vector<PushCandidate>& candidates = scored.candidates;
-  std::vector<Eigen::VectorXf> rows;
+  std::vector<PushCandidate> candidates;
   const std::vector<Line> lines = CandidateLines(cloud, options);
   std::set<std::pair<int, int>> seen;  // (contact point, direction): neighbouring lines may meet the same point
   for (std::size_t k = 0; k < lines.size(); ++k) {
@@ -145,21 +136,63 @@ ScoredCandidates ScorePushCandidates(const Model& model, const std::string& mode
     c.angle_deg = lines[k].angle_deg;
     c.height = lines[k].height;
     c.lateral = lines[k].lateral;
-    features::SetPush(
-        features::PlannedPushAction(cloud, *input.tree, c.contact_W, c.direction_xy, options.descriptors.push), &input);
-    rows.push_back(ModelFeatures(model, input, options.descriptors));
     candidates.push_back(std::move(c));
   }
   if (candidates.empty()) throw std::invalid_argument("plan: no candidate push line meets the cloud");
-  Eigen::MatrixXf X(static_cast<Eigen::Index>(rows.size()), rows.front().size());
-  for (std::size_t r = 0; r < rows.size(); ++r) X.row(static_cast<Eigen::Index>(r)) = rows[r].transpose();
-  const Eigen::MatrixXd proba = model.forest.PredictProba(X);
-  const std::vector<int> predicted = model.forest.Predict(X);
+  return candidates;
+}
+
+std::vector<CandidateRows> DescribeCandidates(const features::ObjectCloud& cloud,
+                                              const std::vector<PushCandidate>& candidates,
+                                              const std::vector<features::DescriptorSpec>& specs,
+                                              const PlanOptions& options, double* normals_seconds) {
+  const auto t = Clock::now();
+  features::DescriptorInput input = features::PrepareCloudInput(cloud, options.descriptors.normals);
+  if (normals_seconds) *normals_seconds = Since(t);
+  std::vector<CandidateRows> out(specs.size());
   for (std::size_t r = 0; r < candidates.size(); ++r) {
-    candidates[r].probabilities = proba.row(static_cast<Eigen::Index>(r)).transpose();
-    candidates[r].predicted = predicted[r];
+    const PushCandidate& c = candidates[r];
+    features::SetPush(
+        features::PlannedPushAction(cloud, *input.tree, c.contact_W, c.direction_xy, options.descriptors.push), &input);
+    const std::vector<features::DescriptorOutcome> rows = features::ComputeDescriptors(input, specs, options.descriptors);
+    for (std::size_t d = 0; d < specs.size(); ++d) {
+      CandidateRows& o = out[d];
+      if (!o.failure.empty()) continue;
+      if (!rows[d].failure.empty()) {
+        o = {Eigen::MatrixXf(), specs[d].name + ": " + rows[d].failure};
+        continue;
+      }
+      if (r == 0) o.X.resize(static_cast<Eigen::Index>(candidates.size()), rows[d].values.size());
+      o.X.row(static_cast<Eigen::Index>(r)) = rows[d].values.transpose();
+    }
   }
-  scored.scoring_seconds = Since(t);
+  return out;
+}
+
+void ScoreCandidates(const learning::TrainedForest& forest, const Eigen::MatrixXf& X,
+                     std::vector<PushCandidate>* candidates) {
+  const Eigen::MatrixXd proba = forest.PredictProba(X);
+  const std::vector<int> predicted = forest.Predict(X);
+  for (std::size_t r = 0; r < candidates->size(); ++r) {
+    (*candidates)[r].probabilities = proba.row(static_cast<Eigen::Index>(r)).transpose();
+    (*candidates)[r].predicted = predicted[r];
+  }
+}
+
+ScoredCandidates ScorePushCandidates(const Model& model, const std::string& model_path,
+                                     const features::ObjectCloud& cloud, const PlanOptions& options) {
+  options.Validate();
+  CheckClassificationModel(model, model_path);
+  CheckModelMatchesBuild(model.header, model_path, options.descriptors);
+  ScoredCandidates scored;
+  scored.candidates = CandidatePushes(cloud, options);
+  const auto t = Clock::now();
+  const auto rows = DescribeCandidates(cloud, scored.candidates,
+                                       {features::ParseDescriptorName(model.header.descriptor)}, options,
+                                       &scored.normals_seconds);
+  if (!rows.front().failure.empty()) throw std::invalid_argument("plan: a candidate cannot be described: " + rows.front().failure);
+  ScoreCandidates(model.forest, rows.front().X, &scored.candidates);
+  scored.scoring_seconds = Since(t) - scored.normals_seconds;
   return scored;
 }
 

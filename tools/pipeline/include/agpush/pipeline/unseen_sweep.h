@@ -12,6 +12,7 @@
 /// train: {scenario: ../household-train.yaml, count: 100000}
 /// test: {scenario: ../household-test.yaml, count: 5000}
 /// evaluate: {trees: 500, trials: 3, seed: 1, jobs: 0}
+/// plan_eval: {trials: 100, candidates: 200}     # scenes of the test scenario; trials 0 = none
 /// grid:
 ///   descriptors: [agosf-3, agsf, agvfh, vfh-contact+action]
 ///   train_objects: [6, 15, 30, all]          # the split's first N training objects
@@ -30,8 +31,15 @@
 /// fits, as `agpush evaluate --test` computes it), f1_ci95_low/high (a
 /// bootstrap over the test samples, learning::BootstrapMacroF1Interval),
 /// accuracy, accuracy_ci95_low/high (Wilson, over the test samples),
-/// r2_forward_m and r2_yaw_change_deg (HeldOutR2), seconds. PNG: F1 against training samples, one
-/// line per descriptor and object count.
+/// r2_forward_m and r2_yaw_change_deg (HeldOutR2); plan_scenes (scenes
+/// planned on), then planned, random, oracle and planned_given_oracle, each
+/// a rate with its 95 % Wilson interval (`_lo`, `_hi`) over the (scene, goal)
+/// pairs of the cell's plan-eval (unseen_plan_eval.h; `--allow-unseen` is
+/// implied: the test objects are unseen by construction); seconds; settings
+/// (a hash of everything but the grid that a cell's numbers depend on: a row
+/// is reused only when it matches). OUT/plan-eval/cell-<i>.csv: the cell's
+/// plan-eval.csv. PNG: F1 and planned success (given the oracle's) against
+/// training samples, one line per descriptor and object count.
 
 #include "agpush/pipeline/dataset/reader.h"
 #include "agpush/pipeline/evaluation/evaluation.h"
@@ -56,6 +64,8 @@ struct UnseenSweep {
   ObjectSplit split;
   UnseenSide train, test;
   EvaluateOptions evaluate;  ///< forest and trials of every cell (no descriptors)
+  int plan_trials = 100;     ///< plan-eval scenes of the test scenario; 0 = no plan-eval
+  int plan_candidates = 200; ///< PlanOptions::ForCandidates
   std::vector<std::string> descriptors;             ///< canonical names
   std::vector<std::optional<int>> train_objects;    ///< nullopt = all training objects
   std::vector<std::int64_t> train_samples;

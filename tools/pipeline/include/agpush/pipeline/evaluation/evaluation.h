@@ -69,9 +69,13 @@ EvaluationReport EvaluateTrainTest(const std::string& train_dir, const std::stri
 
 /// kTrainTest on feature tables already built with the same descriptor list
 /// (both directions of a comparison share them). feature_seconds is 0.
+/// `observe(descriptor, trial, forest)` sees every fit, as
+/// learning::EvaluateTrainTest's observer (the forest's classes are the
+/// report's).
+using TrainTestObserver = std::function<void(std::size_t descriptor, int trial, const learning::TrainedForest&)>;
 EvaluationReport EvaluateTrainTest(const FeatureTable& train, const FeatureTable& test, const std::string& train_dir,
                                    const std::string& test_dir, const EvaluateOptions& options,
-                                   const DescriptorProgressFn& progress = {});
+                                   const DescriptorProgressFn& progress = {}, const TrainTestObserver& observe = {});
 
 /// "repeated-cv", "grouped-cv", "train-test".
 std::string ToString(Protocol protocol);

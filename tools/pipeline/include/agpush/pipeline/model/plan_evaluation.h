@@ -88,6 +88,34 @@ struct PlanEvalResult {
 PlanEvalResult RunPlanEval(const Scenario& scenario, const Model& model, const std::string& model_path,
                            const PlanEvalOptions& options, const ProgressFn& progress = {});
 
+/// A trial's scene before any model: settled, rendered, segmented, its
+/// candidate pushes generated and every one executed. Nothing here depends on
+/// a model, so one set of scenes serves many (the unseen-objects sweep).
+struct PlanEvalScene {
+  int trial = 0;
+  std::int64_t scene = 0;         ///< the scenario sample index
+  std::uint64_t sample_seed = 0;  ///< seeds the random picks (ChooseForGoals)
+  std::string object;
+  std::string failure;            ///< as PlanEvalTrial::failure
+  features::ObjectCloud cloud;    ///< the segmented object, table frame
+  std::vector<PushCandidate> candidates;    ///< unscored, generation order
+  std::vector<sim::Label> outcomes;         ///< per candidate; kUnknown for an invalid push
+  std::vector<sim::InvalidReason> reasons;  ///< per candidate
+  double oracle_seconds = 0;
+};
+
+/// The scenes at `scenes` (PlanEvalScenes) of the scenario, over `jobs`
+/// workers; `progress(done, total)` after each, from one thread at a time.
+std::vector<PlanEvalScene> SimulatePlanEvalScenes(const Scenario& scenario, const std::vector<std::int64_t>& scenes,
+                                                  const PlanOptions& plan, int jobs, const ProgressFn& progress = {});
+
+/// Per goal class (indices into the candidates' probabilities): the
+/// candidate ranked first (the first of the highest, RankCandidates' order)
+/// and a uniformly drawn one, seeded by the scene's sample seed and the
+/// goal's position in `goal_classes`.
+std::vector<GoalTrial> ChooseForGoals(const std::vector<PushCandidate>& scored, const std::vector<int>& goal_classes,
+                                      std::uint64_t sample_seed);
+
 /// The scenario sample indices of the trials (file comment).
 std::vector<std::int64_t> PlanEvalScenes(const Scenario& scenario, const sim::Catalogue& catalogue, int trials,
                                          const std::vector<std::string>& objects);

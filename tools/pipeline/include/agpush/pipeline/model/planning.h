@@ -16,6 +16,7 @@
 /// frame per candidate) and scored with the model's vote fractions.
 
 #include "agpush/features/object_cloud.h"
+#include "agpush/features/registry.h"
 #include "agpush/pipeline/model/model_file.h"
 
 #include <Eigen/Core>
@@ -68,9 +69,37 @@ struct ScoredCandidates {
   double normals_seconds = 0, scoring_seconds = 0;
 };
 
-/// Throws std::invalid_argument for a regression model, a fingerprint
-/// mismatch (CheckModelMatchesBuild), bad options, or a cloud no candidate
-/// line meets.
+/// The cloud's candidate pushes in generation order, not yet scored (empty
+/// probabilities). They depend on the cloud and the options only, so one
+/// set serves every model (the unseen-objects sweep's cells). Throws
+/// std::invalid_argument for bad options or a cloud no candidate line meets.
+std::vector<PushCandidate> CandidatePushes(const features::ObjectCloud& cloud, const PlanOptions& options = {});
+
+/// One descriptor's rows for some candidates: candidates × its features, or
+/// why a candidate could not be described (X empty then).
+struct CandidateRows {
+  Eigen::MatrixXf X;
+  std::string failure;
+};
+
+/// The candidates' descriptor rows, one entry per spec, from one call of
+/// features::ComputeDescriptors per candidate, so the work the specs share is
+/// done once, and the normals once for the cloud. A spec that fails on a
+/// candidate does not stop the others.
+std::vector<CandidateRows> DescribeCandidates(const features::ObjectCloud& cloud,
+                                              const std::vector<PushCandidate>& candidates,
+                                              const std::vector<features::DescriptorSpec>& specs,
+                                              const PlanOptions& options = {}, double* normals_seconds = nullptr);
+
+/// Sets each candidate's probabilities and predicted class from the forest's
+/// votes on its row of X.
+void ScoreCandidates(const learning::TrainedForest& forest, const Eigen::MatrixXf& X,
+                     std::vector<PushCandidate>* candidates);
+
+/// CandidatePushes, DescribeCandidates for the model's descriptor, then
+/// ScoreCandidates. Throws std::invalid_argument for a regression model, a
+/// fingerprint mismatch (CheckModelMatchesBuild), bad options, or a cloud no
+/// candidate line meets.
 ScoredCandidates ScorePushCandidates(const Model& model, const std::string& model_path,
                                      const features::ObjectCloud& cloud, const PlanOptions& options = {});
 
