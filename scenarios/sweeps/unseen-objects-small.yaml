@@ -8,6 +8,7 @@ train: {scenario: ../household-train.yaml, count: 400}
 test: {scenario: ../household-test.yaml, count: 120}
 evaluate: {trees: 40, trials: 1, seed: 1}
 plan_eval: {trials: 10, candidates: 20}
+real: ../../tests/data/real/dataset
 grid:
   descriptors: [agosf-3, agsf]
   train_objects: [6, all]

@@ -11,6 +11,7 @@ train: {scenario: ../household-train.yaml, count: 125000}
 test: {scenario: ../household-test.yaml, count: 5000}
 evaluate: {trees: 500, trials: 3, seed: 1}
 plan_eval: {trials: 200, candidates: 200}
+real: ../../tests/data/real/dataset   # the human Kinect pushes: sim to real per cell
 grid:
   descriptors: [agosf-3, agsf, agvfh, vfh-contact+action]
   train_objects: [6, 15, 30, all]

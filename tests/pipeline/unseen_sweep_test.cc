@@ -7,6 +7,7 @@
 #include "agpush/learning/seeding.h"
 #include "agpush/pipeline/dataset/reader.h"
 #include "agpush/pipeline/model/plan_evaluation.h"
+#include "agpush/pipeline/model/training.h"
 #include "agpush/pipeline/unseen_plan_eval.h"
 #include "support/expect_throws_message.h"
 #include "support/test_data.h"
@@ -204,6 +205,15 @@ TEST(UnseenSweep, TheSmallSweepTrainsOnNestedSubsetsOfTrainingObjectsOnlyAndLeav
   EXPECT_EQ(rows[0][25], "planned_given_oracle");
   EXPECT_EQ(base::ReadTextFile(out + "/plan-eval/cell-7.csv", "csv"), FormatPlanEvalCsv(SummarisePlanEval(by_hand)));
   EXPECT_EQ(rows[11][16], "");  // a left-out cell has no plan-eval
+
+  // Its sim-to-real columns: the same model predicting the real dataset.
+  EXPECT_EQ(rows[0][28], "real_samples");
+  const Predictions real = PredictDataset(model, "cell 7", s.real, {});
+  const auto real_score = ScorePredictions(model.header, real);
+  ASSERT_TRUE(real_score);
+  EXPECT_EQ(rows[8][28], std::to_string(real.truth.size()));
+  EXPECT_EQ(rows[8][29], base::FormatG9(real_score->accuracy));
+  EXPECT_EQ(rows[8][30], base::FormatG9(real_score->macro_f1));
 
   // A rerun reuses every cell and rewrites the same rows.
   const std::string before = base::ReadTextFile(out + "/sweep.csv", "csv");

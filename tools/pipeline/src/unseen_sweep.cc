@@ -11,6 +11,7 @@
 #include "agpush/pipeline/dataset/targets.h"
 #include "agpush/pipeline/dataset/reader.h"
 #include "agpush/pipeline/generation/generator.h"
+#include "agpush/pipeline/model/training.h"
 #include "agpush/pipeline/unseen_plan_eval.h"
 #include "agpush/yaml/yaml_reader.h"
 
@@ -90,6 +91,7 @@ std::string SettingsHash(const UnseenSweep& s) {
     text += std::to_string(v) + ",";
   }
   for (const auto& o : s.split.Names(SplitSide::kTrain)) text += o + ",";
+  text += s.real;
   return base::ContentHash(text);
 }
 
@@ -106,8 +108,8 @@ const std::string kHeader =
     "cell,descriptor,train_objects,train_samples,status,samples,test_samples,f1,f1_ci95_low,f1_ci95_high,"
     "accuracy,accuracy_ci95_low,accuracy_ci95_high,r2_forward_m,r2_yaw_change_deg,plan_scenes,planned,planned_lo,"
     "planned_hi,random,random_lo,random_hi,oracle,oracle_lo,oracle_hi,planned_given_oracle,planned_given_oracle_lo,"
-    "planned_given_oracle_hi,seconds,settings";
-constexpr std::size_t kF1Column = 7, kPlannedGivenOracleColumn = 25, kSettingsColumn = 29;
+    "planned_given_oracle_hi,real_samples,real_accuracy,real_f1,seconds,settings";
+constexpr std::size_t kF1Column = 7, kPlannedGivenOracleColumn = 25, kSettingsColumn = 32;
 
 // plan_scenes and the four rates with their intervals, or empty columns.
 std::string PlanColumns(const std::optional<PlanEvalResult>& result) {
@@ -244,7 +246,7 @@ bool IsUnseenSweepText(const std::string& text) {
 UnseenSweep ParseUnseenSweep(const std::string& text, const std::string& source, const std::string& base_dir) {
   const YAML::Node root = yaml::ParseYaml(text, source);
   const YamlReader r(source);
-  r.CheckKeys(root, {"kind", "name", "description", "split", "train", "test", "evaluate", "plan_eval", "grid"},
+  r.CheckKeys(root, {"kind", "name", "description", "split", "train", "test", "evaluate", "plan_eval", "real", "grid"},
               "the sweep");
   if (r.Scalar<std::string>(r.Required(root, "kind", "the sweep"), "the sweep", "kind") != kKind) {
     r.Fail(root["kind"], std::string("kind must be ") + kKind);
@@ -275,6 +277,13 @@ UnseenSweep ParseUnseenSweep(const std::string& text, const std::string& source,
     r.CheckKeys(p, {"trials", "candidates"}, "plan_eval");
     if (p["trials"]) s.plan_trials = r.Integer(p["trials"], "plan_eval", "trials", 0, kMaxPlanEvalTrials);
     if (p["candidates"]) s.plan_candidates = r.Integer(p["candidates"], "plan_eval", "candidates", 1, kMaxCandidates);
+  }
+  if (const YAML::Node real = root["real"]) {
+    s.real = (fs::path(base_dir) / r.Scalar<std::string>(real, "the sweep", "real")).lexically_normal().string();
+    std::error_code ec;
+    if (!fs::is_regular_file(fs::path(s.real) / "dataset.yaml", ec)) {
+      r.Fail(real, "real: " + s.real + " is not a dataset folder (no dataset.yaml)");
+    }
   }
   const YAML::Node grid = r.Required(root, "grid", "the sweep");
   r.CheckKeys(grid, {"descriptors", "train_objects", "train_samples"}, "grid");
@@ -354,6 +363,8 @@ struct SweepData {
   FeatureTable train_table, test_table;
   std::vector<std::string> row_objects;  // per training row
   std::optional<SharedPlanEval> plan;
+  std::optional<FeatureTable> real;
+  std::vector<std::string> real_truth;   // per real row
 };
 
 SweepData LoadSweepData(const UnseenSweep& s, const std::string& out_dir, std::size_t cells,
@@ -368,6 +379,11 @@ SweepData LoadSweepData(const UnseenSweep& s, const std::string& out_dir, std::s
   d.train_table = BuildFeatureTable(d.train, specs, s.evaluate.features);
   d.test_table = BuildFeatureTable(d.test, specs, s.evaluate.features);
   for (const std::size_t r : d.train_table.samples) d.row_objects.push_back(d.train.rows[r].object);
+  if (!s.real.empty()) {
+    const Dataset real = ReadDataset(s.real);
+    d.real = BuildFeatureTable(real, specs, s.evaluate.features);
+    for (const std::size_t r : d.real->samples) d.real_truth.push_back(sim::ToString(real.rows[r].label));
+  }
   if (s.plan_trials > 0) {
     PlanOptions plan = PlanOptions::ForCandidates(s.plan_candidates);
     plan.descriptors = s.evaluate.features.descriptors;
@@ -396,7 +412,7 @@ std::string ComputeCell(const UnseenSweep& s, const SweepData& d, const Cell& c,
     std::size_t available = 0;
     for (const auto& o : d.row_objects) available += chosen.count(o);
     return ",left out: its " + std::to_string(n_objects) + " objects hold " + std::to_string(available) +
-           " describable samples," + std::to_string(available) + "," + n_test + std::string(22, ',') + "," + settings;
+           " describable samples," + std::to_string(available) + "," + n_test + std::string(25, ',') + "," + settings;
   }
   const std::size_t k = static_cast<std::size_t>(
       std::find(s.descriptors.begin(), s.descriptors.end(), c.descriptor) - s.descriptors.begin());
@@ -405,10 +421,12 @@ std::string ComputeCell(const UnseenSweep& s, const SweepData& d, const Cell& c,
   options.protocol = Protocol::kTrainTest;
   std::optional<CellVotes> votes;
   if (d.plan) votes.emplace(*d.plan, k, s.evaluate.cv.trials);
+  std::vector<std::vector<int>> real_predicted(static_cast<std::size_t>(s.evaluate.cv.trials));
   const EvaluationReport report = EvaluateTrainTest(
       Subtable(d.train_table, k, &*picked), Subtable(d.test_table, k, nullptr), d.train_dir, d.test_dir, options, {},
       [&](std::size_t, int trial, const learning::TrainedForest& forest) {
         if (votes) votes->Add(trial, forest);
+        if (d.real) real_predicted[static_cast<std::size_t>(trial)] = forest.Predict(d.real->descriptors[k].X);
       });
   const learning::CvResult& cv = report.results.front().cv;
   // Over the test samples, one forest fit (trial) per resample: the test set,
@@ -435,6 +453,23 @@ std::string ComputeCell(const UnseenSweep& s, const SweepData& d, const Cell& c,
     row += "," + base::FormatG9(v);
   }
   row += PlanColumns(plan);
+  if (d.real && d.real_truth.empty()) {
+    row += ",0,,";
+  } else if (d.real) {
+    // Every trial's predictions in turn: their summed confusion, as f1 pools.
+    ModelHeader header;
+    header.classes = report.classes;
+    Predictions p;
+    for (const auto& predicted : real_predicted) {
+      p.predicted.insert(p.predicted.end(), predicted.begin(), predicted.end());
+      p.truth.insert(p.truth.end(), d.real_truth.begin(), d.real_truth.end());
+    }
+    const std::optional<PredictionScore> score = ScorePredictions(header, p);
+    row += "," + std::to_string(d.real_truth.size()) + "," + base::FormatG9(score->accuracy) + "," +
+           base::FormatG9(score->macro_f1);
+  } else {
+    row += ",,,";
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return row + "," + base::FormatG9(seconds) + "," + settings;
 }

@@ -13,6 +13,7 @@
 /// test: {scenario: ../household-test.yaml, count: 5000}
 /// evaluate: {trees: 500, trials: 3, seed: 1, jobs: 0}
 /// plan_eval: {trials: 100, candidates: 200}     # scenes of the test scenario; trials 0 = none
+/// real: ../../tests/data/real/dataset            # optional: a real dataset every cell also predicts
 /// grid:
 ///   descriptors: [agosf-3, agsf, agvfh, vfh-contact+action]
 ///   train_objects: [6, 15, 30, all]          # the split's first N training objects
@@ -35,7 +36,9 @@
 /// planned on), then planned, random, oracle and planned_given_oracle, each
 /// a rate with its 95 % Wilson interval (`_lo`, `_hi`) over the (scene, goal)
 /// pairs of the cell's plan-eval (unseen_plan_eval.h; `--allow-unseen` is
-/// implied: the test objects are unseen by construction); seconds; settings
+/// implied: the test objects are unseen by construction); real_samples,
+/// real_accuracy, real_f1 (the trials' fits predicting the `real` dataset,
+/// pooled, scored as ScorePredictions does); seconds; settings
 /// (a hash of everything but the grid that a cell's numbers depend on: a row
 /// is reused only when it matches). OUT/plan-eval/cell-<i>.csv: the cell's
 /// plan-eval.csv. PNG: F1 and planned success (given the oracle's) against
@@ -66,6 +69,7 @@ struct UnseenSweep {
   EvaluateOptions evaluate;  ///< forest and trials of every cell (no descriptors)
   int plan_trials = 100;     ///< plan-eval scenes of the test scenario; 0 = no plan-eval
   int plan_candidates = 200; ///< PlanOptions::ForCandidates
+  std::string real;          ///< a real dataset folder every cell predicts; "" = none
   std::vector<std::string> descriptors;             ///< canonical names
   std::vector<std::optional<int>> train_objects;    ///< nullopt = all training objects
   std::vector<std::int64_t> train_samples;
