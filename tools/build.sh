@@ -1,8 +1,14 @@
 #!/usr/bin/env bash
-# Installs missing dependencies, configures and builds agpush into build/.
-# Usage: tools/build.sh            (Release, all targets)
+# Installs missing runtime dependencies (tools/install-deps.sh), configures
+# build/ (Release) and builds what running agpush needs: the CLI
+# (build/tools/agpush) and the Python module (build/python). A fresh build/
+# is configured without the tests and benchmarks; tools/test.sh turns them on.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build -j"$(nproc)"
+options=(-DCMAKE_BUILD_TYPE=Release)
+if [ ! -f build/CMakeCache.txt ]; then
+  options+=(-DAGPUSH_BUILD_TESTS=OFF -DAGPUSH_BUILD_BENCHMARKS=OFF)
+fi
+cmake -S . -B build "${options[@]}" >/dev/null
+cmake --build build -j"$(nproc)" --target agpush agpush_python

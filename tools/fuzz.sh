@@ -11,7 +11,7 @@ here=$(pwd)
 seconds=${AGPUSH_FUZZ_SECONDS:-45}
 source tools/sanitizers/common.sh
 if [ ! -x build-asan/tests/fuzz/pcd_fuzz ]; then
-  bash tools/install-deps.sh
+  bash tools/install-deps.sh --test
   configure build-asan address,undefined -DAGPUSH_FUZZ=ON
 fi
 # Only the targets: the tests of the tree are tools/sanitize.sh's.

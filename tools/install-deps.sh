@@ -1,44 +1,72 @@
 #!/usr/bin/env bash
-# Installs every Debian package agpush needs to build, test and benchmark:
-# python3-pandas and python3-open3d read datasets without agpush in the tests,
-# python3-sklearn and r-cran-ranger are the baselines of
-# tools/bench/rf_compare.sh, slurm-wlm and munge run the one-node cluster test.
-# libdeflate-dev compresses agpush's depth PNGs; libpng-dev, pngcheck and
-# python3-pil check them in the tests; zlib1g-dev and libisal-dev are the
-# other deflate libraries tests/bench/png_bench.cc compares. clang with its
-# sanitizer runtimes and libFuzzer builds the checking trees of
-# `tools/test.sh --sanitize` and `--fuzz`. pybind11-dev, python3-dev and
-# python3-numpy build the Python module (tools/python), python3-pytest tests it.
-# libarchive-dev writes and reads the tar layout's packs. liburdfdom-dev reads
-# URDFs for `agpush catalogue import`, libmeshoptimizer-dev
-# simplifies the visual meshes it copies. libnanoflann-dev is the kd-tree of
-# the descriptors' neighbour search.
+# Installs the Debian packages agpush needs, in two profiles:
+#
+#   tools/install-deps.sh          building and running agpush: the CLI and the
+#                                  Python module (tools/build.sh), and
+#                                  `pip install .` (python3-venv, python3-pip,
+#                                  python3-skbuild, python3-setuptools)
+#   tools/install-deps.sh --test   that, and what the tests, benchmarks, the
+#                                  sanitizer and fuzz trees and the Slurm test
+#                                  need (tools/test.sh)
+#
+# Runtime: Bullet, Eigen, PCL, assimp, OpenCV core/imgproc/ml (the RTrees
+# backend), OSMesa, yaml-cpp, CLI11; libdeflate compresses the depth PNGs and
+# libpng reads them (base/png.h); libarchive reads and writes the tar layout's
+# packs; liburdfdom reads URDFs for `agpush catalogue import` and
+# libmeshoptimizer simplifies the meshes it copies; libnanoflann is the
+# descriptors' kd-tree; pybind11-dev, python3-dev and python3-numpy build the
+# Python module.
+#
+# Tests only: GoogleTest and Google Benchmark; OpenCV imgcodecs, zlib,
+# libisal, pngcheck and python3-pil check PNGs and are the other encoders
+# tests/bench/png_bench.cc compares; clang with its sanitizer runtimes and
+# libFuzzer builds the checking trees; python3-pytest runs the Python tests,
+# python3-pandas and python3-open3d read datasets without agpush there;
+# python3-sklearn and r-cran-ranger are the forest baselines
+# (tools/bench/rf_compare.sh); slurm-wlm and munge run the one-node cluster
+# test.
+#
 # Idempotent: packages already present are skipped, and `apt-get update` runs
 # at most once, only when something is missing.
 set -euo pipefail
 
-PACKAGES=(
+RUNTIME=(
   build-essential cmake pkg-config git
-  libbullet-dev libbullet-extras-dev
+  libbullet-dev
   libeigen3-dev
   libpcl-dev
   libassimp-dev
-  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-ml-dev
+  libopencv-core-dev libopencv-imgproc-dev libopencv-ml-dev
   libosmesa6-dev
-  libdeflate-dev libpng-dev zlib1g-dev libisal-dev pngcheck python3-pil
+  libdeflate-dev libpng-dev
   libyaml-cpp-dev
   liburdfdom-dev libmeshoptimizer-dev libarchive-dev
   libnanoflann-dev
   libcli11-dev
+  pybind11-dev python3-dev python3-numpy
+  python3-venv python3-pip python3-setuptools python3-skbuild
+)
+TEST=(
   libgtest-dev libgmock-dev
   libbenchmark-dev
+  libopencv-imgcodecs-dev zlib1g-dev libisal-dev pngcheck python3-pil
   clang libclang-rt-14-dev libfuzzer-14-dev
-  pybind11-dev python3-dev python3-numpy python3-pytest
-  python3-pandas python3-open3d
+  python3-pytest python3-pandas python3-open3d
   python3-sklearn
   r-cran-ranger
   slurm-wlm munge
 )
+
+case "${1:-}" in
+  "") PACKAGES=("${RUNTIME[@]}") ;;
+  --test) PACKAGES=("${RUNTIME[@]}" "${TEST[@]}") ;;
+  --list) printf '%s\n' "${RUNTIME[@]}"; exit 0 ;;
+  --list-test) printf '%s\n' "${RUNTIME[@]}" "${TEST[@]}"; exit 0 ;;
+  *)
+    echo "usage: tools/install-deps.sh [--test | --list | --list-test]" >&2
+    exit 2
+    ;;
+esac
 
 missing=()
 for p in "${PACKAGES[@]}"; do

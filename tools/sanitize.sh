@@ -16,7 +16,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 quick=false
 [ "${1:-}" = "--quick" ] && quick=true
-bash tools/install-deps.sh
+bash tools/install-deps.sh --test
 here=$(pwd)
 jobs=$(nproc)
 

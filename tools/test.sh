@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The test command: installs missing dependencies, builds, and runs every test.
 #
-#   tools/test.sh              the normal Release build (build/) and all its tests
+#   tools/test.sh              the test profile of install-deps.sh, the normal Release
+#                              build (build/) with tests and benchmarks, and all its tests
 #   tools/test.sh --sanitize   every test under ASan+UBSan (build-asan/, clang), and
 #                              the threaded tests under TSan (build-tsan/);
 #                              --sanitize --quick: the parsers', threads' and
@@ -15,7 +16,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 case "${1:-}" in
   "")
-    bash tools/build.sh
+    bash tools/install-deps.sh --test
+    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DAGPUSH_BUILD_TESTS=ON -DAGPUSH_BUILD_BENCHMARKS=ON >/dev/null
+    cmake --build build -j"$(nproc)"
     cd build
     ctest --output-on-failure -j"$(nproc)"
     ;;

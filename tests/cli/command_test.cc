@@ -81,5 +81,18 @@ TEST(Command, HelpListsEveryFlagWithItsDescription) {
   }
 }
 
+TEST(Command, DashHIsHelpAndHelpShowsDefaultsUnlessTheTextStatesOne) {
+  Fixture f;
+  std::string seed = "7";
+  f.command.app().add_option("--seed", seed, "the seed (default: the scenario's)");
+  testing::internal::CaptureStdout();
+  EXPECT_FALSE(f.command.Parse({"-h"}));
+  const std::string help = testing::internal::GetCapturedStdout();
+  EXPECT_NE(help.find("--jobs INT=0"), std::string::npos) << help;
+  EXPECT_NE(help.find("-h,--help"), std::string::npos) << help;
+  EXPECT_NE(help.find("--seed TEXT "), std::string::npos) << help;
+  EXPECT_EQ(help.find("=7"), std::string::npos) << help;
+}
+
 }  // namespace
 }  // namespace agpush::cli

@@ -1,4 +1,4 @@
-agpush_add_test(describe_cli LIBS agpush::features)
+agpush_add_test(describe_cli LIBS agpush::features agpush::pipeline)
 agpush_add_test(generate_cli LIBS agpush::pipeline SOURCES dataset_compare.cc TIMEOUT 600)
 agpush_add_test(python_readers LIBS agpush::pipeline)
 agpush_add_test(evaluate_cli LIBS agpush::pipeline agpush_pipeline_test_support)

@@ -4,6 +4,7 @@
 #include "agpush/base/csv.h"
 #include "agpush/base/numbers.h"
 #include "agpush/features/registry.h"
+#include "agpush/pipeline/version.h"
 #include "support/run_command.h"
 #include "support/test_data.h"
 
@@ -100,6 +101,21 @@ TEST(Cli, UnknownSubcommand) {
   const auto r = RunCommand(test::AgpushExecutable() + " frobnicate");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err.rfind("agpush: error: unknown subcommand 'frobnicate'", 0), 0u);
+}
+
+TEST(Cli, VersionThreeWaysAndDashHForEverySubcommand) {
+  const std::string expected =
+      std::string("agpush ") + pipeline::AgpushVersion() + " (" + pipeline::AgpushGitDescribe() + ")\n";
+  for (const char* how : {" --version", " -V", " version"}) {
+    const auto r = RunCommand(test::AgpushExecutable() + how);
+    EXPECT_EQ(r.exit_code, 0) << how;
+    EXPECT_EQ(r.out, expected) << how;
+  }
+  const auto r = RunCommand(test::AgpushExecutable() + " generate -h");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.out, RunCommand(test::AgpushExecutable() + " generate --help").out);
+  EXPECT_NE(r.out.find("--jobs INT=0 "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--layout TEXT=files"), std::string::npos) << r.out;
 }
 
 }  // namespace

@@ -13,8 +13,10 @@ std::string FlagOf(const std::string& arg) { return arg.substr(0, arg.find('='))
 
 Command::Command(std::string name, const std::string& description)
     : name_(std::move(name)), app_(description, "agpush " + name_) {
-  app_.set_help_flag("--help", "print this help and exit");
+  app_.set_help_flag("-h,--help", "print this help and exit");
   app_.allow_extras(false);
+  // Every flag's help shows the value it has when not given.
+  app_.option_defaults()->always_capture_default();
   // As before CLI11: a flag given twice keeps its last value, so wrappers may
   // prepend defaults that the user's own flags override.
   app_.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
@@ -26,6 +28,11 @@ bool Command::Parse(const std::vector<std::string>& args) {
   try {
     app_.parse(reversed);
   } catch (const CLI::CallForHelp&) {
+    // A help text that states its default itself ("(default: the scenario's)")
+    // says more than the placeholder value behind it.
+    for (CLI::Option* option : app_.get_options()) {
+      if (option->get_description().find("default") != std::string::npos) option->default_str("");
+    }
     std::cout << app_.help();
     return false;
   } catch (const CLI::ExtrasError&) {

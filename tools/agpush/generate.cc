@@ -45,7 +45,7 @@ std::optional<GenerateRequest> ParseGenerateArgs(const std::vector<std::string>&
   const CLI::Option* seed_option = command.AddInteger("--seed", &seed, "master seed (default: the scenario's)");
   command.AddInteger("--jobs", &r.options.jobs, "worker threads; 0 = all cores", 0);
   const CLI::Option* shard_option = app.add_option("--shard", shard, "I/N: write the ids i with i mod N == I");
-  const CLI::Option* count_option = command.AddInteger("--count", &count, "generate only the first N ids", std::int64_t{0});
+  const CLI::Option* count_option = command.AddInteger("--count", &count, "generate only the first N ids (default: all of the scenario's)", std::int64_t{0});
   std::string layout = "files";
   app.add_option("--layout", layout, "files (one file per sample file) or tar (packs/<NNNNN>.tar of 1000 samples)")
       ->capture_default_str();

@@ -1,5 +1,7 @@
 #include "agpush/subcommands.h"
 
+#include "agpush/pipeline/version.h"
+
 #include <malloc.h>
 
 #include <csignal>
@@ -33,7 +35,9 @@ const char* kUsage =
     "  plan       choose the push of a cloud most likely to give an outcome, by a model\n"
     "  plan-eval  the planner's closed loop in the simulator, against random and oracle pushes\n"
     "\n"
-    "Run `agpush <subcommand> --help` for its options.\n";
+    "  version    print the version and the git describe it was built from (also --version, -V)\n"
+    "\n"
+    "Run `agpush <subcommand> --help` (or -h) for its options and their defaults.\n";
 
 // Library errors name options fields; the user typed flags.
 std::string InFlagTerms(std::string message) {
@@ -99,6 +103,12 @@ int main(int argc, char** argv) {
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
     std::cout << kUsage;
     return argc < 2 ? 1 : 0;
+  }
+  const std::string first = argv[1];
+  if (first == "version" || first == "--version" || first == "-V") {
+    std::cout << "agpush " << agpush::pipeline::AgpushVersion() << " (" << agpush::pipeline::AgpushGitDescribe()
+              << ")\n";
+    return 0;
   }
   const auto it = commands.find(argv[1]);
   if (it == commands.end()) {

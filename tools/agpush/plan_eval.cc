@@ -64,7 +64,7 @@ int RunPlanEval(const std::vector<std::string>& argv) {
   const CLI::Option* goal_option = app.add_option("--goal", goal, "one of the model's classes, or all");
   command.AddInteger("--trials", &options.trials, "scenes (default 100); each is planned on for every goal", 1,
                      pipeline::kMaxPlanEvalTrials);
-  const CLI::Option* seed_option = command.AddInteger("--seed", &seed, "the scenes' master seed (not the model's)");
+  const CLI::Option* seed_option = command.AddInteger("--seed", &seed, "the scenes' master seed, not the model's (default: the scenario's)");
   app.add_option("--object", options.objects, "only scenes of this object (repeatable)");
   app.add_flag("--allow-unseen", options.allow_unseen, "plan on objects the model was not trained on");
   command.AddInteger("--candidates", &candidates, "about this many candidate pushes (default 200)", 1,

@@ -20,7 +20,7 @@ int RunShow(const std::vector<std::string>& argv) {
   bool sheet = false;
   pipeline::SheetOptions sheet_options;
   const CLI::Option* dir_option = command.app().add_option("DIR", dir, "the dataset folder");
-  const CLI::Option* id_option = command.AddInteger("--id", &id, "the sample to draw (its index, e.g. 3)", std::int64_t{0});
+  const CLI::Option* id_option = command.AddInteger("--id", &id, "the sample to draw (its index, e.g. 3; no default)", std::int64_t{0});
   command.app().add_flag("--sheet", sheet, "draw a grid of samples per label instead");
   const CLI::Option* per_label_option =
       command.AddInteger("--per-label", &sheet_options.per_label, "samples per label on the sheet (default 8)", 1,

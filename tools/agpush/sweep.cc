@@ -60,7 +60,7 @@ int RunSweep(const std::vector<std::string>& argv) {
   const CLI::Option* out_option = app.add_option("--out", out, "the sweep folder");
   const CLI::Option* jobs_option = command.AddInteger("--jobs", &jobs, "worker threads; 0 = all cores", 0);
   const CLI::Option* cell_option = command.AddInteger(
-      "--cell", &cell_index, "compute only cell K (0-based) into OUT/cells/K.csv, as a Slurm array task", std::int64_t{0});
+      "--cell", &cell_index, "compute only cell K (0-based) into OUT/cells/K.csv, as a Slurm array task (default: every cell)", std::int64_t{0});
   app.add_flag("--cells", cells, "print the number of cells");
   if (!command.Parse(argv)) return 0;
   if (path_option->count() == 0) {
