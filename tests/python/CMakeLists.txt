@@ -17,7 +17,7 @@ add_test(NAME python.smoke_dataset
           /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/make_smoke_dataset.py)
 set_tests_properties(python.smoke_dataset PROPERTIES FIXTURES_SETUP python_smoke TIMEOUT 300)
 
-foreach(suite describe dataset model simulate example)
+foreach(suite describe dataset model forest simulate example)
   add_test(NAME python.${suite}
     COMMAND ${CMAKE_COMMAND} -E env ${AGPUSH_PYTEST_ENV}
             /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py)

@@ -130,5 +130,23 @@ def test_stored_features_are_what_describe_gives_for_the_files(tmp_path):
         # The binding rebuilds the camera pose from the viewpoint array: the
         # same values to float rounding (evaluate's are bit-equal, a C++ test).
         np.testing.assert_allclose(X[k], values, rtol=1e-5, atol=1e-6)
-    with pytest.raises(ValueError, match="stores no agvfh features"):
-        d.features("agvfh")
+    # Without stored matrices the same rows are computed, bit for bit (the
+    # smoke dataset is the same scenario in the files layout, no features).
+    X2, y2, ids2 = agpush.Dataset(support.SMOKE).features("agsf")
+    np.testing.assert_array_equal(X2, X)
+    np.testing.assert_array_equal(ids2, ids)
+    assert list(y2) == list(y)
+
+
+def test_a_dataset_is_indexable_like_a_sequence(dataset):
+    records = list(dataset)
+    assert len(records) == len(dataset)
+    for k in (0, 3, len(dataset) - 1):
+        assert dataset[k]["id"] == records[k]["id"]
+        assert dataset[k]["label"] == records[k]["label"]
+        np.testing.assert_array_equal(dataset[k]["trajectory"], records[k]["trajectory"])
+    assert dataset[-1]["id"] == records[-1]["id"]
+    with pytest.raises(IndexError, match="out of range for a dataset of"):
+        dataset[len(dataset)]
+    with pytest.raises(TypeError, match="must be integers"):
+        dataset["x"]

@@ -116,3 +116,25 @@ def test_errors(model, dataset, tmp_path):
         agpush.load_model(str(tmp_path / "bad.agmodel"))
     with pytest.raises(OSError):
         model.save(str(tmp_path / "missing-folder" / "m.agmodel"))
+
+
+def test_a_batch_is_the_single_predictions_stacked(model, dataset):
+    records = [r for r in dataset.iter_samples(valid_only=True)][:5]
+    single = np.vstack([model.predict_proba(*r["cloud"], trajectory=r["trajectory"]) for r in records])
+    batch = model.predict_proba(records)
+    assert batch.shape == (5, len(model.classes))
+    np.testing.assert_allclose(batch, single, rtol=0, atol=1e-12)
+    labels = model.predict(records)
+    assert labels.shape == (5,)
+    assert list(labels) == [model.predict(*r["cloud"], trajectory=r["trajectory"]) for r in records]
+    # A whole dataset: its valid, describable samples in id order.
+    X, _, ids = dataset.features("agsf")
+    assert model.predict_proba(dataset).shape == (len(ids), len(model.classes))
+
+
+def test_feature_importances_need_a_model_trained_with_them(model):
+    with pytest.raises(AttributeError, match="trained without importances"):
+        model.feature_importances_
+    m = agpush.train(support.SMOKE, "agsf", compute_importance=True, **TRAIN)
+    imp = m.feature_importances_
+    assert imp.shape == (len(m.feature_names),) and abs(float(imp.sum()) - 1) < 1e-5

@@ -15,6 +15,7 @@ pybind11_add_module(agpush_python MODULE
   src/arrays.cc
   src/dataset.cc
   src/describe.cc
+  src/forest.cc
   src/model.cc
   src/module.cc
   src/push_input.cc
@@ -23,11 +24,13 @@ pybind11_add_module(agpush_python MODULE
 agpush_set_target_defaults(agpush_python)
 target_link_libraries(agpush_python PRIVATE agpush::pipeline agpush::features agpush::sim)
 set_target_properties(agpush_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${AGPUSH_PYTHON_PACKAGE_DIR})
-configure_file(agpush/__init__.py ${AGPUSH_PYTHON_PACKAGE_DIR}/__init__.py COPYONLY)
+foreach(file __init__.py forest.py)
+  configure_file(agpush/${file} ${AGPUSH_PYTHON_PACKAGE_DIR}/${file} COPYONLY)
+endforeach()
 
 # /usr/local/lib/python3.11/dist-packages for the default prefix: on
 # Debian's sys.path (unlike lib/python3/dist-packages under /usr/local).
 set(AGPUSH_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
     CACHE STRING "Where cmake --install puts the agpush package, relative to the prefix")
 install(TARGETS agpush_python LIBRARY DESTINATION ${AGPUSH_PYTHON_INSTALL_DIR}/agpush)
-install(FILES agpush/__init__.py DESTINATION ${AGPUSH_PYTHON_INSTALL_DIR}/agpush)
+install(FILES agpush/__init__.py agpush/forest.py DESTINATION ${AGPUSH_PYTHON_INSTALL_DIR}/agpush)

@@ -9,6 +9,7 @@
 #include "agpush/pipeline/dataset/poses_csv.h"
 #include "agpush/pipeline/dataset/reader.h"
 #include "agpush/pipeline/evaluation/describe_sample.h"
+#include "agpush/pipeline/evaluation/feature_table.h"
 #include "agpush/sim/depth_image.h"
 
 #include <pybind11/stl.h>
@@ -70,14 +71,7 @@ class PyDataset {
     const features::DescriptorSpec spec = features::ParseDescriptorName(name);
     if (!dataset_.meta ||
         std::find(dataset_.meta->features.begin(), dataset_.meta->features.end(), spec.name) == dataset_.meta->features.end()) {
-      throw std::invalid_argument(path() + " stores no " + spec.name + " features (generate --features); stored: " +
-                                  (dataset_.meta && !dataset_.meta->features.empty()
-                                       ? [&] {
-                                           std::string s;
-                                           for (const auto& f : dataset_.meta->features) s += (s.empty() ? "" : ",") + f;
-                                           return s;
-                                         }()
-                                       : std::string("none")));
+      return ComputedFeatures(spec);
     }
     std::vector<std::int64_t> valid;
     for (std::size_t k : dataset_.valid) valid.push_back(dataset_.rows[k].index);
@@ -103,6 +97,28 @@ class PyDataset {
   }
 
  private:
+  // Not stored: described now, as agpush evaluate would (every core).
+  py::tuple ComputedFeatures(const features::DescriptorSpec& spec) const {
+    pipeline::FeatureTable table;
+    {
+      py::gil_scoped_release release;
+      pipeline::FeatureTableOptions options;
+      options.jobs = 0;
+      table = pipeline::BuildFeatureTable(dataset_, {spec}, options);
+    }
+    const auto n = static_cast<py::ssize_t>(table.samples.size());
+    py::array_t<float> X({n, static_cast<py::ssize_t>(spec.dims)});
+    py::array_t<std::int64_t> ids(n);
+    py::list labels;
+    for (py::ssize_t r = 0; r < n; ++r) {
+      for (int c = 0; c < spec.dims; ++c) X.mutable_at(r, c) = table.descriptors[0].X(r, c);
+      const pipeline::SampleRow& row = dataset_.rows[table.samples[static_cast<std::size_t>(r)]];
+      ids.mutable_at(r) = row.index;
+      labels.append(sim::ToString(row.label));
+    }
+    return py::make_tuple(X, py::module_::import("numpy").attr("array")(labels, "dtype"_a = "U"), ids);
+  }
+
   // A sample id: its index, or the 8-digit id of the file names.
   const pipeline::SampleRow& Row(const py::object& id) const {
     std::int64_t index = -1;
@@ -202,7 +218,8 @@ void BindDataset(py::module_& m) {
       .def("poses", &PyDataset::Poses, py::arg("id"), "(M, 8) t, x, y, z, qw, qx, qy, qz")
       .def("depth", &PyDataset::Depth, py::arg("id"), "(H, W) uint16 millimetres, 0 = invalid")
       .def("features", &PyDataset::Features, py::arg("name"),
-           "(X float32 (n, dims), y labels, ids int64) stored by generate --features, in id order");
+           "(X float32 (n, dims), y labels, ids int64) of the valid samples the descriptor describes, in\n"
+           "id order: read from the matrices generate --features stored, or computed when there are none");
   m.def("write_cloud", &WriteCloud, py::arg("path"), py::arg("points"), py::arg("viewpoint"),
         "A cloud as generate writes it: binary_compressed PCD, VIEWPOINT = viewpoint, atomically.");
   m.def("write_depth_png", &WriteDepth, py::arg("path"), py::arg("depth"), py::arg("level") = 1,

@@ -9,6 +9,7 @@
 #include "agpush/pipeline/model/planning.h"
 #include "agpush/pipeline/model/training.h"
 
+#include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
 #include <stdexcept>
@@ -137,6 +138,38 @@ void BindModel(py::module_& m) {
       .def_property_readonly("feature_names", [](const PyModel& s) { return s.model.header.features; })
       .def_property_readonly("samples", [](const PyModel& s) { return s.model.header.samples; })
       .def_property_readonly("objects", [](const PyModel& s) { return s.model.header.objects; })
+      .def_property_readonly(
+          "feature_importances_",
+          [](const PyModel& s) {
+            if (!s.model.forest.options().compute_importance) {
+              throw py::attribute_error(s.source + " was trained without importances: train(..., compute_importance=True)");
+            }
+            return ToArray(s.model.forest.VariableImportance(learning::ImportanceKind::kImpurity));
+          },
+          "Impurity importance per feature (normalised to sum 1, as scikit-learn's), in feature_names order.")
+      .def(
+          "_rows_proba",
+          [](const PyModel& s, const FloatArray& X) {
+            pipeline::CheckClassificationModel(s.model, s.source);
+            if (X.ndim() != 2) throw std::invalid_argument("X must be 2-D");
+            Eigen::MatrixXf M(X.shape(0), X.shape(1));
+            for (py::ssize_t i = 0; i < X.shape(0); ++i)
+              for (py::ssize_t j = 0; j < X.shape(1); ++j) M(i, j) = X.at(i, j);
+            py::gil_scoped_release release;
+            return Eigen::MatrixXd(s.model.forest.PredictProba(M));
+          },
+          py::arg("X"))
+      .def(
+          "_rows_value",
+          [](const PyModel& s, const FloatArray& X) {
+            if (X.ndim() != 2) throw std::invalid_argument("X must be 2-D");
+            Eigen::MatrixXf M(X.shape(0), X.shape(1));
+            for (py::ssize_t i = 0; i < X.shape(0); ++i)
+              for (py::ssize_t j = 0; j < X.shape(1); ++j) M(i, j) = X.at(i, j);
+            py::gil_scoped_release release;
+            return Eigen::VectorXd(s.model.forest.PredictValue(M));
+          },
+          py::arg("X"))
       .def("predict", &Predict, py::arg("points"), py::arg("viewpoint"), py::arg("push") = py::none(),
            py::arg("trajectory") = py::none(), py::arg("contact") = py::none(),
            (std::string("The predicted class name (regression: the value). ") + push_doc).c_str())

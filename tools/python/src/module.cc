@@ -34,5 +34,6 @@ PYBIND11_MODULE(_core, m) {
   agpush::python::BindDescribe(m);
   agpush::python::BindDataset(m);
   agpush::python::BindModel(m);
+  agpush::python::BindForest(m);
   agpush::python::BindSimulate(m);
 }
