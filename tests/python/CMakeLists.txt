@@ -23,3 +23,10 @@ foreach(suite describe dataset model forest simulate example)
             /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py)
   set_tests_properties(python.${suite} PROPERTIES FIXTURES_REQUIRED python_smoke TIMEOUT 600)
 endforeach()
+
+# pip install's path on the build tree's module: a wheel, a venv, an import
+# from outside the tree (install_wheel.py).
+add_test(NAME python.install_wheel
+  COMMAND ${CMAKE_COMMAND} -E env ${AGPUSH_PYTEST_ENV} PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}
+          /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/install_wheel.py ${CMAKE_BINARY_DIR} ${AGPUSH_PYTEST_DIR}/wheel)
+set_tests_properties(python.install_wheel PROPERTIES TIMEOUT 300)

@@ -49,6 +49,7 @@ agpush_add_library(pipeline SOURCES
   src/generation/object_split.cc
   src/generation/sample.cc
   src/generation/import_real.cc
+  src/generation/assets.cc
   src/generation/scenario.cc
   src/sweep.cc
   src/unseen_plan_eval.cc

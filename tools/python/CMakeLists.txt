@@ -30,7 +30,18 @@ endforeach()
 
 # /usr/local/lib/python3.11/dist-packages for the default prefix: on
 # Debian's sys.path (unlike lib/python3/dist-packages under /usr/local).
+# `pip install .` (setup.py, scikit-build) sets it to tools/python, the
+# package's source folder, which is where scikit-build collects it from.
 set(AGPUSH_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
     CACHE STRING "Where cmake --install puts the agpush package, relative to the prefix")
-install(TARGETS agpush_python LIBRARY DESTINATION ${AGPUSH_PYTHON_INSTALL_DIR}/agpush)
-install(FILES agpush/__init__.py agpush/forest.py DESTINATION ${AGPUSH_PYTHON_INSTALL_DIR}/agpush)
+install(TARGETS agpush_python LIBRARY DESTINATION ${AGPUSH_PYTHON_INSTALL_DIR}/agpush COMPONENT python)
+install(FILES agpush/__init__.py agpush/forest.py DESTINATION ${AGPUSH_PYTHON_INSTALL_DIR}/agpush COMPONENT python)
+# The catalogues and meshes a scenario without `catalogue:` uses; the package
+# points agpush at its own copy when it is imported (agpush/__init__.py).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/ DESTINATION ${AGPUSH_PYTHON_INSTALL_DIR}/agpush/assets COMPONENT python
+        PATTERN tools EXCLUDE)
+# What scikit-build builds and installs for a wheel: the module and its assets only.
+add_custom_target(install-python
+  COMMAND ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --component python
+  DEPENDS agpush_python
+  COMMENT "Installing the agpush Python package into ${CMAKE_INSTALL_PREFIX}/${AGPUSH_PYTHON_INSTALL_DIR}")

@@ -33,6 +33,15 @@ from ._core import (  # noqa: F401
 )
 
 
+import os as _os  # noqa: E402
+
+from ._core import _set_assets_dir, assets_dir  # noqa: E402,F401
+
+# An installed package (pip install .) carries the catalogues and meshes
+# beside itself; the build tree's module uses the source tree's.
+if _os.path.isfile(_os.path.join(_os.path.dirname(__file__), "assets", "objects.yaml")):
+    _set_assets_dir(_os.path.join(_os.path.dirname(__file__), "assets"))
+
 from .forest import NotFittedError, RandomForestClassifier, RandomForestRegressor  # noqa: E402,F401
 
 import numpy as _np  # noqa: E402
@@ -188,6 +197,6 @@ Model.predict = _predict
 Model.predict_proba = _predict_proba
 
 __all__ = [
-    "Dataset", "Model", "NotFittedError", "RandomForestClassifier", "RandomForestRegressor", "Simulator", "describe", "descriptor_names", "feature_names", "load_model",
+    "assets_dir", "Dataset", "Model", "NotFittedError", "RandomForestClassifier", "RandomForestRegressor", "Simulator", "describe", "descriptor_names", "feature_names", "load_model",
     "read_cloud", "simulate", "train", "write_cloud", "write_depth_png", "write_poses", "write_trajectory",
 ]

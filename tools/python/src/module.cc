@@ -1,6 +1,7 @@
 // agpush._core, the compiled part of `import agpush` (tools/python/agpush).
 #include "bindings.h"
 
+#include "agpush/pipeline/generation/assets.h"
 #include "agpush/pipeline/version.h"
 
 #include <stdexcept>
@@ -31,6 +32,9 @@ PYBIND11_MODULE(_core, m) {
   m.doc() = "agpush: push affordance descriptors, datasets, forests and simulation (C++ core)";
   pybind11::register_exception_translator(&TranslateErrors);
   m.attr("__version__") = agpush::pipeline::AgpushVersion();
+  m.def("assets_dir", &agpush::pipeline::AssetsDir,
+        "The assets folder (catalogues, meshes) a scenario without `catalogue:` uses.");
+  m.def("_set_assets_dir", &agpush::pipeline::SetAssetsDir, pybind11::arg("path"));
   agpush::python::BindDescribe(m);
   agpush::python::BindDataset(m);
   agpush::python::BindModel(m);

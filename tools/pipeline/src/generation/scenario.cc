@@ -1,4 +1,6 @@
 #include "agpush/pipeline/generation/scenario.h"
+
+#include "agpush/pipeline/generation/assets.h"
 #include "agpush/base/names.h"
 #include "agpush/base/hash.h"
 
@@ -15,10 +17,6 @@
 #include <random>
 #include <set>
 #include <stdexcept>
-
-#ifndef AGPUSH_ASSETS_DIR
-#error "AGPUSH_ASSETS_DIR must name agpush's assets directory"
-#endif
 
 namespace agpush::pipeline {
 namespace fs = std::filesystem;
@@ -325,7 +323,7 @@ Scenario ParseScenario(const std::string& text, const std::string& source, const
                     ? fs::absolute(fs::path(base_dir) / r.Scalar<std::string>(root["catalogue"], "the scenario", "catalogue"))
                           .lexically_normal()
                           .string()
-                    : (fs::path(AGPUSH_ASSETS_DIR) / "objects.yaml").string();
+                    : (fs::path(AssetsDir()) / "objects.yaml").string();
   sim::Catalogue catalogue;
   try {
     catalogue = sim::LoadCatalogue(s.catalogue);
