@@ -62,7 +62,7 @@ pkg_check_modules(CONSOLE_BRIDGE REQUIRED IMPORTED_TARGET console_bridge)
 find_package(meshoptimizer REQUIRED)
 # The descriptors' kd-tree (features/neighbour_search.h): single-threaded, no OpenMP.
 find_package(nanoflann REQUIRED)
-find_package(AgpushOpenCV REQUIRED COMPONENTS core imgproc ml)  # ml: the RTrees backend
+find_package(AgpushOpenCV REQUIRED COMPONENTS core imgproc ml calib3d)  # ml: the RTrees backend; calib3d: undistorting recorded depth
 
 add_subdirectory(tools/base)
 add_subdirectory(tools/yaml)
@@ -75,7 +75,7 @@ if(AGPUSH_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   # Reading PNGs back with another decoder than agpush's own.
-  find_package(AgpushOpenCV REQUIRED COMPONENTS core imgproc ml imgcodecs)
+  find_package(AgpushOpenCV REQUIRED COMPONENTS core imgproc ml calib3d imgcodecs)
   include(AgpushAddTest)
   add_subdirectory(tests)
 endif()

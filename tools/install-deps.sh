@@ -9,8 +9,9 @@
 #                                  sanitizer and fuzz trees and the Slurm test
 #                                  need (tools/test.sh)
 #
-# Runtime: Bullet, Eigen, PCL, assimp, OpenCV core/imgproc/ml (the RTrees
-# backend), OSMesa, yaml-cpp, CLI11; libdeflate compresses the depth PNGs and
+# Runtime: Bullet, Eigen, PCL, assimp, OpenCV core, imgproc, ml (the RTrees
+# backend) and calib3d (undistorting recorded depth images), OSMesa,
+# yaml-cpp, CLI11; libdeflate compresses the depth PNGs and
 # libpng reads them (base/png.h); libarchive reads and writes the tar layout's
 # packs; liburdfdom reads URDFs for `agpush catalogue import` and
 # libmeshoptimizer simplifies the meshes it copies; libnanoflann is the
@@ -36,7 +37,7 @@ RUNTIME=(
   libeigen3-dev
   libpcl-dev
   libassimp-dev
-  libopencv-core-dev libopencv-imgproc-dev libopencv-ml-dev
+  libopencv-core-dev libopencv-imgproc-dev libopencv-ml-dev libopencv-calib3d-dev
   libosmesa6-dev
   libdeflate-dev libpng-dev
   libyaml-cpp-dev

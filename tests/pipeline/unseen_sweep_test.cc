@@ -47,7 +47,7 @@ std::string ErrorOf(const std::string& text) {
 TEST(UnseenSweep, ParsesTheCommittedSweepsAndNamesWhatIsWrong) {
   const UnseenSweep full = LoadUnseenSweep(test::SourcePath("scenarios/sweeps/unseen-objects.yaml"));
   EXPECT_EQ(full.cells(), 4u * 4u * 6u);
-  EXPECT_EQ(full.train.count, 125000);
+  EXPECT_EQ(full.train.count, 130000);
   EXPECT_EQ(full.plan_trials, 200);
   EXPECT_EQ(full.train_objects.back(), std::nullopt);
   EXPECT_TRUE(IsUnseenSweepText(base::ReadTextFile(test::SourcePath(kSmall), "sweep")));

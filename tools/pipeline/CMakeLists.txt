@@ -50,6 +50,7 @@ agpush_add_library(pipeline SOURCES
   src/generation/sample.cc
   src/generation/import_real.cc
   src/generation/assets.cc
+  src/generation/depth_frame.cc
   src/generation/scenario.cc
   src/sweep.cc
   src/unseen_plan_eval.cc
@@ -58,7 +59,7 @@ agpush_add_library(pipeline SOURCES
   ${CMAKE_CURRENT_BINARY_DIR}/git_describe.cc
 )
 target_link_libraries(agpush_pipeline PUBLIC agpush::base agpush::features agpush::sim agpush::learning
-  PRIVATE agpush::yaml agpush_opencv::imgproc agpush_opencv::core PkgConfig::URDFDOM PkgConfig::CONSOLE_BRIDGE PkgConfig::LIBARCHIVE meshoptimizer::meshoptimizer)
+  PRIVATE agpush::yaml agpush_opencv::calib3d agpush_opencv::imgproc agpush_opencv::core PkgConfig::URDFDOM PkgConfig::CONSOLE_BRIDGE PkgConfig::LIBARCHIVE meshoptimizer::meshoptimizer)
 # Scenarios default to agpush's own object catalogue.
 target_compile_definitions(agpush_pipeline PRIVATE AGPUSH_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 

@@ -5,6 +5,7 @@
 #include "agpush/base/files.h"
 #include "agpush/base/numbers.h"
 #include "agpush/features/object_cloud.h"
+#include "agpush/pipeline/generation/depth_frame.h"
 #include "agpush/features/trajectory.h"
 #include "agpush/pipeline/dataset/meta.h"
 #include "agpush/pipeline/dataset/reader.h"
@@ -71,6 +72,9 @@ FrameSpec ReadTracker(const YamlReader& r, const YAML::Node& n) {
 
 struct ManifestSample {
   std::string cloud, trajectory, object, pose;
+  std::string depth;          // a 16-bit PNG instead of `cloud`
+  double depth_scale = 0.001;
+  DepthCamera intrinsics;
   sim::Label label = sim::Label::kUnknown;
   sim::PushCategory push_category = sim::PushCategory::kNone;
   bool segmented = false;
@@ -173,11 +177,57 @@ sim::PushCategory ReadPushCategory(const YamlReader& r, const YAML::Node& n, con
   return parsed;
 }
 
+// `intrinsics: {fx, fy, cx, cy, distortion: [k1, k2, p1, p2, k3]}` or a
+// camera_info / OpenCV calibration file (depth_frame.h).
+DepthCamera ReadIntrinsics(const YamlReader& r, const YAML::Node& n, const std::string& c, const fs::path& dir) {
+  const std::string what = c + ": intrinsics";
+  if (n.IsScalar()) {
+    const std::string path = (dir / n.Scalar()).lexically_normal().string();
+    try {
+      return ReadCameraFile(path);
+    } catch (const std::invalid_argument& e) {
+      r.Fail(n, what + ": " + e.what());
+    }
+  }
+  if (!n.IsMap()) r.Fail(n, what + " must be {fx, fy, cx, cy[, distortion]} or a camera_info / OpenCV YAML file");
+  r.CheckKeys(n, {"fx", "fy", "cx", "cy", "distortion"}, "intrinsics");
+  DepthCamera k;
+  k.fx = r.Scalar<double>(r.Required(n, "fx", what), what, "fx");
+  k.fy = r.Scalar<double>(r.Required(n, "fy", what), what, "fy");
+  k.cx = r.Scalar<double>(r.Required(n, "cx", what), what, "cx");
+  k.cy = r.Scalar<double>(r.Required(n, "cy", what), what, "cy");
+  if (const YAML::Node d = n["distortion"]) {
+    if (!d.IsSequence() || d.size() != 5) r.Fail(d, what + ": distortion must be OpenCV's five coefficients [k1, k2, p1, p2, k3]");
+    for (std::size_t i = 0; i < 5; ++i) k.distortion[i] = r.Scalar<double>(d[i], what, "distortion");
+  }
+  try {
+    k.Validate(what);
+  } catch (const std::invalid_argument& e) {
+    r.Fail(n, e.what());
+  }
+  return k;
+}
+
 ManifestSample ReadManifestSample(const YamlReader& r, const YAML::Node& n, const std::string& c, const fs::path& dir,
                                   const FrameSpec& default_camera) {
-  r.CheckKeys(n, {"cloud", "segmented", "trajectory", "label", "object", "pose", "push_category", "camera"}, c);
+  r.CheckKeys(n, {"cloud", "depth", "depth_scale", "intrinsics", "segmented", "trajectory", "label", "object", "pose",
+                  "push_category", "camera"},
+              c);
   ManifestSample s;
-  s.cloud = (dir / r.Scalar<std::string>(r.Required(n, "cloud", c), c, "cloud")).lexically_normal().string();
+  if (n["cloud"].IsDefined() == n["depth"].IsDefined()) r.Fail(n, c + ": give either cloud (a PCD) or depth (a 16-bit PNG)");
+  if (n["cloud"]) {
+    s.cloud = (dir / r.Scalar<std::string>(n["cloud"], c, "cloud")).lexically_normal().string();
+    for (const char* key : {"depth_scale", "intrinsics"}) {
+      if (n[key]) r.Fail(n[key], c + ": " + key + " belongs to a depth image, not a cloud");
+    }
+  } else {
+    s.depth = (dir / r.Scalar<std::string>(n["depth"], c, "depth")).lexically_normal().string();
+    if (n["depth_scale"]) {
+      s.depth_scale = r.Scalar<double>(n["depth_scale"], c, "depth_scale");
+      if (!(s.depth_scale > 0)) r.Fail(n["depth_scale"], c + ": depth_scale must be > 0 (metres per unit), got " + base::FormatG9(s.depth_scale));
+    }
+    s.intrinsics = ReadIntrinsics(r, r.Required(n, "intrinsics", c), c, dir);
+  }
   s.trajectory = (dir / r.Scalar<std::string>(r.Required(n, "trajectory", c), c, "trajectory")).lexically_normal().string();
   s.label = ReadLabel(r, n, c);
   s.object = r.Scalar<std::string>(r.Required(n, "object", c), c, "object");
@@ -254,6 +304,7 @@ std::string CamerasCsvLine(std::int64_t index, const DatasetMeta::Pinhole& pinho
 // Writes the object's cloud, depth image and camera row of a sample whose
 // camera pose is known; returns the invalid reason (kNone when it has a cloud).
 sim::InvalidReason WriteObject(const ManifestSample& s, const pcl::PointCloud<pcl::PointXYZ>& cloud_C,
+                               const DatasetMeta::Pinhole& given_pinhole,
                                const Eigen::Isometry3d& X_WC, const sim::PushLine& line, const ImportOptions& options,
                                const DatasetLayout& layout, SampleRow* row, std::string* cameras) {
   const sim::SegmentationResult object = ObjectOf(s, ToTable(cloud_C, X_WC), X_WC, line);
@@ -266,7 +317,9 @@ sim::InvalidReason WriteObject(const ManifestSample& s, const pcl::PointCloud<pc
     row->start_x = mean.x();
     row->start_y = mean.y();
   }
-  if (const auto pinhole = FitPinhole(cloud_C)) *cameras += CamerasCsvLine(row->index, *pinhole);
+  if (const auto pinhole = s.depth.empty() ? FitPinhole(cloud_C) : std::optional<DatasetMeta::Pinhole>(given_pinhole)) {
+    *cameras += CamerasCsvLine(row->index, *pinhole);
+  }
   if (options.write_depth) {
     if (const auto depth = DepthOf(cloud_C)) {
       fs::create_directories(layout.Depth(row->index).parent_path());
@@ -279,7 +332,13 @@ sim::InvalidReason WriteObject(const ManifestSample& s, const pcl::PointCloud<pc
 // One manifest sample into the dataset: its files and its samples.csv row.
 SampleRow ImportSample(const ManifestSample& s, std::int64_t index, const FrameSpec& tracker,
                        const ImportOptions& options, const DatasetLayout& layout, std::string* cameras) {
-  const auto cloud_C = LoadCameraCloud(s.cloud);
+  DepthFrame frame;
+  if (s.depth.empty()) {
+    frame.cloud_C = LoadCameraCloud(s.cloud);
+  } else {
+    frame = LoadDepthFrame(s.depth, s.depth_scale, s.intrinsics);
+  }
+  const pcl::PointCloud<pcl::PointXYZ>& cloud_C = frame.cloud_C;
   SampleRow row;
   row.index = index;
   row.object = s.object;
@@ -302,7 +361,7 @@ SampleRow ImportSample(const ManifestSample& s, std::int64_t index, const FrameS
     row.push_dz = net.normalized().z();
     line.direction_W = net.normalized();
   }
-  if (reason == sim::InvalidReason::kNone) reason = WriteObject(s, cloud_C, X_WC, line, options, layout, &row, cameras);
+  if (reason == sim::InvalidReason::kNone) reason = WriteObject(s, cloud_C, frame.pinhole, X_WC, line, options, layout, &row, cameras);
   if (reason == sim::InvalidReason::kNone) {
     row.status = sim::SampleStatus::kValid;
     row.label = s.label;

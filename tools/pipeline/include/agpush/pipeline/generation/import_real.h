@@ -21,7 +21,21 @@
 ///     pose: upright                     # optional
 ///     push_category: centre             # optional
 ///     camera: ...                       # optional: this sample's own camera (same forms)
+///   - depth: frame.png                  # instead of cloud: a 16-bit depth PNG (TUM, BOP, Azure
+///     depth_scale: 0.001                #   Kinect, RealSense tools); metres per unit (0.001 = mm,
+///                                       #   the default; 0.0002 = TUM's 5000 per metre)
+///     intrinsics: {fx: 570.3, fy: 570.3, cx: 319.5, cy: 239.5,
+///                  distortion: [k1, k2, p1, p2, k3]}   # distortion optional (OpenCV's five) ...
+///     # intrinsics: camera_info.yaml    # ... or a ROS camera_info or OpenCV calibration YAML
+///     trajectory: push2.csv
+///     label: topple
+///     object: milk
 /// ```
+/// A depth image is undistorted (nearest neighbour) and back-projected by the
+/// code that makes simulated clouds (depth_frame.h) into an organised camera-
+/// frame cloud, then handled as a PCD would be; depth/ keeps the undistorted
+/// image in millimetres (finer units are rounded there; the cloud comes from
+/// the original values) and cameras.csv its pinhole.
 /// The minimum a real dataset needs: per push, one camera-frame cloud that
 /// shows the object before the push (and the table, unless the camera pose
 /// is given), a fingertip trajectory through the contact in a frame agpush
