@@ -141,4 +141,13 @@ py::array_t<double> ToArray(const Eigen::MatrixXd& m) {
   return a;
 }
 
+Eigen::MatrixXf MatrixFrom(const FloatArray& a, const std::string& what) {
+  if (a.ndim() != 2) throw std::invalid_argument(what + " must be 2-D, got " + std::to_string(a.ndim()) + "-D");
+  const auto v = a.unchecked<2>();
+  Eigen::MatrixXf M(v.shape(0), v.shape(1));
+  for (py::ssize_t i = 0; i < v.shape(0); ++i)
+    for (py::ssize_t j = 0; j < v.shape(1); ++j) M(i, j) = v(i, j);
+  return M;
+}
+
 }  // namespace agpush::python

@@ -57,6 +57,10 @@ py::array_t<double> PosesArray(const std::vector<sim::PoseSample>& poses);
 /// A length-n vector of doubles from any sequence or array.
 Eigen::VectorXd VectorFrom(const DoubleArray& a, int n, const std::string& what);
 
+/// A 2-D array as an Eigen matrix (the forest's input); std::invalid_argument
+/// "<what> must be 2-D, got 1-D" otherwise.
+Eigen::MatrixXf MatrixFrom(const FloatArray& a, const std::string& what);
+
 /// A copy into a new numpy array.
 py::array_t<double> ToArray(const Eigen::VectorXd& v);
 py::array_t<float> ToArray(const Eigen::VectorXf& v);

@@ -16,15 +16,6 @@ namespace {
 
 using Forest = std::shared_ptr<learning::TrainedForest>;
 
-Eigen::MatrixXf MatrixFrom(const FloatArray& X) {
-  if (X.ndim() != 2) throw std::invalid_argument("X must be 2-D, got " + std::to_string(X.ndim()) + "-D");
-  const auto a = X.unchecked<2>();
-  Eigen::MatrixXf M(a.shape(0), a.shape(1));
-  for (py::ssize_t i = 0; i < a.shape(0); ++i)
-    for (py::ssize_t j = 0; j < a.shape(1); ++j) M(i, j) = a(i, j);
-  return M;
-}
-
 learning::ForestOptions OptionsFrom(int trees, int max_depth, int min_samples_per_node, int mtry, int threads,
                                     bool importance) {
   learning::ForestOptions o;
@@ -39,7 +30,7 @@ learning::ForestOptions OptionsFrom(int trees, int max_depth, int min_samples_pe
 
 Forest TrainClassifier(const FloatArray& X, const std::vector<int>& y, int n_classes, int trees, int max_depth,
                        int min_samples_per_node, int mtry, int threads, std::uint64_t seed, bool importance) {
-  const Eigen::MatrixXf M = MatrixFrom(X);
+  const Eigen::MatrixXf M = MatrixFrom(X, "X");
   const auto options = OptionsFrom(trees, max_depth, min_samples_per_node, mtry, threads, importance);
   py::gil_scoped_release release;
   return std::make_shared<learning::TrainedForest>(learning::TrainForest(M, y, n_classes, options, seed));
@@ -47,7 +38,7 @@ Forest TrainClassifier(const FloatArray& X, const std::vector<int>& y, int n_cla
 
 Forest TrainRegressor(const FloatArray& X, const DoubleArray& y, int trees, int max_depth, int min_samples_per_node,
                       int mtry, int threads, std::uint64_t seed, bool importance) {
-  const Eigen::MatrixXf M = MatrixFrom(X);
+  const Eigen::MatrixXf M = MatrixFrom(X, "X");
   const Eigen::VectorXd v = VectorFrom(y, static_cast<int>(M.rows()), "y");
   const auto options = OptionsFrom(trees, max_depth, min_samples_per_node, mtry, threads, importance);
   py::gil_scoped_release release;
@@ -63,7 +54,7 @@ void BindForest(py::module_& m) {
       .def(
           "predict_proba",
           [](const learning::TrainedForest& f, const FloatArray& X) {
-            const Eigen::MatrixXf M = MatrixFrom(X);
+            const Eigen::MatrixXf M = MatrixFrom(X, "X");
             Eigen::MatrixXd P;
             {
               py::gil_scoped_release release;
@@ -75,7 +66,7 @@ void BindForest(py::module_& m) {
       .def(
           "predict_value",
           [](const learning::TrainedForest& f, const FloatArray& X) {
-            const Eigen::MatrixXf M = MatrixFrom(X);
+            const Eigen::MatrixXf M = MatrixFrom(X, "X");
             Eigen::VectorXd v;
             {
               py::gil_scoped_release release;

@@ -151,10 +151,7 @@ void BindModel(py::module_& m) {
           "_rows_proba",
           [](const PyModel& s, const FloatArray& X) {
             pipeline::CheckClassificationModel(s.model, s.source);
-            if (X.ndim() != 2) throw std::invalid_argument("X must be 2-D");
-            Eigen::MatrixXf M(X.shape(0), X.shape(1));
-            for (py::ssize_t i = 0; i < X.shape(0); ++i)
-              for (py::ssize_t j = 0; j < X.shape(1); ++j) M(i, j) = X.at(i, j);
+            const Eigen::MatrixXf M = MatrixFrom(X, "X");
             py::gil_scoped_release release;
             return Eigen::MatrixXd(s.model.forest.PredictProba(M));
           },
@@ -162,10 +159,7 @@ void BindModel(py::module_& m) {
       .def(
           "_rows_value",
           [](const PyModel& s, const FloatArray& X) {
-            if (X.ndim() != 2) throw std::invalid_argument("X must be 2-D");
-            Eigen::MatrixXf M(X.shape(0), X.shape(1));
-            for (py::ssize_t i = 0; i < X.shape(0); ++i)
-              for (py::ssize_t j = 0; j < X.shape(1); ++j) M(i, j) = X.at(i, j);
+            const Eigen::MatrixXf M = MatrixFrom(X, "X");
             py::gil_scoped_release release;
             return Eigen::VectorXd(s.model.forest.PredictValue(M));
           },
