@@ -206,36 +206,191 @@ void WriteDepth(const std::string& path, const py::array_t<std::uint16_t, py::ar
 }  // namespace
 
 void BindDataset(py::module_& m) {
-  py::class_<PyDataset>(m, "Dataset", "An agpush dataset folder (generate, merge or import-real).")
-      .def(py::init<const std::string&>(), py::arg("path"))
-      .def_property_readonly("path", &PyDataset::path)
-      .def_property_readonly("classes", &PyDataset::Classes, "the labels its valid samples hold")
-      .def("__len__", &PyDataset::size)
-      .def("ids", &PyDataset::Ids, py::arg("valid_only") = false, "sample ids (int64), in samples.csv order")
-      .def("samples", &PyDataset::Samples, "samples.csv as {column: numpy array}")
-      .def("cloud", &PyDataset::Cloud, py::arg("id"), "(points (N, 3) float32, viewpoint 7-vector)")
-      .def("trajectory", &PyDataset::Trajectory, py::arg("id"), "(M, 4) t, x, y, z")
-      .def("poses", &PyDataset::Poses, py::arg("id"), "(M, 8) t, x, y, z, qw, qx, qy, qz")
-      .def("depth", &PyDataset::Depth, py::arg("id"), "(H, W) uint16 millimetres, 0 = invalid")
+  // The per-sample readers' docstrings: one id, the same errors.
+  const auto with_id = [](const char* summary, const char* returns, const char* more_value_errors = "") {
+    return std::string(summary) +
+           "\n\n"
+           "Parameters\n"
+           "----------\n"
+           "id : int or str\n"
+           "    The sample's id, or its 8-digit file-name id (\"00000012\").\n\n"
+           "Returns\n"
+           "-------\n" +
+           returns +
+           "\n\n"
+           "Raises\n"
+           "------\n"
+           "ValueError\n"
+           "    An id that is not a sample of samples.csv" +
+           more_value_errors +
+           ".\n"
+           "OSError\n"
+           "    The sample's file is missing or unreadable.";
+  };
+  const std::string cloud_doc =
+      with_id("The sample's segmented object cloud, as read_cloud gives it.",
+              "points : (N, 3) numpy.ndarray of float32\n"
+              "    The points in the table frame [m].\n"
+              "viewpoint : (7,) numpy.ndarray of float64\n"
+              "    The PCD VIEWPOINT x y z qw qx qy qz (the camera pose).");
+  const std::string trajectory_doc =
+      with_id("The sample's fingertip trajectory.",
+              "(M, 4) numpy.ndarray of float64\n"
+              "    t [s], x, y, z [m] in the table frame.");
+  const std::string poses_doc =
+      with_id("The sample's object poses.",
+              "(M, 8) numpy.ndarray of float64\n"
+              "    t [s], x, y, z [m] (the centre of mass in the table frame), qw, qx, qy, qz.");
+  const std::string depth_doc =
+      with_id("The sample's depth image.",
+              "(H, W) numpy.ndarray of uint16\n"
+              "    Depth in millimetres, 0 = no measurement.",
+              ", or a PNG that is not 16-bit single-channel");
+  py::class_<PyDataset>(m, "Dataset",
+                        "An agpush dataset folder (from generate, merge or import-real), in either layout\n"
+                        "(per-sample files or tar packs, read in place).")
+      .def(py::init<const std::string&>(), py::arg("path"),
+           "Reads a dataset's samples.csv and checks that every valid sample has its files.\n\n"
+           "Parameters\n"
+           "----------\n"
+           "path : str\n"
+           "    The dataset folder.\n\n"
+           "Raises\n"
+           "------\n"
+           "OSError\n"
+           "    No such folder, no samples.csv, or a valid sample's cloud or trajectory is missing.\n"
+           "ValueError\n"
+           "    A malformed samples.csv or dataset.yaml.")
+      .def_property_readonly("path", &PyDataset::path, "str: the dataset folder.")
+      .def_property_readonly("classes", &PyDataset::Classes,
+                             "list of str: the labels its valid samples hold, in agpush's class order.")
+      .def("__len__", &PyDataset::size, "The number of samples (rows of samples.csv), valid or not.")
+      .def("ids", &PyDataset::Ids, py::arg("valid_only") = false,
+           "The sample ids, in samples.csv order.\n\n"
+           "Parameters\n"
+           "----------\n"
+           "valid_only : bool, default False\n"
+           "    Only the valid samples' ids.\n\n"
+           "Returns\n"
+           "-------\n"
+           "(n,) numpy.ndarray of int64")
+      .def("samples", &PyDataset::Samples,
+           "samples.csv, one numpy array per column, a row per sample.\n\n"
+           "Returns\n"
+           "-------\n"
+           "dict of str to numpy.ndarray\n"
+           "    id, points, distractors (int64); seed (uint64); object, pose, push_category, label,\n"
+           "    status, reason (str, \"\" where empty); start_x, start_y, start_yaw_deg, scale, mass,\n"
+           "    friction, contact_true_x/y/z, push_dx/dy/dz, disp_x/y/z, yaw_change_deg, tilt_deg,\n"
+           "    travel_m (float64; metres and degrees as named).")
+      .def("cloud", &PyDataset::Cloud, py::arg("id"), cloud_doc.c_str())
+      .def("trajectory", &PyDataset::Trajectory, py::arg("id"), trajectory_doc.c_str())
+      .def("poses", &PyDataset::Poses, py::arg("id"), poses_doc.c_str())
+      .def("depth", &PyDataset::Depth, py::arg("id"), depth_doc.c_str())
       .def("features", &PyDataset::Features, py::arg("name"),
-           "(X float32 (n, dims), y labels, ids int64) of the valid samples the descriptor describes, in\n"
-           "id order: read from the matrices generate --features stored, or computed when there are none");
+           "One descriptor's rows of the valid samples it describes, in id order.\n\n"
+           "Read from the matrices generate --features stored, or computed (on every core) when the\n"
+           "dataset stores none for it. Samples whose push cannot be described are left out.\n\n"
+           "Parameters\n"
+           "----------\n"
+           "name : str\n"
+           "    One descriptor name (see descriptor_names).\n\n"
+           "Returns\n"
+           "-------\n"
+           "X : (n, dims) numpy.ndarray of float32\n"
+           "    A row per sample.\n"
+           "y : (n,) numpy.ndarray of str\n"
+           "    Their labels.\n"
+           "ids : (n,) numpy.ndarray of int64\n"
+           "    Their sample ids.\n\n"
+           "Raises\n"
+           "------\n"
+           "ValueError\n"
+           "    An unknown descriptor name.\n"
+           "OSError\n"
+           "    A sample's or the stored features' file is missing, unreadable or inconsistent.");
   m.def("write_cloud", &WriteCloud, py::arg("path"), py::arg("points"), py::arg("viewpoint"),
-        "A cloud as generate writes it: binary_compressed PCD, VIEWPOINT = viewpoint, atomically.");
+        "Writes a cloud as generate does: binary_compressed PCD with VIEWPOINT = viewpoint, atomically.\n\n"
+        "Parameters\n"
+        "----------\n"
+        "path : str\n"
+        "    The PCD file to write (its folder must exist).\n"
+        "points : (N, 3) array\n"
+        "    The points in the table frame [m] (stored as float32).\n"
+        "viewpoint : sequence of 7 floats\n"
+        "    The PCD VIEWPOINT x y z qw qx qy qz (the camera pose).\n\n"
+        "Returns\n"
+        "-------\n"
+        "None\n\n"
+        "Raises\n"
+        "------\n"
+        "ValueError\n"
+        "    A wrong shape, a non-finite value or a bad viewpoint.\n"
+        "OSError\n"
+        "    The file cannot be written (an existing file is left untouched).");
   m.def("write_depth_png", &WriteDepth, py::arg("path"), py::arg("depth"), py::arg("level") = 1,
-        "A uint16 millimetre image as generate writes it (its PNG encoder at libdeflate `level`).");
+        "Writes a depth image as generate does: a 16-bit grey PNG, atomically.\n\n"
+        "Parameters\n"
+        "----------\n"
+        "path : str\n"
+        "    The PNG file to write.\n"
+        "depth : (H, W) array of uint16\n"
+        "    Depth in millimetres, 0 = no measurement.\n"
+        "level : int, default 1\n"
+        "    The PNG encoder's libdeflate compression level, 0..9.\n\n"
+        "Returns\n"
+        "-------\n"
+        "None\n\n"
+        "Raises\n"
+        "------\n"
+        "ValueError\n"
+        "    depth is not 2-D, or level is outside 0..9.\n"
+        "OSError\n"
+        "    The file cannot be written.");
   m.def(
       "write_trajectory",
       [](const std::string& path, const DoubleArray& a) {
         base::WriteFileAtomically(path, features::FormatTrajectoryCsv(TrajectoryFromArray(a, "trajectory")));
       },
-      py::arg("path"), py::arg("trajectory"), "An (M, 4) trajectory as generate's t,x,y,z CSV.");
+      py::arg("path"), py::arg("trajectory"),
+      "Writes a fingertip trajectory as generate's t,x,y,z CSV, atomically.\n\n"
+      "Parameters\n"
+      "----------\n"
+      "path : str\n"
+      "    The CSV file to write.\n"
+      "trajectory : (M, 4) array\n"
+      "    t [s], x, y, z [m]; M >= 2, finite, times never going back.\n\n"
+      "Returns\n"
+      "-------\n"
+      "None\n\n"
+      "Raises\n"
+      "------\n"
+      "ValueError\n"
+      "    A wrong shape or an invalid trajectory.\n"
+      "OSError\n"
+      "    The file cannot be written.");
   m.def(
       "write_poses",
       [](const std::string& path, const DoubleArray& a) {
         base::WriteFileAtomically(path, pipeline::FormatPosesCsv(PosesFromArray(a, "poses")));
       },
-      py::arg("path"), py::arg("poses"), "(M, 8) object poses as generate's poses CSV.");
+      py::arg("path"), py::arg("poses"),
+      "Writes object poses as generate's poses CSV, atomically.\n\n"
+      "Parameters\n"
+      "----------\n"
+      "path : str\n"
+      "    The CSV file to write.\n"
+      "poses : (M, 8) array\n"
+      "    t [s], x, y, z [m], qw, qx, qy, qz.\n\n"
+      "Returns\n"
+      "-------\n"
+      "None\n\n"
+      "Raises\n"
+      "------\n"
+      "ValueError\n"
+      "    A wrong shape.\n"
+      "OSError\n"
+      "    The file cannot be written.");
 }
 
 }  // namespace agpush::python

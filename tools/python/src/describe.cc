@@ -78,23 +78,85 @@ void BindDescribe(py::module_& m) {
   m.def("describe", &Describe, py::arg("points"), py::arg("viewpoint"), py::arg("contact") = py::none(),
         py::arg("trajectory") = py::none(), py::arg("push") = py::none(),
         py::arg("descriptors") = std::vector<std::string>{"agosf-3"},
-        "The descriptors of one segmented object cloud (table frame) and push, as `agpush describe`.\n\n"
-        "points: (N, 3) array; viewpoint: the PCD VIEWPOINT x y z qw qx qy qz (camera pose in the\n"
-        "table frame); trajectory: (M, 4) t, x, y, z with an optional contact (x, y, z), or push:\n"
-        "(x, y, z, dx, dy). Returns {name: float32 array}.");
+        "The descriptors of one segmented object cloud and push, as `agpush describe`.\n\n"
+        "Give exactly one of `trajectory` (a recorded push) and `push` (a planned one).\n\n"
+        "Parameters\n"
+        "----------\n"
+        "points : (N, 3) array\n"
+        "    The object's points in the table frame [m] (float64 goes through float32, as in a PCD file).\n"
+        "viewpoint : sequence of 7 floats\n"
+        "    The PCD VIEWPOINT x y z qw qx qy qz: the camera pose in the table frame (unit quaternion).\n"
+        "contact : sequence of 3 floats, optional\n"
+        "    An explicit contact point (x, y, z) [m] within 2 cm of the cloud; only with `trajectory`.\n"
+        "    By default the cloud point nearest the first trajectory sample within 1.5 cm of the cloud.\n"
+        "trajectory : (M, 4) array, optional\n"
+        "    The fingertip's t [s], x, y, z [m] in the table frame; M >= 2, times never going back.\n"
+        "push : sequence of 5 floats, optional\n"
+        "    A planned push (x, y, z, dx, dy), as `agpush predict --push`: the contact [m], snapped to\n"
+        "    the nearest cloud point (at most 2 cm away), and the horizontal push direction.\n"
+        "descriptors : list of str, default [\"agosf-3\"]\n"
+        "    Descriptor names (see descriptor_names; \"paper\" expands to Table II's rows).\n\n"
+        "Returns\n"
+        "-------\n"
+        "dict of str to numpy.ndarray\n"
+        "    One 1-D float32 array per descriptor, keyed by its canonical name, its values in\n"
+        "    feature_names order.\n\n"
+        "Raises\n"
+        "------\n"
+        "ValueError\n"
+        "    Not exactly one of trajectory and push, contact without a trajectory, a wrong shape, a\n"
+        "    non-finite value, an empty or unknown descriptor list, or a push that cannot be described\n"
+        "    (the trajectory never reaches the cloud, the contact is too far from it, ...).\n"
+        "TypeError\n"
+        "    A complex array.");
   m.def("descriptor_names", &DescriptorNames,
-        "Every descriptor name describe takes (octree families at 1..8 levels); any but 'action'\n"
-        "also takes a '+action' suffix.");
+        "Every descriptor name describe takes.\n\n"
+        "The octree families are listed at 1..8 levels; any name but 'action' also takes a\n"
+        "'+action' suffix.\n\n"
+        "Returns\n"
+        "-------\n"
+        "list of str\n"
+        "    The names, in the registry's order.");
   m.def(
       "feature_names", [](const std::string& name) { return features::FeatureNames(features::ParseDescriptorName(name)); },
-      py::arg("name"), "One name per value of the descriptor.");
+      py::arg("name"),
+      "One name per value of a descriptor.\n\n"
+      "Parameters\n"
+      "----------\n"
+      "name : str\n"
+      "    One descriptor name (see descriptor_names).\n\n"
+      "Returns\n"
+      "-------\n"
+      "list of str\n"
+      "    A name per value, in the order describe returns the values.\n\n"
+      "Raises\n"
+      "------\n"
+      "ValueError\n"
+      "    An unknown descriptor name.");
   m.def(
       "read_cloud",
       [](const std::string& path) {
         const features::ObjectCloud cloud = features::LoadObjectCloud(path);
         return py::make_tuple(PointsArray(*cloud.points), ViewpointArray(*cloud.points));
       },
-      py::arg("path"), "A PCD file as (points (N, 3) float32, viewpoint 7-vector).");
+      py::arg("path"),
+      "A PCD file's points and viewpoint, as describe takes them.\n\n"
+      "Parameters\n"
+      "----------\n"
+      "path : str\n"
+      "    A PCD file (any point type with x, y, z fields).\n\n"
+      "Returns\n"
+      "-------\n"
+      "points : (N, 3) numpy.ndarray of float32\n"
+      "    The points [m].\n"
+      "viewpoint : (7,) numpy.ndarray of float64\n"
+      "    Its VIEWPOINT x y z qw qx qy qz (the camera pose), float values as the file holds them.\n\n"
+      "Raises\n"
+      "------\n"
+      "OSError\n"
+      "    The file is missing or unreadable.\n"
+      "ValueError\n"
+      "    The cloud is not a valid object cloud (non-finite points, a bad viewpoint, ...).");
   m.def("_describe_seconds_in_cpp", &DescribeSecondsInCpp, py::arg("points"), py::arg("viewpoint"),
         py::arg("trajectory"), py::arg("name"), py::arg("repeats"));
 }

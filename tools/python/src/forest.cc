@@ -48,7 +48,9 @@ Forest TrainRegressor(const FloatArray& X, const DoubleArray& y, int trees, int 
 }  // namespace
 
 void BindForest(py::module_& m) {
-  py::class_<learning::TrainedForest, Forest>(m, "Forest", "A trained agpush forest (use agpush.RandomForestClassifier).")
+  py::class_<learning::TrainedForest, Forest>(m, "Forest",
+      "A trained agpush forest on plain matrices: the engine under agpush.RandomForestClassifier and\n"
+      "RandomForestRegressor, which check the arguments scikit-learn's way; use those instead.")
       .def_property_readonly("n_features", &learning::TrainedForest::n_features)
       .def_property_readonly("n_classes", &learning::TrainedForest::n_classes)
       .def(

@@ -129,15 +129,35 @@ void BindModel(py::module_& m) {
   const char* push_doc =
       "points (N, 3) and viewpoint (x y z qw qx qy qz) as for describe; push (x, y, z, dx, dy) or\n"
       "trajectory (M, 4) with an optional contact.";
-  py::class_<PyModel>(m, "Model", "A random forest from agpush train, with what it was trained on.")
+  py::class_<PyModel>(m, "Model",
+                      "A random forest from agpush train, with what it was trained on (its model file's header).\n\n"
+                      "Made by train or load_model; predict, predict_proba and plan apply it.")
       .def("save", [](const PyModel& self, const std::string& path) { pipeline::SaveModel(path, self.model); },
-           py::arg("path"), "Writes the model file (atomically), as agpush train does.")
-      .def_property_readonly("descriptor", [](const PyModel& s) { return s.model.header.descriptor; })
-      .def_property_readonly("target", [](const PyModel& s) { return s.model.header.target; })
-      .def_property_readonly("classes", [](const PyModel& s) { return s.model.header.classes; })
-      .def_property_readonly("feature_names", [](const PyModel& s) { return s.model.header.features; })
-      .def_property_readonly("samples", [](const PyModel& s) { return s.model.header.samples; })
-      .def_property_readonly("objects", [](const PyModel& s) { return s.model.header.objects; })
+           py::arg("path"),
+           "Writes the model file (atomically), as agpush train does.\n\n"
+           "Parameters\n"
+           "----------\n"
+           "path : str\n"
+           "    The model file to write (e.g. agosf-3.agmodel); its folder must exist.\n\n"
+           "Returns\n"
+           "-------\n"
+           "None\n\n"
+           "Raises\n"
+           "------\n"
+           "OSError\n"
+           "    The file cannot be written.")
+      .def_property_readonly("descriptor", [](const PyModel& s) { return s.model.header.descriptor; },
+                             "str: the descriptor it was trained on (canonical name).")
+      .def_property_readonly("target", [](const PyModel& s) { return s.model.header.target; },
+                             "str: \"label\" (classification) or the regression target, e.g. \"forward_m\".")
+      .def_property_readonly("classes", [](const PyModel& s) { return s.model.header.classes; },
+                             "list of str: the class names, in predict_proba's order; empty for regression.")
+      .def_property_readonly("feature_names", [](const PyModel& s) { return s.model.header.features; },
+                             "list of str: one name per feature (column), as feature_names(descriptor).")
+      .def_property_readonly("samples", [](const PyModel& s) { return s.model.header.samples; },
+                             "int: the number of training rows.")
+      .def_property_readonly("objects", [](const PyModel& s) { return s.model.header.objects; },
+                             "list of str: the catalogue objects trained on, sorted (empty from a version-1 file).")
       .def_property_readonly(
           "feature_importances_",
           [](const PyModel& s) {
@@ -146,7 +166,9 @@ void BindModel(py::module_& m) {
             }
             return ToArray(s.model.forest.VariableImportance(learning::ImportanceKind::kImpurity));
           },
-          "Impurity importance per feature (normalised to sum 1, as scikit-learn's), in feature_names order.")
+          "(n_features,) float32 array: impurity importance per feature (normalised to sum 1, as\n"
+          "scikit-learn's), in feature_names order; AttributeError unless trained with\n"
+          "compute_importance=True.")
       .def(
           "_rows_proba",
           [](const PyModel& s, const FloatArray& X) {
@@ -171,15 +193,81 @@ void BindModel(py::module_& m) {
            py::arg("trajectory") = py::none(), py::arg("contact") = py::none(),
            (std::string("Vote fractions per class, in Model.classes order. ") + push_doc).c_str())
       .def("plan", &Plan, py::arg("points"), py::arg("viewpoint"), py::arg("goal"), py::arg("candidates") = py::int_(200),
-           "The candidate pushes ranked by the goal's probability, as agpush plan: a structured array\n"
-           "(rank, index, contact, direction, angle_deg, height, lateral, predicted, p_goal, probabilities).");
+           "The candidate pushes of a cloud ranked by the goal's probability, as `agpush plan`.\n\n"
+           "Candidates: 5 directions within +-45 degrees of +y, offsets across the object's silhouette\n"
+           "and 4 contact heights; a line that meets no cloud point is dropped.\n\n"
+           "Parameters\n"
+           "----------\n"
+           "points : (N, 3) array\n"
+           "    The object's points in the table frame [m], as for describe.\n"
+           "viewpoint : sequence of 7 floats\n"
+           "    The PCD VIEWPOINT x y z qw qx qy qz (the camera pose), as for describe.\n"
+           "goal : str\n"
+           "    The outcome wanted: one of Model.classes.\n"
+           "candidates : int, default 200\n"
+           "    About how many candidate pushes to generate and score, 1..100000.\n\n"
+           "Returns\n"
+           "-------\n"
+           "numpy.ndarray\n"
+           "    A structured array, one row per candidate, best first (ties by index): rank (int64,\n"
+           "    from 1), index (int64, generation order), contact (3 float64: the contact point [m]),\n"
+           "    direction (2 float64: the unit push direction in x, y), angle_deg (float64, from +y,\n"
+           "    counter-clockwise seen from above), height (float64, above the table [m]), lateral\n"
+           "    (float64, the line's offset across the push [m]), predicted (str, the predicted class),\n"
+           "    p_goal (float64) and probabilities (float64 per class, in Model.classes order).\n\n"
+           "Raises\n"
+           "------\n"
+           "ValueError\n"
+           "    A regression model, a goal that is not one of its classes, candidates outside\n"
+           "    1..100000, a model whose descriptor fingerprint is not this build's, a bad cloud, or a\n"
+           "    cloud no candidate push meets.\n"
+           "TypeError\n"
+           "    A candidates that is not an integer.");
   m.def("train", &Train, py::arg("dataset"), py::arg("descriptor"), py::arg("target") = "label",
-        "One descriptor's forest on every valid sample of a dataset, as agpush train. Options: trees,\n"
-        "max_depth, min_samples_per_node, mtry, compute_importance, threads, backend, seed,\n"
-        "exclude_objects, cache (a feature cache folder; default none).");
+        "One descriptor's forest on every valid, describable sample of a dataset, as `agpush train`.\n\n"
+        "Parameters\n"
+        "----------\n"
+        "dataset : str\n"
+        "    The dataset folder.\n"
+        "descriptor : str\n"
+        "    One descriptor name (see descriptor_names).\n"
+        "target : str, default \"label\"\n"
+        "    \"label\" to classify, or a regression target: forward_m, lateral_m, yaw_change_deg,\n"
+        "    tilt_deg or travel_m.\n"
+        "**options\n"
+        "    trees (int, default 500), max_depth (int, default 0: unlimited), min_samples_per_node\n"
+        "    (int, default 1), mtry (int, features per split; default 0: floor(sqrt(dims))),\n"
+        "    compute_importance (bool, default False), threads (int, default 0: every core),\n"
+        "    backend (str, \"agpush\" or \"opencv-rtrees\"; default \"agpush\"), seed (int, default 1),\n"
+        "    exclude_objects (list of str: objects whose samples are left out), cache (str, a\n"
+        "    feature cache folder; default None: no cache).\n\n"
+        "Returns\n"
+        "-------\n"
+        "Model\n"
+        "    The trained model; Model.save writes the file agpush train would.\n\n"
+        "Raises\n"
+        "------\n"
+        "ValueError\n"
+        "    An unknown option, descriptor or target, an option out of range, a dataset with one\n"
+        "    class only, or an empty regression target.\n"
+        "TypeError\n"
+        "    An option of the wrong type.\n"
+        "OSError\n"
+        "    A missing or unreadable dataset.");
   m.def(
       "load_model", [](const std::string& path) { return PyModel{pipeline::LoadModel(path), path}; }, py::arg("path"),
-      "A model file from agpush train or Model.save.");
+      "Reads a model file from agpush train or Model.save.\n\n"
+      "Parameters\n"
+      "----------\n"
+      "path : str\n"
+      "    The model file.\n\n"
+      "Returns\n"
+      "-------\n"
+      "Model\n\n"
+      "Raises\n"
+      "------\n"
+      "OSError\n"
+      "    The file is missing, unreadable, not a model file, or corrupt.");
 }
 
 }  // namespace agpush::python

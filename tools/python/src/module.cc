@@ -33,7 +33,11 @@ PYBIND11_MODULE(_core, m) {
   pybind11::register_exception_translator(&TranslateErrors);
   m.attr("__version__") = agpush::pipeline::AgpushVersion();
   m.def("assets_dir", &agpush::pipeline::AssetsDir,
-        "The assets folder (catalogues, meshes) a scenario without `catalogue:` uses.");
+        "The assets folder (catalogues, meshes) a scenario without `catalogue:` uses.\n\n"
+        "Returns\n"
+        "-------\n"
+        "str\n"
+        "    The folder's path: the installed package's own copy, or the source tree's.");
   m.def("_set_assets_dir", &agpush::pipeline::SetAssetsDir, pybind11::arg("path"));
   agpush::python::BindDescribe(m);
   agpush::python::BindDataset(m);

@@ -85,26 +85,83 @@ class Simulator {
 void BindSimulate(py::module_& m) {
   // Before any OSMesa context exists, once per process (Mesa reads it once).
   pipeline::ConfigureRasterizerOnce();
-  const char* sample_doc =
-      "A dict: id, status, reason, label, row (its samples.csv line), motion, cloud ((points, viewpoint)\n"
-      "or None), depth ((H, W) uint16 millimetres or None), trajectory (M, 4) and poses (M, 8).\n"
-      "Written with write_cloud, write_depth_png, write_trajectory and write_poses they are the\n"
-      "bytes agpush generate writes for the sample.";
-  py::class_<Simulator>(m, "Simulator", "A scenario loaded once (meshes, catalogue) to simulate many samples.")
+  const std::string sample_returns =
+      "Returns\n"
+      "-------\n"
+      "dict\n"
+      "    id (int); status, reason (\"\" when valid) and label (str); row (str, its samples.csv line);\n"
+      "    motion (dict: displacement (dx, dy, dz) [m], yaw_change_deg, tilt_deg, travel_m);\n"
+      "    cloud ((points (N, 3) float32, viewpoint (7,) float64), or None when nothing was\n"
+      "    segmented); depth ((H, W) uint16 millimetres, 0 = no measurement, or None);\n"
+      "    trajectory ((M, 4) float64 fingertip t [s], x, y, z [m] at 60 Hz) and poses ((M, 8)\n"
+      "    float64 object poses t, x, y, z, qw, qx, qy, qz). Written with write_cloud,\n"
+      "    write_depth_png, write_trajectory and write_poses they are the bytes agpush generate\n"
+      "    writes for the sample.\n\n";
+  const std::string index_parameter =
+      "index : int\n"
+      "    The sample's id: 0 <= index < the scenario's count (any index >= 0 for a mixture).\n";
+  const std::string seed_errors =
+      "Raises\n"
+      "------\n"
+      "ValueError\n"
+      "    A malformed scenario (naming file, line and key), an index outside the scenario, or a\n"
+      "    seed outside 0..2**64-1.\n"
+      "TypeError\n"
+      "    A seed that is not an integer.\n"
+      "OSError\n"
+      "    The scenario or its catalogue cannot be read.";
+  const std::string simulate_doc =
+      "Simulates, renders and segments one sample of the scenario, in memory.\n\n"
+      "Parameters\n"
+      "----------\n" +
+      index_parameter + "\n" + sample_returns +
+      "Raises\n"
+      "------\n"
+      "ValueError\n"
+      "    An index outside the scenario.";
+  const std::string function_doc =
+      "Sample `index` of a scenario file, as agpush generate makes it (a sample depends only on\n"
+      "the scenario, its seed and the index).\n\n"
+      "Parameters\n"
+      "----------\n"
+      "scenario : str\n"
+      "    The scenario YAML file.\n" +
+      index_parameter +
+      "seed : int, optional\n"
+      "    Replaces the scenario's seed.\n\n" +
+      sample_returns + seed_errors;
+  py::class_<Simulator>(m, "Simulator",
+                        "A scenario loaded once (meshes, catalogue) to simulate many samples; threads may\n"
+                        "simulate concurrently.")
       .def(py::init([](const std::string& scenario, const py::object& seed) {
              return Simulator(scenario, OptionalSeed(seed, "seed"));
            }),
-           py::arg("scenario"), py::arg("seed") = py::none())
-      .def("simulate", &Simulator::Simulate, py::arg("index"), sample_doc)
-      .def_property_readonly("count", &Simulator::count, "samples the scenario arranges (-1: a mixture, unbounded)")
-      .def_property_readonly("seed", &Simulator::seed);
+           py::arg("scenario"), py::arg("seed") = py::none(),
+           "Loads a scenario file and its catalogue.\n\n"
+           "Parameters\n"
+           "----------\n"
+           "scenario : str\n"
+           "    The scenario YAML file.\n"
+           "seed : int, optional\n"
+           "    Replaces the scenario's seed.\n\n"
+           "Raises\n"
+           "------\n"
+           "ValueError\n"
+           "    A malformed scenario (naming file, line and key), or a seed outside 0..2**64-1.\n"
+           "TypeError\n"
+           "    A seed that is not an integer.\n"
+           "OSError\n"
+           "    The scenario or its catalogue cannot be read.")
+      .def("simulate", &Simulator::Simulate, py::arg("index"), simulate_doc.c_str())
+      .def_property_readonly("count", &Simulator::count,
+                             "int: the samples the scenario arranges (-1: a mixture, unbounded).")
+      .def_property_readonly("seed", &Simulator::seed, "int: the seed it simulates with (the scenario's, or seed=).");
   m.def(
       "simulate",
       [](const std::string& scenario, std::int64_t index, const py::object& seed) {
         return Simulator(scenario, OptionalSeed(seed, "seed")).Simulate(index);
       },
-      py::arg("scenario"), py::arg("index"), py::arg("seed") = py::none(),
-      (std::string("Sample `index` of a scenario file, as agpush generate makes it. ") + sample_doc).c_str());
+      py::arg("scenario"), py::arg("index"), py::arg("seed") = py::none(), function_doc.c_str());
 }
 
 }  // namespace agpush::python
