@@ -25,7 +25,9 @@
 # python3-pandas and python3-open3d read datasets without agpush there;
 # python3-sklearn and r-cran-ranger are the forest baselines
 # (tools/bench/rf_compare.sh); slurm-wlm and munge run the one-node cluster
-# test.
+# test. The ROS bag reader of import-real (an optional CMake component: about
+# 80 packages, so not in the runtime profile) and the python3 ROS messages
+# that write its test bags.
 #
 # Idempotent: packages already present are skipped, and `apt-get update` runs
 # at most once, only when something is missing.
@@ -56,6 +58,8 @@ TEST=(
   python3-sklearn
   r-cran-ranger
   slurm-wlm munge
+  librosbag-dev libsensor-msgs-dev libgeometry-msgs-dev libtf2-dev libtf2-msgs-dev
+  python3-rosbag python3-sensor-msgs python3-geometry-msgs python3-tf2-msgs
 )
 
 case "${1:-}" in

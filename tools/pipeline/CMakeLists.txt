@@ -60,6 +60,58 @@ agpush_add_library(pipeline SOURCES
 )
 target_link_libraries(agpush_pipeline PUBLIC agpush::base agpush::features agpush::sim agpush::learning
   PRIVATE agpush::yaml agpush_opencv::calib3d agpush_opencv::imgproc agpush_opencv::core PkgConfig::URDFDOM PkgConfig::CONSOLE_BRIDGE PkgConfig::LIBARCHIVE meshoptimizer::meshoptimizer)
+# ROS 1 bags for import-real (bag_reader.h): an optional component, built
+# when Debian's ROS libraries are installed (about 80 packages, so outside
+# the runtime profile of tools/install-deps.sh; --test has them).
+option(AGPUSH_WITH_ROSBAG "Read ROS bags in import-real when the ROS libraries are found" ON)
+set(AGPUSH_ROSBAG_FOUND OFF)
+if(AGPUSH_WITH_ROSBAG)
+  # Found directly: Debian's rosbag_storage.pc requires a pluginlib.pc that
+  # no package the reader needs ships.
+  set(AGPUSH_ROS_LIBRARIES "")
+  foreach(lib rosbag_storage roslz4 roscpp_serialization rostime cpp_common tf2 console_bridge boost_filesystem)
+    find_library(AGPUSH_ROS_${lib}_LIBRARY NAMES ${lib})
+    mark_as_advanced(AGPUSH_ROS_${lib}_LIBRARY)
+    if(AGPUSH_ROS_${lib}_LIBRARY)
+      list(APPEND AGPUSH_ROS_LIBRARIES ${AGPUSH_ROS_${lib}_LIBRARY})
+    else()
+      set(AGPUSH_ROS_MISSING ON)
+    endif()
+  endforeach()
+  find_path(AGPUSH_ROS_INCLUDE_DIR NAMES rosbag/bag.h)
+  mark_as_advanced(AGPUSH_ROS_INCLUDE_DIR)
+  # rosbag/bag.h includes pluginlib, which includes class_loader, rcpputils,
+  # rcutils and ament_index_cpp: Debian installs each one level down
+  # (/usr/include/pluginlib/pluginlib/...).
+  set(AGPUSH_ROS_INCLUDE_DIRS ${AGPUSH_ROS_INCLUDE_DIR})
+  foreach(dir pluginlib class_loader rcpputils rcutils ament_index_cpp)
+    if(IS_DIRECTORY "${AGPUSH_ROS_INCLUDE_DIR}/${dir}/${dir}")
+      list(APPEND AGPUSH_ROS_INCLUDE_DIRS "${AGPUSH_ROS_INCLUDE_DIR}/${dir}")
+    else()
+      set(AGPUSH_ROS_MISSING ON)
+    endif()
+  endforeach()
+  if(NOT AGPUSH_ROS_MISSING AND AGPUSH_ROS_INCLUDE_DIR)
+    set(AGPUSH_ROSBAG_FOUND ON)
+    foreach(header sensor_msgs/Image.h sensor_msgs/PointCloud2.h geometry_msgs/PointStamped.h tf2_msgs/TFMessage.h
+                   tf2/buffer_core.h)
+      if(NOT EXISTS "${AGPUSH_ROS_INCLUDE_DIR}/${header}")
+        set(AGPUSH_ROSBAG_FOUND OFF)
+      endif()
+    endforeach()
+  endif()
+endif()
+set(AGPUSH_ROSBAG_BUILT ${AGPUSH_ROSBAG_FOUND} CACHE INTERNAL "Whether import-real reads ROS bags (for the tests)")
+if(AGPUSH_ROSBAG_FOUND)
+  message(STATUS "agpush: ROS bag import on (librosbag, sensor_msgs, geometry_msgs, tf2)")
+  target_sources(agpush_pipeline PRIVATE src/generation/bag_reader.cc)
+  target_include_directories(agpush_pipeline SYSTEM PRIVATE ${AGPUSH_ROS_INCLUDE_DIRS})
+  target_link_libraries(agpush_pipeline PRIVATE ${AGPUSH_ROS_LIBRARIES})
+else()
+  message(STATUS "agpush: ROS bag import off (install librosbag-dev libsensor-msgs-dev libgeometry-msgs-dev libtf2-dev libtf2-msgs-dev)")
+  target_sources(agpush_pipeline PRIVATE src/generation/bag_reader_unavailable.cc)
+endif()
+
 # Scenarios default to agpush's own object catalogue.
 target_compile_definitions(agpush_pipeline PRIVATE AGPUSH_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 

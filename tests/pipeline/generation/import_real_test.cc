@@ -1,5 +1,7 @@
 #include "agpush/pipeline/generation/import_real.h"
 
+#include "agpush/pipeline/generation/bag_reader.h"
+
 #include "agpush/base/files.h"
 #include "agpush/pipeline/dataset/meta.h"
 #include "agpush/pipeline/dataset/samples_csv.h"
@@ -60,6 +62,31 @@ TEST(ImportReal, RebuildsTheCommittedFixture) {
   EXPECT_EQ(rows[4].points, 13446);  // the bottle (12 464 points) with its handle (978), which floats 2.15 cm from it
   EXPECT_EQ(rows[8].object, "mug");
   EXPECT_NEAR(rows[0].push_dy, 1.0, 1e-5);  // the camera-frame push carried into the table frame
+}
+
+TEST(ImportReal, BadBagManifestsNameLineAndKey) {
+  const std::string head = "name: t\n";
+  const std::string samples = "samples:\n  - {window: [2, 3], object: o, label: topple}\n";
+  if (!BagSupportBuilt()) {
+    EXPECT_EQ(ErrorOf(head + "bag: {file: b.bag, cloud: /points, fingertip: /tip}\n" + samples),
+              std::string("m.yaml:2: bag: this agpush was built without ROS bag support; install ") +
+                  BagSupportPackages() + ", then reconfigure and rebuild");
+    return;
+  }
+  EXPECT_EQ(ErrorOf(head + "bag: {file: b.bag, fingertip: /tip}\n" + samples),
+            "m.yaml:2: bag: give either cloud (a PointCloud2 topic) or depth (an Image topic)");
+  EXPECT_EQ(ErrorOf(head + "bag: {file: b.bag, depth: /d, fingertip: /tip}\n" + samples),
+            "m.yaml:2: bag: a depth topic needs its camera_info topic");
+  EXPECT_EQ(ErrorOf(head + "bag: {file: b.bag, cloud: /points}\n" + samples),
+            "m.yaml:2: bag: give either fingertip (a PointStamped or PoseStamped topic) or fingertip_frame (a TF child "
+            "frame)");
+  EXPECT_EQ(ErrorOf(head + "bag: {file: b.bag, cloud: /points, fingertip: /tip}\ntracker: table\n" + samples),
+            "m.yaml:3: tracker does not apply to a bag: its fingertip is carried into the camera frame through TF");
+  EXPECT_EQ(ErrorOf(head + "bag: {file: b.bag, cloud: /points, fingertip: /tip}\nsamples:\n  - {window: [3, 2], object: o, "
+                    "label: topple}\n"),
+            "m.yaml:4: samples[0]: window must start before it ends");
+  EXPECT_EQ(ErrorOf(head + "bag: {file: b.bag, cloud: /points, fingertip: /tip}\n" + samples),
+            "b.bag: no such bag file");
 }
 
 TEST(ImportReal, BadManifestsNameLineAndKey) {

@@ -125,6 +125,71 @@ DepthCamera ReadCameraFile(const std::string& path) {
   }
 }
 
+namespace {
+
+void CheckSize(int width, int height, const DepthCamera& camera, const std::string& what) {
+  if ((camera.width && camera.width != width) || (camera.height && camera.height != height)) {
+    throw std::invalid_argument(what + ": the image is " + std::to_string(width) + "x" + std::to_string(height) +
+                                ", its intrinsics are for " + std::to_string(camera.width) + "x" +
+                                std::to_string(camera.height));
+  }
+}
+
+// Nearest-neighbour undistortion of a CV_16UC1 or CV_32FC1 image (no
+// depths blended across edges), then z per pixel by `z_of`.
+template <typename T, typename ZOf>
+DepthFrame Frame(cv::Mat raw, const DepthCamera& camera, ZOf z_of) {
+  cv::Mat pixels = raw;
+  if (camera.distorted()) {
+    const cv::Matx33d K(camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1);
+    cv::Mat map1, map2;
+    cv::initUndistortRectifyMap(K, cv::Mat(camera.distortion, false), cv::noArray(), K, raw.size(), CV_32FC1, map1,
+                                map2);
+    cv::remap(raw, pixels, map1, map2, cv::INTER_NEAREST, cv::BORDER_CONSTANT, 0);
+  }
+  sim::DepthImage depth;
+  depth.width = raw.cols;
+  depth.height = raw.rows;
+  depth.z.resize(static_cast<std::size_t>(raw.cols) * static_cast<std::size_t>(raw.rows));
+  for (int v = 0; v < raw.rows; ++v) {
+    for (int u = 0; u < raw.cols; ++u) depth.z[static_cast<std::size_t>(v) * raw.cols + u] = z_of(pixels.at<T>(v, u));
+  }
+  sim::CameraIntrinsics intrinsics;
+  intrinsics.width = raw.cols;
+  intrinsics.height = raw.rows;
+  intrinsics.fx = camera.fx;
+  intrinsics.fy = camera.fy;
+  intrinsics.cx = camera.cx;
+  intrinsics.cy = camera.cy;
+  DepthFrame frame;
+  frame.cloud_C = sim::BackProject(depth, intrinsics, Eigen::Isometry3d::Identity());
+  frame.pinhole = {raw.cols, raw.rows, camera.fx, camera.fy, camera.cx, camera.cy};
+  return frame;
+}
+
+constexpr float kNoDepth = std::numeric_limits<float>::quiet_NaN();
+
+}  // namespace
+
+DepthFrame DepthFrameFromUnits(const std::vector<std::uint16_t>& units, int width, int height, double depth_scale,
+                               const DepthCamera& camera, const std::string& what) {
+  Positive(depth_scale, what, "depth_scale");
+  camera.Validate(what);
+  CheckSize(width, height, camera, what);
+  cv::Mat raw(height, width, CV_16UC1, const_cast<std::uint16_t*>(units.data()));
+  return Frame<std::uint16_t>(raw, camera, [&](std::uint16_t d) {
+    return d == 0 ? kNoDepth : static_cast<float>(d * depth_scale);
+  });
+}
+
+DepthFrame DepthFrameFromMetres(const std::vector<float>& metres, int width, int height, const DepthCamera& camera,
+                                const std::string& what) {
+  camera.Validate(what);
+  CheckSize(width, height, camera, what);
+  cv::Mat raw(height, width, CV_32FC1, const_cast<float*>(metres.data()));
+  return Frame<float>(raw, camera, [](float z) { return std::isfinite(z) && z > 0 ? z : kNoDepth; });
+}
+
 DepthFrame LoadDepthFrame(const std::string& png, double depth_scale, const DepthCamera& camera) {
   Positive(depth_scale, png, "depth_scale");
   camera.Validate(png);
@@ -136,42 +201,7 @@ DepthFrame LoadDepthFrame(const std::string& png, double depth_scale, const Dept
                                 std::to_string(image.bit_depth) + "-bit with " + std::to_string(image.channels) +
                                 " channel(s)");
   }
-  if ((camera.width && camera.width != image.width) || (camera.height && camera.height != image.height)) {
-    throw std::invalid_argument(png + ": the image is " + std::to_string(image.width) + "x" +
-                                std::to_string(image.height) + ", its intrinsics are for " +
-                                std::to_string(camera.width) + "x" + std::to_string(camera.height));
-  }
-  cv::Mat raw(image.height, image.width, CV_16UC1, const_cast<std::uint16_t*>(image.samples.data()));
-  cv::Mat units = raw;
-  if (camera.distorted()) {
-    const cv::Matx33d K(camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1);
-    cv::Mat map1, map2;
-    cv::initUndistortRectifyMap(K, cv::Mat(camera.distortion, false), cv::noArray(), K, raw.size(), CV_32FC1, map1,
-                                map2);
-    cv::remap(raw, units, map1, map2, cv::INTER_NEAREST, cv::BORDER_CONSTANT, 0);
-  }
-  sim::DepthImage depth;
-  depth.width = image.width;
-  depth.height = image.height;
-  depth.z.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height));
-  for (int v = 0; v < image.height; ++v) {
-    for (int u = 0; u < image.width; ++u) {
-      const std::uint16_t d = units.at<std::uint16_t>(v, u);
-      depth.z[static_cast<std::size_t>(v) * image.width + u] =
-          d == 0 ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(d * depth_scale);
-    }
-  }
-  sim::CameraIntrinsics intrinsics;
-  intrinsics.width = image.width;
-  intrinsics.height = image.height;
-  intrinsics.fx = camera.fx;
-  intrinsics.fy = camera.fy;
-  intrinsics.cx = camera.cx;
-  intrinsics.cy = camera.cy;
-  DepthFrame frame;
-  frame.cloud_C = sim::BackProject(depth, intrinsics, Eigen::Isometry3d::Identity());
-  frame.pinhole = {image.width, image.height, camera.fx, camera.fy, camera.cx, camera.cy};
-  return frame;
+  return DepthFrameFromUnits(image.samples, image.width, image.height, depth_scale, camera, png);
 }
 
 }  // namespace agpush::pipeline

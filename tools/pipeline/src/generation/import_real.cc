@@ -5,6 +5,7 @@
 #include "agpush/base/files.h"
 #include "agpush/base/numbers.h"
 #include "agpush/features/object_cloud.h"
+#include "agpush/pipeline/generation/bag_reader.h"
 #include "agpush/pipeline/generation/depth_frame.h"
 #include "agpush/features/trajectory.h"
 #include "agpush/pipeline/dataset/meta.h"
@@ -22,6 +23,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 
@@ -72,6 +74,7 @@ FrameSpec ReadTracker(const YamlReader& r, const YAML::Node& n) {
 
 struct ManifestSample {
   std::string cloud, trajectory, object, pose;
+  std::optional<std::pair<double, double>> window;  // a bag push's [start, end] stamps
   std::string depth;          // a 16-bit PNG instead of `cloud`
   double depth_scale = 0.001;
   DepthCamera intrinsics;
@@ -150,6 +153,7 @@ void WriteCloud(const fs::path& path, const pcl::PointCloud<pcl::PointXYZ>& clou
 struct Manifest {
   std::string text;  ///< the file, for dataset.yaml and its hash
   FrameSpec tracker;
+  std::optional<BagSource> bag;
   std::vector<ManifestSample> samples;
 };
 
@@ -175,6 +179,40 @@ sim::PushCategory ReadPushCategory(const YamlReader& r, const YAML::Node& n, con
                   "'");
   }
   return parsed;
+}
+
+// `bag: {file, cloud | depth + camera_info, depth_scale, fingertip |
+// fingertip_frame, camera_frame}` (bag_reader.h).
+BagSource ReadBag(const YamlReader& r, const YAML::Node& n, const fs::path& dir) {
+  if (!n.IsMap()) r.Fail(n, "bag must be a mapping {file, cloud or depth and camera_info, fingertip or fingertip_frame}");
+  r.CheckKeys(n, {"file", "cloud", "depth", "camera_info", "depth_scale", "fingertip", "fingertip_frame", "camera_frame"},
+              "bag");
+  if (!BagSupportBuilt()) {
+    r.Fail(n, std::string("bag: this agpush was built without ROS bag support; install ") + BagSupportPackages() +
+                  ", then reconfigure and rebuild");
+  }
+  BagSource b;
+  b.file = (dir / r.Scalar<std::string>(r.Required(n, "file", "bag"), "bag", "file")).lexically_normal().string();
+  auto topic = [&](const char* key) { return n[key] ? r.Scalar<std::string>(n[key], "bag", key) : std::string(); };
+  b.cloud_topic = topic("cloud");
+  b.depth_topic = topic("depth");
+  b.camera_info_topic = topic("camera_info");
+  b.fingertip_topic = topic("fingertip");
+  b.fingertip_frame = topic("fingertip_frame");
+  b.camera_frame = topic("camera_frame");
+  if (b.cloud_topic.empty() == b.depth_topic.empty()) r.Fail(n, "bag: give either cloud (a PointCloud2 topic) or depth (an Image topic)");
+  if (!b.depth_topic.empty() && b.camera_info_topic.empty()) r.Fail(n, "bag: a depth topic needs its camera_info topic");
+  if (!b.cloud_topic.empty() && (n["camera_info"] || n["depth_scale"])) {
+    r.Fail(n, "bag: camera_info and depth_scale belong to a depth topic, not a cloud");
+  }
+  if (b.fingertip_topic.empty() == b.fingertip_frame.empty()) {
+    r.Fail(n, "bag: give either fingertip (a PointStamped or PoseStamped topic) or fingertip_frame (a TF child frame)");
+  }
+  if (n["depth_scale"]) {
+    b.depth_scale = r.Scalar<double>(n["depth_scale"], "bag", "depth_scale");
+    if (!(b.depth_scale > 0)) r.Fail(n["depth_scale"], "bag: depth_scale must be > 0 (metres per unit), got " + base::FormatG9(b.depth_scale));
+  }
+  return b;
 }
 
 // `intrinsics: {fx, fy, cx, cy, distortion: [k1, k2, p1, p2, k3]}` or a
@@ -206,6 +244,23 @@ DepthCamera ReadIntrinsics(const YamlReader& r, const YAML::Node& n, const std::
     r.Fail(n, e.what());
   }
   return k;
+}
+
+// A bag manifest's push: its time window instead of cloud and trajectory.
+ManifestSample ReadBagSample(const YamlReader& r, const YAML::Node& n, const std::string& c, const FrameSpec& default_camera) {
+  r.CheckKeys(n, {"window", "segmented", "label", "object", "pose", "push_category", "camera"}, c);
+  ManifestSample s;
+  const YAML::Node w = r.Required(n, "window", c);
+  if (!w.IsSequence() || w.size() != 2) r.Fail(w, c + ": window must be [start, end], header stamps in seconds");
+  s.window = std::make_pair(r.Scalar<double>(w[0], c, "window"), r.Scalar<double>(w[1], c, "window"));
+  if (!(s.window->first < s.window->second)) r.Fail(w, c + ": window must start before it ends");
+  s.label = ReadLabel(r, n, c);
+  s.object = r.Scalar<std::string>(r.Required(n, "object", c), c, "object");
+  if (n["pose"]) s.pose = r.Scalar<std::string>(n["pose"], c, "pose");
+  if (n["push_category"]) s.push_category = ReadPushCategory(r, n["push_category"], c);
+  if (n["segmented"]) s.segmented = r.Scalar<bool>(n["segmented"], c, "segmented");
+  s.camera = n["camera"] ? ReadCamera(r, n["camera"], c) : default_camera;
+  return s;
 }
 
 ManifestSample ReadManifestSample(const YamlReader& r, const YAML::Node& n, const std::string& c, const fs::path& dir,
@@ -248,25 +303,32 @@ Manifest ReadManifest(const std::string& path) {
   m.text = base::ReadTextFile(path, "manifest");
   const YAML::Node root = yaml::ParseYaml(m.text, path);
   const YamlReader r(path);
-  r.CheckKeys(root, {"name", "description", "camera", "tracker", "samples"}, "the manifest");
+  r.CheckKeys(root, {"name", "description", "camera", "tracker", "bag", "samples"}, "the manifest");
   const std::string name = r.Scalar<std::string>(r.Required(root, "name", "the manifest"), "the manifest", "name");
   if (!base::IsPlainName(name)) r.Fail(root["name"], "name must match [A-Za-z0-9_-]+, got '" + name + "'");
   const fs::path dir = fs::absolute(path).parent_path();
   const FrameSpec default_camera = root["camera"] ? ReadCamera(r, root["camera"], "the manifest") : FrameSpec{};
   m.tracker = root["tracker"] ? ReadTracker(r, root["tracker"]) : FrameSpec{FrameSpec::kCamera, {}};
+  if (root["bag"]) {
+    m.bag = ReadBag(r, root["bag"], dir);
+    if (root["tracker"]) {
+      r.Fail(root["tracker"], "tracker does not apply to a bag: its fingertip is carried into the camera frame through TF");
+    }
+  }
   const YAML::Node list = r.Required(root, "samples", "the manifest");
   if (!list.IsSequence() || list.size() == 0) r.Fail(list, "samples must be a non-empty list");
   for (std::size_t i = 0; i < list.size(); ++i) {
-    m.samples.push_back(ReadManifestSample(r, list[i], "samples[" + std::to_string(i) + "]", dir, default_camera));
+    const std::string c = "samples[" + std::to_string(i) + "]";
+    m.samples.push_back(m.bag ? ReadBagSample(r, list[i], c, default_camera)
+                              : ReadManifestSample(r, list[i], c, dir, default_camera));
   }
   return m;
 }
 
 // The fingertip carried into the table frame, written with the (empty) poses
 // file; returns the trajectory in W.
-features::Trajectory WriteTrajectory(const ManifestSample& s, const FrameSpec& tracker, const Eigen::Isometry3d& X_WC,
-                                     const DatasetLayout& layout, std::int64_t index) {
-  features::Trajectory trajectory = features::LoadTrajectoryCsv(s.trajectory);
+features::Trajectory WriteTrajectory(features::Trajectory trajectory, const FrameSpec& tracker,
+                                     const Eigen::Isometry3d& X_WC, const DatasetLayout& layout, std::int64_t index) {
   const Eigen::Isometry3d X_WT = tracker.kind == FrameSpec::kCamera ? X_WC
                                  : tracker.kind == FrameSpec::kTable ? Eigen::Isometry3d::Identity()
                                                                      : tracker.X;
@@ -304,7 +366,7 @@ std::string CamerasCsvLine(std::int64_t index, const DatasetMeta::Pinhole& pinho
 // Writes the object's cloud, depth image and camera row of a sample whose
 // camera pose is known; returns the invalid reason (kNone when it has a cloud).
 sim::InvalidReason WriteObject(const ManifestSample& s, const pcl::PointCloud<pcl::PointXYZ>& cloud_C,
-                               const DatasetMeta::Pinhole& given_pinhole,
+                               const std::optional<DatasetMeta::Pinhole>& given_pinhole,
                                const Eigen::Isometry3d& X_WC, const sim::PushLine& line, const ImportOptions& options,
                                const DatasetLayout& layout, SampleRow* row, std::string* cameras) {
   const sim::SegmentationResult object = ObjectOf(s, ToTable(cloud_C, X_WC), X_WC, line);
@@ -317,7 +379,7 @@ sim::InvalidReason WriteObject(const ManifestSample& s, const pcl::PointCloud<pc
     row->start_x = mean.x();
     row->start_y = mean.y();
   }
-  if (const auto pinhole = s.depth.empty() ? FitPinhole(cloud_C) : std::optional<DatasetMeta::Pinhole>(given_pinhole)) {
+  if (const auto pinhole = given_pinhole ? given_pinhole : FitPinhole(cloud_C)) {
     *cameras += CamerasCsvLine(row->index, *pinhole);
   }
   if (options.write_depth) {
@@ -330,13 +392,26 @@ sim::InvalidReason WriteObject(const ManifestSample& s, const pcl::PointCloud<pc
 }
 
 // One manifest sample into the dataset: its files and its samples.csv row.
-SampleRow ImportSample(const ManifestSample& s, std::int64_t index, const FrameSpec& tracker,
+SampleRow ImportSample(const ManifestSample& s, std::int64_t index, const FrameSpec& tracker_in, const BagReader* bag,
                        const ImportOptions& options, const DatasetLayout& layout, std::string* cameras) {
   DepthFrame frame;
-  if (s.depth.empty()) {
-    frame.cloud_C = LoadCameraCloud(s.cloud);
+  std::optional<DatasetMeta::Pinhole> pinhole;
+  features::Trajectory trajectory_T;
+  FrameSpec tracker = tracker_in;
+  if (s.window) {
+    BagPush push = bag->Read(s.window->first, s.window->second, "samples[" + std::to_string(index) + "]");
+    frame = std::move(push.frame);
+    if (push.has_pinhole) pinhole = frame.pinhole;
+    trajectory_T = std::move(push.trajectory_C);
+    tracker = FrameSpec{FrameSpec::kCamera, {}};
   } else {
-    frame = LoadDepthFrame(s.depth, s.depth_scale, s.intrinsics);
+    if (s.depth.empty()) {
+      frame.cloud_C = LoadCameraCloud(s.cloud);
+    } else {
+      frame = LoadDepthFrame(s.depth, s.depth_scale, s.intrinsics);
+      pinhole = frame.pinhole;
+    }
+    trajectory_T = features::LoadTrajectoryCsv(s.trajectory);
   }
   const pcl::PointCloud<pcl::PointXYZ>& cloud_C = frame.cloud_C;
   SampleRow row;
@@ -351,7 +426,7 @@ SampleRow ImportSample(const ManifestSample& s, std::int64_t index, const FrameS
     if (frame.ok) X_WC = frame.X_WC;
     else reason = frame.reason;
   }
-  const features::Trajectory trajectory = WriteTrajectory(s, tracker, X_WC, layout, index);
+  const features::Trajectory trajectory = WriteTrajectory(std::move(trajectory_T), tracker, X_WC, layout, index);
   const Eigen::Vector3d net = trajectory.back().p_WF - trajectory.front().p_WF;
   sim::PushLine line;
   line.point_W = trajectory.front().p_WF;
@@ -361,7 +436,7 @@ SampleRow ImportSample(const ManifestSample& s, std::int64_t index, const FrameS
     row.push_dz = net.normalized().z();
     line.direction_W = net.normalized();
   }
-  if (reason == sim::InvalidReason::kNone) reason = WriteObject(s, cloud_C, frame.pinhole, X_WC, line, options, layout, &row, cameras);
+  if (reason == sim::InvalidReason::kNone) reason = WriteObject(s, cloud_C, pinhole, X_WC, line, options, layout, &row, cameras);
   if (reason == sim::InvalidReason::kNone) {
     row.status = sim::SampleStatus::kValid;
     row.label = s.label;
@@ -400,6 +475,8 @@ void ImportOptions::Validate() const {
 ImportSummary ImportReal(const std::string& manifest_path, const ImportOptions& options) {
   options.Validate();
   const Manifest manifest = ReadManifest(manifest_path);
+  // Opened before the output folder exists: a bad bag leaves nothing behind.
+  const std::unique_ptr<BagReader> bag = manifest.bag ? std::make_unique<BagReader>(*manifest.bag) : nullptr;
   std::error_code ec;
   if (fs::exists(options.out_dir, ec) && !fs::is_empty(options.out_dir, ec)) {
     throw std::runtime_error(options.out_dir + ": exists and is not empty");
@@ -411,8 +488,8 @@ ImportSummary ImportReal(const std::string& manifest_path, const ImportOptions& 
   std::string csv = SamplesCsvHeader() + "\n";
   std::string cameras = std::string(kCamerasCsvHeader) + "\n";
   for (std::size_t i = 0; i < manifest.samples.size(); ++i) {
-    const SampleRow row =
-        ImportSample(manifest.samples[i], static_cast<std::int64_t>(i), manifest.tracker, options, layout, &cameras);
+    const SampleRow row = ImportSample(manifest.samples[i], static_cast<std::int64_t>(i), manifest.tracker, bag.get(),
+                                       options, layout, &cameras);
     summary.valid += row.valid() ? 1 : 0;
     csv += FormatSampleRow(row) + "\n";
     ++summary.samples;

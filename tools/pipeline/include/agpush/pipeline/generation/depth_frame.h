@@ -14,6 +14,8 @@
 #include <pcl/point_types.h>
 
 #include <array>
+#include <cstdint>
+#include <vector>
 #include <string>
 
 namespace agpush::pipeline {
@@ -44,5 +46,14 @@ struct DepthFrame {
 /// std::invalid_argument naming it when it is not 16-bit single-channel or
 /// its size is not the camera's, or for a non-positive depth_scale.
 DepthFrame LoadDepthFrame(const std::string& png, double depth_scale, const DepthCamera& camera);
+
+/// The same from pixels in memory (a bag's depth Image), row-major from the
+/// top: 16-bit units times depth_scale (0 = no depth), or metres as floats
+/// (0 or NaN = no depth, sensor_msgs' 32FC1). `what` names the image in
+/// errors, which are LoadDepthFrame's.
+DepthFrame DepthFrameFromUnits(const std::vector<std::uint16_t>& units, int width, int height, double depth_scale,
+                               const DepthCamera& camera, const std::string& what);
+DepthFrame DepthFrameFromMetres(const std::vector<float>& metres, int width, int height, const DepthCamera& camera,
+                                const std::string& what);
 
 }  // namespace agpush::pipeline

@@ -31,6 +31,23 @@
 ///     label: topple
 ///     object: milk
 /// ```
+/// Or the pushes of a ROS 1 bag (bag_reader.h; a build with the ROS
+/// libraries): `bag:` names the file and topics, and each sample gives its
+/// time window instead of cloud/depth and trajectory (`tracker` does not
+/// apply: the fingertip is carried into the camera frame through TF):
+/// ```yaml
+/// bag:
+///   file: session.bag
+///   depth: /camera/depth/image_raw        # sensor_msgs/Image 16UC1 or 32FC1, with ...
+///   camera_info: /camera/depth/camera_info  # ... its sensor_msgs/CameraInfo; or instead:
+///   # cloud: /camera/depth/points          # sensor_msgs/PointCloud2 (float32 x, y, z)
+///   depth_scale: 0.001                    # metres per unit of 16UC1 (the default)
+///   fingertip: /tracker/fingertip         # geometry_msgs/PointStamped or PoseStamped, or:
+///   # fingertip_frame: fingertip           # a TF child frame on /tf
+///   camera_frame: camera_depth_optical_frame  # optional: default the frame's header.frame_id
+/// samples:
+///   - {window: [12.0, 13.5], label: translate, object: milk}   # header stamps [s]
+/// ```
 /// A depth image is undistorted (nearest neighbour) and back-projected by the
 /// code that makes simulated clouds (depth_frame.h) into an organised camera-
 /// frame cloud, then handled as a PCD would be; depth/ keeps the undistorted
