@@ -15,13 +15,28 @@ import numpy as np
 import rosbag
 from geometry_msgs.msg import PointStamped, PoseStamped, TransformStamped
 from PIL import Image as PilImage
-from sensor_msgs.msg import CameraInfo, CompressedImage, Image
+from sensor_msgs.msg import CameraInfo, CompressedImage, Image, PointCloud2, PointField
 from tf2_msgs.msg import TFMessage
 
 
 def stamp(seconds):
     ns = int(round(seconds * 1e9))
     return genpy.Time(ns // 1_000_000_000, ns % 1_000_000_000)
+
+
+def cloud_of(mm, a, t0):
+    h, w = mm.shape
+    z = mm.astype(np.float64) * 0.001
+    u, v = np.meshgrid(np.arange(w), np.arange(h))
+    xyz = np.stack([(u - a.cx) * z / a.fx, (v - a.cy) * z / a.fy, z, np.full(z.shape, 7.0)], axis=-1).astype("<f4")
+    xyz[mm == 0, :3] = np.nan
+    m = PointCloud2()
+    m.header.stamp, m.header.frame_id = t0, a.frame
+    m.height, m.width = h, w
+    m.fields = [PointField(name, 4 * i, PointField.FLOAT32, 1) for i, name in enumerate(["x", "y", "z", "intensity"])]
+    m.is_bigendian, m.point_step, m.row_step, m.is_dense = False, 16, 16 * w, False
+    m.data = xyz.tobytes()
+    return m
 
 
 def main():
@@ -35,6 +50,8 @@ def main():
     p.add_argument("csv", nargs="+")
     p.add_argument("--encoding", default="16UC1", choices=["16UC1", "32FC1", "8UC1"])
     p.add_argument("--compressed", action="store_true", help="the depth as a CompressedImage (refused by agpush)")
+    p.add_argument("--cloud", action="store_true",
+                   help="the frame as an organised PointCloud2 (x y z float32 and an intensity agpush ignores)")
     p.add_argument("--fingertip", default="point", choices=["point", "pose", "tf"])
     p.add_argument("--frame", default="camera_depth_optical_frame")
     a = p.parse_args()
@@ -68,7 +85,9 @@ def main():
     info.P = [a.fx, 0, a.cx, 0, 0, a.fy, a.cy, 0, 0, 0, 1, 0]
     with rosbag.Bag(a.out, "w") as bag:
         bag.write("/camera/depth/camera_info", info, t0)
-        if a.compressed:
+        if a.cloud:
+            bag.write("/camera/depth/points", cloud_of(mm, a, t0), t0)
+        elif a.compressed:
             c = CompressedImage()
             c.header = image.header
             c.format = "16UC1; compressedDepth"

@@ -3,6 +3,9 @@
 #include "agpush/base/csv.h"
 #include "agpush/base/files.h"
 #include "agpush/pipeline/generation/import_real.h"
+#include "agpush/features/object_cloud.h"
+#include "agpush/features/trajectory.h"
+#include "agpush/pipeline/dataset/layout.h"
 #include "agpush/sim/depth_image.h"
 #include "support/expect_throws_message.h"
 #include "support/run_command.h"
@@ -126,6 +129,33 @@ TEST(BagImport, APngInABagIsThePngsDatasetWhateverCarriesTheFingertip) {
   ExpectSameDatasets(point, pose);
   const std::string tf = ImportBag("tf", "file: " + MakeBag("tf", "--fingertip tf") + ", " + depth + ", fingertip_frame: fingertip");
   ExpectSameDatasets(point, tf);
+}
+
+// The frame as a PointCloud2 (its points computed by make_bag.py in double
+// and stored as float32, with an extra field): the PNG form's object clouds
+// to float rounding.
+TEST(BagImport, APointCloud2GivesThePngsObjectClouds) {
+  const std::string cloud =
+      ImportBag("cloud", "file: " + MakeBag("cloud", "--cloud") + ", cloud: /camera/depth/points, fingertip: /tracker/fingertip");
+  const std::string png = TheFrame().dir + "/png";
+  for (std::int64_t k = 0; k < 4; ++k) {
+    const auto a = features::LoadObjectCloud(DatasetLayout{png}.Cloud(k).string());
+    const auto b = features::LoadObjectCloud(DatasetLayout{cloud}.Cloud(k).string());
+    ASSERT_EQ(a.points->size(), b.points->size()) << k;
+    float worst = 0;
+    for (std::size_t i = 0; i < a.points->size(); ++i) {
+      worst = std::max(worst, ((*a.points)[i].getVector3fMap() - (*b.points)[i].getVector3fMap()).cwiseAbs().maxCoeff());
+    }
+    EXPECT_LE(worst, 1e-5f) << k;
+    // The trajectories too, through table frames fitted to the two clouds.
+    const auto ta = features::LoadTrajectoryCsv(DatasetLayout{png}.Trajectory(k).string());
+    const auto tb = features::LoadTrajectoryCsv(DatasetLayout{cloud}.Trajectory(k).string());
+    ASSERT_EQ(ta.size(), tb.size());
+    for (std::size_t i = 0; i < ta.size(); ++i) {
+      EXPECT_EQ(ta[i].t, tb[i].t);
+      EXPECT_LE((ta[i].p_WF - tb[i].p_WF).norm(), 1e-6);
+    }
+  }
 }
 
 TEST(BagReader, A32BitMetreImageIsTheSameCloudAsItsMillimetres) {

@@ -246,6 +246,17 @@ DepthCamera ReadIntrinsics(const YamlReader& r, const YAML::Node& n, const std::
   return k;
 }
 
+// What every form of a push gives: label, object, pose, category, segmented, camera.
+void ReadPushKeys(const YamlReader& r, const YAML::Node& n, const std::string& c, const FrameSpec& default_camera,
+                  ManifestSample* s) {
+  s->label = ReadLabel(r, n, c);
+  s->object = r.Scalar<std::string>(r.Required(n, "object", c), c, "object");
+  if (n["pose"]) s->pose = r.Scalar<std::string>(n["pose"], c, "pose");
+  if (n["push_category"]) s->push_category = ReadPushCategory(r, n["push_category"], c);
+  if (n["segmented"]) s->segmented = r.Scalar<bool>(n["segmented"], c, "segmented");
+  s->camera = n["camera"] ? ReadCamera(r, n["camera"], c) : default_camera;
+}
+
 // A bag manifest's push: its time window instead of cloud and trajectory.
 ManifestSample ReadBagSample(const YamlReader& r, const YAML::Node& n, const std::string& c, const FrameSpec& default_camera) {
   r.CheckKeys(n, {"window", "segmented", "label", "object", "pose", "push_category", "camera"}, c);
@@ -254,12 +265,7 @@ ManifestSample ReadBagSample(const YamlReader& r, const YAML::Node& n, const std
   if (!w.IsSequence() || w.size() != 2) r.Fail(w, c + ": window must be [start, end], header stamps in seconds");
   s.window = std::make_pair(r.Scalar<double>(w[0], c, "window"), r.Scalar<double>(w[1], c, "window"));
   if (!(s.window->first < s.window->second)) r.Fail(w, c + ": window must start before it ends");
-  s.label = ReadLabel(r, n, c);
-  s.object = r.Scalar<std::string>(r.Required(n, "object", c), c, "object");
-  if (n["pose"]) s.pose = r.Scalar<std::string>(n["pose"], c, "pose");
-  if (n["push_category"]) s.push_category = ReadPushCategory(r, n["push_category"], c);
-  if (n["segmented"]) s.segmented = r.Scalar<bool>(n["segmented"], c, "segmented");
-  s.camera = n["camera"] ? ReadCamera(r, n["camera"], c) : default_camera;
+  ReadPushKeys(r, n, c, default_camera, &s);
   return s;
 }
 
@@ -284,12 +290,7 @@ ManifestSample ReadManifestSample(const YamlReader& r, const YAML::Node& n, cons
     s.intrinsics = ReadIntrinsics(r, r.Required(n, "intrinsics", c), c, dir);
   }
   s.trajectory = (dir / r.Scalar<std::string>(r.Required(n, "trajectory", c), c, "trajectory")).lexically_normal().string();
-  s.label = ReadLabel(r, n, c);
-  s.object = r.Scalar<std::string>(r.Required(n, "object", c), c, "object");
-  if (n["pose"]) s.pose = r.Scalar<std::string>(n["pose"], c, "pose");
-  if (n["push_category"]) s.push_category = ReadPushCategory(r, n["push_category"], c);
-  if (n["segmented"]) s.segmented = r.Scalar<bool>(n["segmented"], c, "segmented");
-  s.camera = n["camera"] ? ReadCamera(r, n["camera"], c) : default_camera;
+  ReadPushKeys(r, n, c, default_camera, &s);
   if (s.segmented && s.camera.kind == FrameSpec::kFitTable) {
     r.Fail(n, c + ": a segmented cloud shows no table to fit: give the camera pose");
   }
