@@ -54,7 +54,9 @@ def main():
                    help="the frame as an organised PointCloud2 (x y z float32 and an intensity agpush ignores)")
     p.add_argument("--fingertip", default="point", choices=["point", "pose", "tf"])
     p.add_argument("--frame", default="camera_depth_optical_frame")
+    p.add_argument("--fingertip-frame", help="the fingertip messages' frame_id (default: --frame)")
     a = p.parse_args()
+    tip_frame = a.fingertip_frame or a.frame
 
     mm = np.array(PilImage.open(a.png), dtype=np.uint16)
     h, w = mm.shape
@@ -104,7 +106,7 @@ def main():
                 x, y, z = (float(row[c]) for c in "xyz")
                 if a.fingertip == "point":
                     m = PointStamped()
-                    m.header.stamp, m.header.frame_id = t, a.frame
+                    m.header.stamp, m.header.frame_id = t, tip_frame
                     m.point.x, m.point.y, m.point.z = x, y, z
                     bag.write("/tracker/fingertip", m, t)
                 elif a.fingertip == "pose":

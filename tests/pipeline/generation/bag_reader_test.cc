@@ -6,6 +6,8 @@
 #include "agpush/features/object_cloud.h"
 #include "agpush/features/trajectory.h"
 #include "agpush/pipeline/dataset/layout.h"
+#include "agpush/pipeline/dataset/reader.h"
+#include "agpush/pipeline/dataset/samples_csv.h"
 #include "agpush/sim/depth_image.h"
 #include "support/expect_throws_message.h"
 #include "support/run_command.h"
@@ -155,6 +157,47 @@ TEST(BagImport, APointCloud2GivesThePngsObjectClouds) {
       EXPECT_EQ(ta[i].t, tb[i].t);
       EXPECT_LE((ta[i].p_WF - tb[i].p_WF).norm(), 1e-6);
     }
+  }
+}
+
+// A given transform instead of TF: the PNG dataset's own table-frame
+// trajectories as fingertip messages in a frame "table", carried by
+// `tracker: table`, give that dataset again.
+TEST(BagImport, AGivenTrackerTransformCarriesTheFingertipInsteadOfTf) {
+  const Frame& f = TheFrame();
+  const std::string png = f.dir + "/png";
+  std::string csvs;
+  for (std::int64_t k = 0; k < 4; ++k) csvs += " " + DatasetLayout{png}.Trajectory(k).string();
+  const std::string bag = f.dir + "/table.bag";
+  const auto r = test::RunCommand("/usr/bin/python3 " + test::SourcePath("tests/data/real/make_bag.py") + " " + bag +
+                                  " " + f.png + " " + f.fx + " " + f.fy + " " + f.cx + " " + f.cy + csvs +
+                                  " --fingertip-frame table");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  base::WriteFileAtomically(f.dir + "/table.yaml",
+                            "name: table\ntracker: table\nbag: {file: " + bag +
+                                ", depth: /camera/depth/image_raw, camera_info: /camera/depth/camera_info, fingertip: "
+                                "/tracker/fingertip}\nsamples:\n" + BagSamples());
+  ImportOptions o;
+  o.out_dir = f.dir + "/table";
+  ImportReal(f.dir + "/table.yaml", o);
+  // Every file the same but samples.csv, whose push direction comes from the
+  // trajectory's ends: here the 9-digit table-frame values, there the camera
+  // frame's carried in double.
+  for (std::int64_t k = 0; k < 4; ++k) {
+    for (const auto& file : {DatasetLayout{png}.Trajectory(k), DatasetLayout{png}.Cloud(k), DatasetLayout{png}.Depth(k)}) {
+      const std::string rel = fs::relative(file, png).string();
+      EXPECT_EQ(base::ReadTextFile(file.string(), "f"), base::ReadTextFile(o.out_dir + "/" + rel, "f")) << rel;
+    }
+  }
+  const Dataset a = ReadDataset(png), b = ReadDataset(o.out_dir);
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  for (std::size_t k = 0; k < a.rows.size(); ++k) {
+    SampleRow ra = a.rows[k], rb = b.rows[k];
+    EXPECT_NEAR(ra.push_dx, rb.push_dx, 1e-6);
+    EXPECT_NEAR(ra.push_dy, rb.push_dy, 1e-6);
+    EXPECT_NEAR(ra.push_dz, rb.push_dz, 1e-6);
+    ra.push_dx = rb.push_dx = ra.push_dy = rb.push_dy = ra.push_dz = rb.push_dz = 0;
+    EXPECT_EQ(FormatSampleRow(ra), FormatSampleRow(rb));
   }
 }
 

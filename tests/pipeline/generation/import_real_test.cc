@@ -80,8 +80,8 @@ TEST(ImportReal, BadBagManifestsNameLineAndKey) {
   EXPECT_EQ(ErrorOf(head + "bag: {file: b.bag, cloud: /points}\n" + samples),
             "m.yaml:2: bag: give either fingertip (a PointStamped or PoseStamped topic) or fingertip_frame (a TF child "
             "frame)");
-  EXPECT_EQ(ErrorOf(head + "bag: {file: b.bag, cloud: /points, fingertip: /tip}\ntracker: table\n" + samples),
-            "m.yaml:3: tracker does not apply to a bag: its fingertip is carried into the camera frame through TF");
+  EXPECT_EQ(ErrorOf(head + "bag: {file: b.bag, cloud: /points, fingertip_frame: tip}\ntracker: table\n" + samples),
+            "m.yaml:3: tracker does not apply to a TF fingertip_frame: TF carries it into the camera frame");
   EXPECT_EQ(ErrorOf(head + "bag: {file: b.bag, cloud: /points, fingertip: /tip}\nsamples:\n  - {window: [3, 2], object: o, "
                     "label: topple}\n"),
             "m.yaml:4: samples[0]: window must start before it ends");

@@ -215,6 +215,8 @@ BagReader::BagReader(const BagSource& source) : impl_(std::make_unique<Impl>()) 
 
 BagReader::~BagReader() = default;
 
+const BagSource& BagReader::source() const { return impl_->source; }
+
 BagPush BagReader::Read(double start, double end, const std::string& what) const {
   const Impl& d = *impl_;
   const BagSource& s = d.source;
@@ -250,7 +252,7 @@ BagPush BagReader::Read(double start, double end, const std::string& what) const
   for (const Tip& tip : d.tips) {
     if (tip.t < start || tip.t > end) continue;
     Eigen::Vector3d p = tip.p;
-    if (!tip.frame.empty() && tip.frame != camera_frame) {
+    if (s.carry_with_tf && !tip.frame.empty() && tip.frame != camera_frame) {
       if (!d.tf) {
         throw std::invalid_argument(what + ": " + tip_source + " is in frame " + tip.frame + ", not the camera's (" +
                                     camera_frame + "), and the bag has no /tf to carry it");

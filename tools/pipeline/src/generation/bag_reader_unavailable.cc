@@ -13,7 +13,9 @@ const char* BagSupportPackages() {
          "(tools/install-deps.sh --test installs them), then reconfigure and rebuild";
 }
 
-struct BagReader::Impl {};
+struct BagReader::Impl {
+  BagSource source;
+};
 
 BagReader::BagReader(const BagSource& source) {
   throw std::invalid_argument(source.file + ": this agpush was built without ROS bag support; install " +
@@ -21,6 +23,8 @@ BagReader::BagReader(const BagSource& source) {
 }
 
 BagReader::~BagReader() = default;
+
+const BagSource& BagReader::source() const { return impl_->source; }
 
 BagPush BagReader::Read(double, double, const std::string&) const { return {}; }
 

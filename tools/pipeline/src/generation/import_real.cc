@@ -312,8 +312,13 @@ Manifest ReadManifest(const std::string& path) {
   m.tracker = root["tracker"] ? ReadTracker(r, root["tracker"]) : FrameSpec{FrameSpec::kCamera, {}};
   if (root["bag"]) {
     m.bag = ReadBag(r, root["bag"], dir);
+    // A given tracker frame carries the fingertip messages as they are;
+    // without one, TF carries them into the camera frame.
     if (root["tracker"]) {
-      r.Fail(root["tracker"], "tracker does not apply to a bag: its fingertip is carried into the camera frame through TF");
+      if (!m.bag->fingertip_frame.empty()) {
+        r.Fail(root["tracker"], "tracker does not apply to a TF fingertip_frame: TF carries it into the camera frame");
+      }
+      m.bag->carry_with_tf = false;
     }
   }
   const YAML::Node list = r.Required(root, "samples", "the manifest");
@@ -404,7 +409,7 @@ SampleRow ImportSample(const ManifestSample& s, std::int64_t index, const FrameS
     frame = std::move(push.frame);
     if (push.has_pinhole) pinhole = frame.pinhole;
     trajectory_T = std::move(push.trajectory_C);
-    tracker = FrameSpec{FrameSpec::kCamera, {}};
+    if (bag->source().carry_with_tf) tracker = FrameSpec{FrameSpec::kCamera, {}};
   } else {
     if (s.depth.empty()) {
       frame.cloud_C = LoadCameraCloud(s.cloud);

@@ -14,7 +14,8 @@
 /// trajectory is every fingertip message stamped inside the window
 /// (geometry_msgs PointStamped or PoseStamped, or the TF transform of a child
 /// frame), carried into the camera frame through TF when it is in another
-/// frame, and written at its own stamps, t = stamp - start: not resampled.
+/// frame (or left in its frame for a given transform to carry), and written
+/// at its own stamps, t = stamp - start: not resampled.
 /// CompressedImage and compressedDepth are refused.
 
 #include "agpush/features/trajectory.h"
@@ -43,12 +44,15 @@ struct BagSource {
   /// The frame trajectories are carried into; empty = the cloud's or depth
   /// image's header.frame_id.
   std::string camera_frame;
+  /// false: the fingertip messages stay in their own frame, which a given
+  /// transform carries (the manifest's `tracker`), and TF is not consulted.
+  bool carry_with_tf = true;
 };
 
 struct BagPush {
   DepthFrame frame;          ///< camera-frame cloud; its pinhole only for a depth image
   bool has_pinhole = false;
-  features::Trajectory trajectory_C;
+  features::Trajectory trajectory_C;  ///< in the camera frame; in the messages' own with carry_with_tf false
 };
 
 /// An opened bag with the source's messages read once.
@@ -67,6 +71,8 @@ class BagReader {
   /// before start, no fingertip message inside, an unsupported encoding, a
   /// transform TF cannot give.
   BagPush Read(double start, double end, const std::string& what) const;
+
+  const BagSource& source() const;
 
  private:
   struct Impl;

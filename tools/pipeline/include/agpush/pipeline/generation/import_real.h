@@ -33,8 +33,9 @@
 /// ```
 /// Or the pushes of a ROS 1 bag (bag_reader.h; a build with the ROS
 /// libraries): `bag:` names the file and topics, and each sample gives its
-/// time window instead of cloud/depth and trajectory (`tracker` does not
-/// apply: the fingertip is carried into the camera frame through TF):
+/// time window instead of cloud/depth and trajectory. TF carries the
+/// fingertip into the camera frame; with `tracker:` given (table or
+/// {xyz, rpy}), the fingertip messages are taken in that frame instead:
 /// ```yaml
 /// bag:
 ///   file: session.bag
