@@ -6,6 +6,7 @@ fingertip messages at 2 + 10 k + t for each row t,x,y,z of its CSV (camera
 frame), so its window is [2 + 10 k, 2 + 10 k + last t].
 
 Usage: make_bag.py OUT.bag PNG FX FY CX CY CSV... [--encoding 16UC1|32FC1]
+       [--cloud [--unorganised]]
        [--fingertip point|pose|tf] [--frame camera_depth_optical_frame]"""
 import argparse
 import csv
@@ -32,9 +33,13 @@ def cloud_of(mm, a, t0):
     xyz[mm == 0, :3] = np.nan
     m = PointCloud2()
     m.header.stamp, m.header.frame_id = t0, a.frame
-    m.height, m.width = h, w
     m.fields = [PointField(name, 4 * i, PointField.FLOAT32, 1) for i, name in enumerate(["x", "y", "z", "intensity"])]
-    m.is_bigendian, m.point_step, m.row_step, m.is_dense = False, 16, 16 * w, False
+    m.is_bigendian, m.point_step = False, 16
+    if a.unorganised:  # the valid points only, in row order, as one row
+        xyz = xyz[mm != 0]
+        h, w = 1, xyz.shape[0]
+    m.height, m.width = h, w
+    m.row_step, m.is_dense = 16 * w, bool(a.unorganised)
     m.data = xyz.tobytes()
     return m
 
@@ -52,6 +57,7 @@ def main():
     p.add_argument("--compressed", action="store_true", help="the depth as a CompressedImage (refused by agpush)")
     p.add_argument("--cloud", action="store_true",
                    help="the frame as an organised PointCloud2 (x y z float32 and an intensity agpush ignores)")
+    p.add_argument("--unorganised", action="store_true", help="with --cloud: the valid points only, as one row")
     p.add_argument("--fingertip", default="point", choices=["point", "pose", "tf"])
     p.add_argument("--frame", default="camera_depth_optical_frame")
     p.add_argument("--fingertip-frame", help="the fingertip messages' frame_id (default: --frame)")

@@ -16,6 +16,8 @@
 #include <gtest/gtest.h>
 #include <pcl/io/pcd_io.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 
@@ -157,6 +159,34 @@ TEST(BagImport, APointCloud2GivesThePngsObjectClouds) {
       EXPECT_EQ(ta[i].t, tb[i].t);
       EXPECT_LE((ta[i].p_WF - tb[i].p_WF).norm(), 1e-6);
     }
+  }
+}
+
+// The same points as an unorganised PointCloud2 (the valid points only, one
+// row): no image to keep, but the same object clouds as point sets and the
+// same trajectories.
+TEST(BagImport, AnUnorganisedPointCloud2GivesTheSameObjectClouds) {
+  const std::string organised = TheFrame().dir + "/cloud";
+  if (!fs::exists(organised)) {
+    ImportBag("cloud", "file: " + MakeBag("cloud", "--cloud") + ", cloud: /camera/depth/points, fingertip: /tracker/fingertip");
+  }
+  const std::string flat = ImportBag(
+      "flat", "file: " + MakeBag("flat", "--cloud --unorganised") + ", cloud: /camera/depth/points, fingertip: /tracker/fingertip");
+  EXPECT_FALSE(fs::exists(DatasetLayout{flat}.Depth(0)));
+  const auto sorted = [](const features::ObjectCloud& c) {
+    std::vector<std::array<float, 3>> v;
+    for (const auto& p : *c.points) v.push_back({p.x, p.y, p.z});
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  for (std::int64_t k = 0; k < 4; ++k) {
+    const auto a = sorted(features::LoadObjectCloud(DatasetLayout{organised}.Cloud(k).string()));
+    const auto b = sorted(features::LoadObjectCloud(DatasetLayout{flat}.Cloud(k).string()));
+    EXPECT_EQ(a, b) << k;
+    const auto ta = features::LoadTrajectoryCsv(DatasetLayout{organised}.Trajectory(k).string());
+    const auto tb = features::LoadTrajectoryCsv(DatasetLayout{flat}.Trajectory(k).string());
+    ASSERT_EQ(ta.size(), tb.size());
+    for (std::size_t i = 0; i < ta.size(); ++i) EXPECT_LE((ta[i].p_WF - tb[i].p_WF).norm(), 1e-6) << k;
   }
 }
 
