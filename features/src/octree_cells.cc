@@ -1,14 +1,14 @@
 #include "agpush/features/octree_cells.h"
+#include "agpush/base/check.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <stdexcept>
 
 namespace agpush::features {
 
 CellBox TightBox(const Eigen::Matrix3Xf& points) {
-  assert(points.cols() > 0);
+  AGPUSH_DEMAND(points.cols() > 0);
   CellBox box;
   box.min = points.rowwise().minCoeff();
   box.extent = points.rowwise().maxCoeff() - box.min;

@@ -1,11 +1,11 @@
 #include "agpush_forest.h"
+#include "agpush/base/check.h"
 
 #include "agpush/base/parallel.h"
 #include "agpush/learning/seeding.h"
 #include "forest_file.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <cstring>
 #include <numeric>
@@ -15,33 +15,8 @@
 namespace agpush::learning::internal {
 namespace {
 
-// Per-tree random numbers: a splitmix64 stream (Steele, Lea, Flood 2014).
-class TreeRng {
- public:
-  explicit TreeRng(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t Next() {
-    const std::uint64_t out = SplitMix64(state_);
-    state_ += 0x9e3779b97f4a7c15ULL;
-    return out;
-  }
-  // Uniform in [0, bound), 1 <= bound < 2^32: Lemire's multiply-and-reject
-  // (ACM TOMACS 2019), exact and the same on every platform.
-  std::uint32_t Below(std::uint32_t bound) {
-    std::uint64_t product = (Next() >> 32) * bound;
-    std::uint32_t low = static_cast<std::uint32_t>(product);
-    if (low < bound) {
-      const std::uint32_t threshold = static_cast<std::uint32_t>(0u - bound) % bound;
-      while (low < threshold) {
-        product = (Next() >> 32) * bound;
-        low = static_cast<std::uint32_t>(product);
-      }
-    }
-    return static_cast<std::uint32_t>(product >> 32);
-  }
-
- private:
-  std::uint64_t state_;
-};
+// Per-tree random numbers: a splitmix64 stream, cheap to seed per tree.
+using TreeRng = base::SplitMixStream;
 
 // One in-bag row of a tree with its bootstrap count. 8 bytes, so a split's
 // stable partition moves little.
@@ -586,7 +561,7 @@ class AgpushModel final : public ForestModel {
         impurity_(std::move(impurity)) {}
 
   Eigen::MatrixXd PredictProba(const Eigen::MatrixXf& X) const override {
-    assert(task_ == ForestTask::kClassification);
+    AGPUSH_DEMAND(task_ == ForestTask::kClassification);
     Eigen::MatrixXd proba = Eigen::MatrixXd::Zero(X.rows(), n_classes_);
     const double trees = static_cast<double>(trees_.size());
     ForEachRowBlock(X, [&](const float* rows, std::size_t row_stride, Eigen::Index first, Eigen::Index count) {
@@ -606,7 +581,7 @@ class AgpushModel final : public ForestModel {
   }
 
   Eigen::VectorXd PredictValue(const Eigen::MatrixXf& X) const override {
-    assert(task_ == ForestTask::kRegression);
+    AGPUSH_DEMAND(task_ == ForestTask::kRegression);
     Eigen::VectorXd value(X.rows());
     const double trees = static_cast<double>(trees_.size());
     ForEachRowBlock(X, [&](const float* rows, std::size_t row_stride, Eigen::Index first, Eigen::Index count) {
@@ -833,10 +808,6 @@ BinnedMatrix BinFeatures(const Eigen::MatrixXf& X, int jobs) {
   return binned;
 }
 
-std::uint64_t TreeSeed(std::uint64_t seed, int tree) {
-  constexpr std::uint64_t kTreeTag = 0x74726565ULL;  // "tree"
-  return SplitMix64(SplitMix64(seed ^ kTreeTag) ^ SplitMix64(static_cast<std::uint64_t>(tree)));
-}
 
 Split BestSplit(const BinnedMatrix& binned, const std::vector<int>& rows, const std::vector<int>& weights,
                 const std::vector<int>& labels, const std::vector<double>& targets, int n_classes,

@@ -22,6 +22,7 @@
 //   whose path meets a node of that feature, from the first such node down,
 //   through a row-major copy of the bins, eight walks interleaved.
 
+#include "agpush/base/random.h"
 #include "agpush/learning/forest.h"
 
 #include <Eigen/Core>
@@ -127,8 +128,8 @@ std::unique_ptr<ForestModel> TrainAgpush(const Eigen::MatrixXf& X, const std::ve
                                          const Eigen::VectorXd& targets, const AgpushFitSettings& settings,
                                          std::uint64_t seed);
 
-/// The seed of tree `tree` of a fit seeded with `seed`.
-std::uint64_t TreeSeed(std::uint64_t seed, int tree);
+/// The seed of tree `tree` of a fit seeded with `seed` (base/random.h).
+using base::TreeSeed;
 
 /// The trees of an agpush model (for tests), or nullptr for another model.
 const std::vector<Tree>* AgpushTrees(const ForestModel& model);

@@ -1,4 +1,5 @@
 #include "rtrees_backend.h"
+#include "agpush/base/check.h"
 
 #include "forest_file.h"
 
@@ -6,7 +7,6 @@
 #include <opencv2/ml.hpp>
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -49,7 +49,7 @@ class RTreesModel final : public ForestModel {
     rtrees_->getVotes(ToRowMajorMat(X), votes, 0);
     // Row 0 holds the class labels seen in training (ascending), the others
     // each sample's votes.
-    assert(votes.type() == CV_32S && votes.rows == X.rows() + 1);
+    AGPUSH_DEMAND(votes.type() == CV_32S && votes.rows == X.rows() + 1);
     const double trees = static_cast<double>(rtrees_->getRoots().size());
     Eigen::MatrixXd proba = Eigen::MatrixXd::Zero(X.rows(), n_classes_);
     for (int k = 0; k < votes.cols; ++k) {
@@ -65,7 +65,7 @@ class RTreesModel final : public ForestModel {
   Eigen::VectorXd PredictValue(const Eigen::MatrixXf& X) const override {
     cv::Mat responses;
     rtrees_->predict(ToRowMajorMat(X), responses);
-    assert(responses.type() == CV_32F && responses.rows == X.rows());
+    AGPUSH_DEMAND(responses.type() == CV_32F && responses.rows == X.rows());
     Eigen::VectorXd values(X.rows());
     for (int i = 0; i < responses.rows; ++i) values[i] = responses.at<float>(i);
     return values;

@@ -1,10 +1,10 @@
 #include "agpush/sim/depth_image.h"
+#include "agpush/base/check.h"
 
 #include "agpush/base/files.h"
 #include "agpush/base/png.h"
 #include "agpush/sim/png_encoder.h"
 
-#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -43,7 +43,7 @@ bool ToMillimetres(const float* z, std::size_t n, std::uint16_t* mm) {
 }  // namespace
 
 float DepthImage::at(int u, int v) const {
-  assert(u >= 0 && u < width && v >= 0 && v < height);
+  AGPUSH_DEMAND(u >= 0 && u < width && v >= 0 && v < height);
   return z[static_cast<std::size_t>(v) * static_cast<std::size_t>(width) + static_cast<std::size_t>(u)];
 }
 

@@ -1,6 +1,7 @@
 #include "agpush/sim/depth_noise.h"
 
 #include "agpush/base/enum_names.h"
+#include "agpush/base/random.h"
 
 #include "checks.h"
 #include "projector_shadows_internal.h"
@@ -53,24 +54,20 @@ const Ziggurat& ZigguratTables() {
 // xoshiro256+ generator (state filled by splitmix64), so that (a) the
 // caller's stream advances by one draw per image whatever the image holds,
 // and (b) the hundreds of thousands of draws per image cost ~1 ns each.
-// Both generators are Vigna's (xoshiro256+: Blackman & Vigna 2018), written
-// from their published definitions. Normals come from the ziggurat above,
+// Both generators are base/random.h's. Normals come from the ziggurat above,
 // not std::normal_distribution, so a seed gives the same image with any
 // standard library.
 class Deviates {
  public:
-  explicit Deviates(std::mt19937_64& rng) : zig_(ZigguratTables()) {
-    std::uint64_t x = rng();
-    for (auto& word : s_) word = SplitMix64(&x);
-  }
+  explicit Deviates(std::mt19937_64& rng) : bits_(rng()), zig_(ZigguratTables()) {}
 
-  double Uniform() { return static_cast<double>(Next() >> 11) * 0x1.0p-53; }  // [0, 1)
+  double Uniform() { return bits_.Uniform(); }  // [0, 1)
 
   double Normal() {
     for (;;) {
       // One draw: its top 53 bits place the point across the layer, bits 4–10
       // pick the layer (xoshiro256+'s lowest bits are its weak ones).
-      const std::uint64_t bits = Next();
+      const std::uint64_t bits = bits_.Next();
       const double u = static_cast<double>(bits >> 11) * 0x1.0p-52 - 1.0;  // [-1, 1)
       const int layer = static_cast<int>((bits >> 4) & (Ziggurat::kLayers - 1));
       if (std::abs(u) < zig_.ratio[layer]) return u * zig_.x[layer];
@@ -91,27 +88,8 @@ class Deviates {
     return negative ? -(Ziggurat::kR + x) : Ziggurat::kR + x;
   }
 
-  static std::uint64_t SplitMix64(std::uint64_t* x) {
-    std::uint64_t z = (*x += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  static std::uint64_t Rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-  std::uint64_t Next() {  // xoshiro256+
-    const std::uint64_t result = s_[0] + s_[3];
-    const std::uint64_t t = s_[1] << 17;
-    s_[2] ^= s_[0];
-    s_[3] ^= s_[1];
-    s_[1] ^= s_[2];
-    s_[0] ^= s_[3];
-    s_[2] ^= t;
-    s_[3] = Rotl(s_[3], 45);
-    return result;
-  }
-
+  base::Xoshiro256Plus bits_;
   const Ziggurat& zig_;
-  std::uint64_t s_[4];
 };
 
 // Nearest integer of x (halves away from zero), without a libm call.

@@ -1,10 +1,10 @@
 #include "agpush/sim/physics_world.h"
+#include "agpush/base/check.h"
 
 #include "agpush/base/numbers.h"
 
 #include <btBulletDynamicsCommon.h>
 
-#include <cassert>
 #include <stdexcept>
 
 namespace agpush::sim {
@@ -175,7 +175,7 @@ void PhysicsWorld::AddFingertip(double radius, double friction, const Eigen::Vec
 }
 
 void PhysicsWorld::MoveFingertip(const Eigen::Vector3d& p_WF) {
-  assert(fingertip_ && fingertip_->isInWorld());
+  AGPUSH_DEMAND(fingertip_ && fingertip_->isInWorld());
   btTransform T;
   T.setIdentity();
   T.setOrigin(ToBt(p_WF));
@@ -194,7 +194,7 @@ void PhysicsWorld::Step() {
 }
 
 Eigen::Isometry3d PhysicsWorld::ObjectPose() const {
-  assert(object_);
+  AGPUSH_DEMAND(object_);
   return object_->Pose();
 }
 

@@ -1,8 +1,8 @@
 #include "agpush/sim/png_encoder.h"
+#include "agpush/base/check.h"
 
 #include <libdeflate.h>
 
-#include <cassert>
 #include <cstdlib>
 #include <limits>
 #include <memory>
@@ -63,7 +63,7 @@ void FilterRowAs(PngFilter filter, const std::uint16_t* row, const std::uint16_t
     case PngFilter::kPaeth: FilterRow(row, prior, width, out, PredictPaeth{}); return;
     case PngFilter::kPerRow: break;
   }
-  assert(false && "FilterRowAs takes one of the five PNG filter types");
+  AGPUSH_DEMAND(false && "FilterRowAs takes one of the five PNG filter types");
 }
 
 // Sum of |filtered byte| as a signed byte: small residuals either side of 0
@@ -130,7 +130,7 @@ void Gray16PngOptions::Validate() const {
 }
 
 std::vector<std::uint8_t> FilterGray16Image(const std::uint16_t* pixels, int width, int height, PngFilter filter) {
-  assert(width > 0 && height > 0);
+  AGPUSH_DEMAND(width > 0 && height > 0);
   const std::size_t w = static_cast<std::size_t>(width), row_bytes = 2 * w;
   std::vector<std::uint8_t> out((1 + row_bytes) * static_cast<std::size_t>(height));
   const std::vector<std::uint16_t> zeros(w, 0);  // the row above row 0 (PNG spec §9.2)
@@ -201,7 +201,7 @@ std::string EncodeGray16Png(const std::uint16_t* pixels, int width, int height, 
   std::vector<std::uint8_t> stream(libdeflate_zlib_compress_bound(compressor.get(), filtered.size()));
   const std::size_t size =
       libdeflate_zlib_compress(compressor.get(), filtered.data(), filtered.size(), stream.data(), stream.size());
-  assert(size > 0 && "libdeflate_zlib_compress_bound is an upper bound");
+  AGPUSH_DEMAND(size > 0 && "libdeflate_zlib_compress_bound is an upper bound");
   return AssembleGray16Png(width, height, stream.data(), size);
 }
 

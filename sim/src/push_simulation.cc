@@ -2,6 +2,7 @@
 
 #include "agpush/base/enum_names.h"
 #include "agpush/base/numbers.h"
+#include "agpush/base/random.h"
 #include "checks.h"
 #include "push_monitor.h"
 
@@ -19,29 +20,9 @@ constexpr double kDegToRad = kPi / 180.0;
 
 using detail::Require;
 
-// Box–Muller over the generator's raw 64-bit output: unlike
-// std::normal_distribution its values are the same with every standard library.
-class Gaussian {
- public:
-  explicit Gaussian(std::uint64_t seed) : engine_(seed) {}
-  double Next() {
-    if (has_spare_) {
-      has_spare_ = false;
-      return spare_;
-    }
-    const double u1 = 1.0 - static_cast<double>(engine_() >> 11) * 0x1.0p-53;  // (0, 1]
-    const double u2 = static_cast<double>(engine_() >> 11) * 0x1.0p-53;
-    const double r = std::sqrt(-2.0 * std::log(u1));
-    spare_ = r * std::sin(2.0 * kPi * u2);
-    has_spare_ = true;
-    return r * std::cos(2.0 * kPi * u2);
-  }
-
- private:
-  std::mt19937_64 engine_;
-  double spare_ = 0;
-  bool has_spare_ = false;
-};
+// Box–Muller over mt19937_64's raw output: unlike std::normal_distribution
+// its values are the same with every standard library.
+using Gaussian = base::BoxMullerNormal;
 
 struct Box {
   Eigen::Vector3d min = Eigen::Vector3d::Constant(INFINITY);

@@ -1,6 +1,6 @@
 #include "agpush/sim/resting_poses.h"
 
-#include "agpush/base/hash.h"
+#include "agpush/base/random.h"
 #include "agpush/base/numbers.h"
 #include "push_monitor.h"
 

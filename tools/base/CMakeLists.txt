@@ -3,6 +3,7 @@
 # names, PNG reading and figure writing). It links the standard library,
 # Threads and (privately) libpng.
 agpush_add_library(base SOURCES
+  src/check.cc
   src/csv.cc
   src/files.cc
   src/hash.cc

@@ -6,13 +6,14 @@
 /// which order.
 
 #include "agpush/base/hash.h"
+#include "agpush/base/random.h"
 
 #include <cstdint>
 #include <string>
 
 namespace agpush::learning {
 
-/// splitmix64 lives in agpush::base (base/hash.h); this name keeps working.
+/// splitmix64 lives in agpush::base (base/random.h); this name keeps working.
 using base::SplitMix64;
 
 /// A stable 64-bit key for a name (base::Fnv1a64), e.g. a descriptor name for

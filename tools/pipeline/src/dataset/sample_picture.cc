@@ -1,4 +1,5 @@
 #include "agpush/pipeline/dataset/sample_picture.h"
+#include "agpush/base/check.h"
 
 #include "agpush/base/files.h"
 #include "agpush/learning/figure_drawing.h"
@@ -8,7 +9,6 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
@@ -231,7 +231,7 @@ void SheetOptions::Validate() const {
 }
 
 std::vector<int> Picture::at(int u, int v) const {
-  assert(u >= 0 && v >= 0 && u < width && v < height);
+  AGPUSH_DEMAND(u >= 0 && v >= 0 && u < width && v < height);
   const std::size_t k = (static_cast<std::size_t>(v) * width + u) * 3;
   return {rgb[k], rgb[k + 1], rgb[k + 2]};
 }

@@ -3,7 +3,7 @@
 /// Per-sample seeds by construction: sample i's randomness depends only on
 /// (master seed, i), never on thread count, shard or order of completion.
 
-#include "agpush/base/hash.h"
+#include "agpush/base/random.h"
 
 #include <cstdint>
 #include <string>
@@ -12,17 +12,9 @@ namespace agpush::pipeline {
 
 using base::SplitMix64;
 
-/// The seed of sample `index` in a dataset generated with `master_seed`.
-constexpr std::uint64_t SampleSeed(std::uint64_t master_seed, std::int64_t index) {
-  return SplitMix64(SplitMix64(master_seed) ^ static_cast<std::uint64_t>(index));
-}
-
-/// An independent stream derived from a sample seed, for one purpose (e.g.
-/// setup sampling, tracker noise, depth noise), so that adding a random draw to
-/// one purpose never shifts the others.
-constexpr std::uint64_t SubSeed(std::uint64_t sample_seed, std::uint64_t purpose) {
-  return SplitMix64(sample_seed + SplitMix64(purpose));
-}
+/// The seed formulas are base/random.h's; these names keep working.
+using base::SampleSeed;
+using base::SubSeed;
 
 /// The purposes a sample's seed is split into.
 constexpr std::uint64_t kSetupStream = 1;       ///< object, pose, start pose, push parameters
