@@ -36,6 +36,15 @@ include(GNUInstallDirs)
 # consumer; agpush uses no PCL visualisation.
 set(CMAKE_DISABLE_FIND_PACKAGE_VTK ON)
 find_package(PCL 1.12 REQUIRED COMPONENTS common io features filters kdtree search octree sample_consensus segmentation)
+# PCL's variables once, as a target: features and sim both use PCL types in
+# their public headers and link it themselves.
+add_library(agpush_pcl INTERFACE)
+add_library(agpush::pcl ALIAS agpush_pcl)
+set_target_properties(agpush_pcl PROPERTIES EXPORT_NAME pcl)
+target_link_libraries(agpush_pcl INTERFACE ${PCL_LIBRARIES})
+target_include_directories(agpush_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(agpush_pcl INTERFACE ${PCL_DEFINITIONS})
+install(TARGETS agpush_pcl EXPORT agpushTargets)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 find_package(assimp REQUIRED)
@@ -64,12 +73,16 @@ find_package(meshoptimizer REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(AgpushOpenCV REQUIRED COMPONENTS core imgproc ml calib3d)  # ml: the RTrees backend; calib3d: undistorting recorded depth
 
-add_subdirectory(tools/base)
-add_subdirectory(tools/yaml)
+# Bottom-up: each layer uses only those above it in this list.
+add_subdirectory(tools/common)  # base, yaml: the bottom layer
 add_subdirectory(features)
 add_subdirectory(sim)
 add_subdirectory(learning)
-add_subdirectory(tools)
+add_subdirectory(tools/pipeline)
+add_subdirectory(tools/agpush)  # the CLI
+if(AGPUSH_BUILD_PYTHON)
+  add_subdirectory(tools/python)
+endif()
 
 if(AGPUSH_BUILD_TESTS)
   enable_testing()

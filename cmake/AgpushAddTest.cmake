@@ -3,7 +3,7 @@
 # and registers each test case with ctest. Test data locations reach the code
 # as compile definitions, never as paths guessed from the working directory.
 # Every test is labelled with its binary's name (ctest -L, as in
-# tools/sanitize.sh --quick).
+# tools/scripts/sanitize.sh --quick).
 function(agpush_add_test name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "LIBS;SOURCES;LABELS" ${ARGN})
   set(target ${name}_test)

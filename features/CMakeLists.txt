@@ -18,7 +18,4 @@ agpush_add_library(features SOURCES
   src/vfh.cc
 )
 # PCL and Eigen types appear in the public headers, so they are PUBLIC.
-target_link_libraries(agpush_features PUBLIC agpush::base Eigen3::Eigen ${PCL_LIBRARIES})
-target_link_libraries(agpush_features PRIVATE nanoflann::nanoflann)
-target_include_directories(agpush_features SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
-target_compile_definitions(agpush_features PUBLIC ${PCL_DEFINITIONS})
+target_link_libraries(agpush_features PUBLIC agpush::base agpush::pcl Eigen3::Eigen PRIVATE nanoflann::nanoflann)

@@ -36,7 +36,8 @@ set_source_files_properties(src/back_projection.cc src/depth_image.cc src/depth_
 # pkg-config) must reach only the files that include Bullet, so public headers
 # name Bullet types only by forward declaration (physics_world.h) and hold
 # them behind pointers. yaml-cpp (through agpush::yaml) is PRIVATE too: the
-# catalogue is read in catalogue.cc and no public header exposes YAML.
+# catalogue is read in catalogue.cc and no public header exposes YAML. PCL is
+# PUBLIC: segmentation.h, table_surface.h and others take PCL clouds.
 target_link_libraries(agpush_sim
-  PUBLIC agpush::base agpush::features Eigen3::Eigen
+  PUBLIC agpush::base agpush::features agpush::pcl Eigen3::Eigen
   PRIVATE agpush::yaml assimp::assimp PkgConfig::BULLET PkgConfig::OSMESA PkgConfig::LIBDEFLATE)

@@ -24,7 +24,7 @@
 # libFuzzer builds the checking trees; python3-pytest runs the Python tests,
 # python3-pandas and python3-open3d read datasets without agpush there;
 # python3-sklearn and r-cran-ranger are the forest baselines
-# (tools/bench/rf_compare.sh); slurm-wlm and munge run the one-node cluster
+# (tools/scripts/bench/rf_compare.sh); slurm-wlm and munge run the one-node cluster
 # test. The ROS bag reader of import-real (an optional CMake component: about
 # 80 packages, so not in the runtime profile) and the python3 ROS messages
 # that write its test bags.

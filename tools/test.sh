@@ -6,7 +6,7 @@
 #   tools/test.sh --sanitize   every test under ASan+UBSan (build-asan/, clang), and
 #                              the threaded tests under TSan (build-tsan/);
 #                              --sanitize --quick: the parsers', threads' and
-#                              fuzz replays' tests only (tools/sanitize.sh)
+#                              fuzz replays' tests only (tools/scripts/sanitize.sh)
 #   tools/test.sh --fuzz       each libFuzzer target of tests/fuzz for
 #                              AGPUSH_FUZZ_SECONDS (default 45) in build-asan/
 #
@@ -22,8 +22,8 @@ case "${1:-}" in
     cd build
     ctest --output-on-failure -j"$(nproc)"
     ;;
-  --sanitize) bash tools/sanitize.sh "${2:-}" ;;
-  --fuzz) bash tools/fuzz.sh ;;
+  --sanitize) bash tools/scripts/sanitize.sh "${2:-}" ;;
+  --fuzz) bash tools/scripts/fuzz.sh ;;
   *)
     echo "usage: tools/test.sh [--sanitize | --fuzz]" >&2
     exit 2

@@ -1,6 +1,6 @@
 #include "agpush/learning/plots.h"
 
-#include "agpush/learning/figure_drawing.h"
+#include "agpush/figures/drawing.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -15,7 +15,7 @@
 namespace agpush::learning {
 namespace {
 
-using namespace figure;  // NOLINT: the shared drawing primitives
+using namespace figures;  // NOLINT: the shared drawing primitives
 
 void PutTitle(cv::Mat& image, const std::string& title) {
   const double scale = FitScale(title, 0.8, 2, kPlotWidth - 40);

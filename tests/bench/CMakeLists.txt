@@ -17,7 +17,7 @@ target_link_libraries(physics_bench PRIVATE agpush::sim agpush_bench_support)
 target_compile_definitions(physics_bench PRIVATE AGPUSH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(physics_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
-# The agpush side of tools/bench/rf_compare.sh (RTrees vs scikit-learn and
+# The agpush side of tools/scripts/bench/rf_compare.sh (RTrees vs scikit-learn and
 # ranger on the same CSV matrices).
 add_executable(rf_bench rf_bench.cc)
 agpush_set_target_defaults(rf_bench)

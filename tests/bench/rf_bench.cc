@@ -1,4 +1,4 @@
-// The agpush side of tools/bench/rf_compare.sh, which runs scikit-learn and
+// The agpush side of tools/scripts/bench/rf_compare.sh, which runs scikit-learn and
 // ranger on the same CSV files and prints the table.
 //
 //   rf_bench write DIR           writes DIR/rf_134x584.csv and DIR/rf_10000x584.csv

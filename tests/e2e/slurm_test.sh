@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# CI test on a real Slurm: a one-node cluster (tools/slurm/local-cluster.sh),
-# the generation array of tools/slurm/generate.sbatch with 4 tasks for
+# CI test on a real Slurm: a one-node cluster (tools/cluster/slurm/local-cluster.sh),
+# the generation array of tools/cluster/slurm/generate.sbatch with 4 tasks for
 # scenarios/smoke.yaml, the merge job chained with afterok, and the merged
 # dataset compared byte for byte with one generated locally with the same
 # seed. Skipped (exit 77) only where Slurm cannot be run: not installed, or
@@ -12,9 +12,9 @@ src=$1 agpush=$2 work=$(realpath -m "$3")
 rm -rf "$work"
 mkdir -p "$work"
 cluster="$work/cluster"
-trap '"$src/tools/slurm/local-cluster.sh" stop "$cluster"' EXIT
+trap '"$src/tools/cluster/slurm/local-cluster.sh" stop "$cluster"' EXIT
 set +e
-env_line=$("$src/tools/slurm/local-cluster.sh" start "$cluster")
+env_line=$("$src/tools/cluster/slurm/local-cluster.sh" start "$cluster")
 rc=$?
 set -e
 if [ $rc -eq 77 ]; then echo "SKIPPED: Slurm cannot run here ($env_line)"; exit 77; fi
@@ -27,9 +27,9 @@ eval "$env_line"
 export AGPUSH="$agpush" SCENARIO="$src/scenarios/smoke.yaml" OUT="$work/run" JOBS=1 LAYOUT=tar PACK_SIZE=2 FEATURES=agsf
 mkdir -p "$OUT/logs"
 gen=$(sbatch --parsable --array=0-3 --cpus-per-task=1 --export=ALL --output="$OUT/logs/generate-%A_%a.out" \
-      "$src/tools/slurm/generate.sbatch")
+      "$src/tools/cluster/slurm/generate.sbatch")
 merge=$(sbatch --parsable --dependency=afterok:"$gen" --cpus-per-task=1 --export=ALL \
-        --output="$OUT/logs/merge-%j.out" --wait "$src/tools/slurm/merge.sbatch") || {
+        --output="$OUT/logs/merge-%j.out" --wait "$src/tools/cluster/slurm/merge.sbatch") || {
   echo "FAILED: the merge job did not succeed"; tail -n 20 "$OUT"/logs/*; exit 1; }
 echo "generate array $gen, merge $merge done"
 grep -h "shard [0-3]/4 (Slurm array task" "$OUT"/logs/generate-*.out | sort

@@ -1,7 +1,7 @@
 # libFuzzer targets (AGPUSH_FUZZ, clang): one per parser that reads users'
 # files. Each target is also a ctest test that runs it once over its seeds
 # (files of this repository) and over regressions/<target>/, the inputs that
-# once crashed it. tools/fuzz.sh runs each one for a bounded time.
+# once crashed it. tools/scripts/fuzz.sh runs each one for a bounded time.
 add_library(agpush_fuzz_input STATIC fuzz_input.cc)
 target_compile_features(agpush_fuzz_input PUBLIC cxx_std_17)
 

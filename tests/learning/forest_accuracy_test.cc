@@ -1,7 +1,7 @@
 // The agpush forest's accuracy against scikit-learn's RandomForestClassifier
 // (500 trees, max_features = "sqrt", bootstrap, min_samples_leaf = 1) on the
 // same 10 x 10 stratified folds of three UCI datasets. scikit-learn's numbers
-// and the folds were stored by tools/bench/sklearn_reference.py in
+// and the folds were stored by tools/scripts/bench/sklearn_reference.py in
 // tests/data/sklearn (see its README); this test needs no scikit-learn.
 
 #include "agpush/learning/forest.h"

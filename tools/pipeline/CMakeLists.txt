@@ -59,7 +59,7 @@ agpush_add_library(pipeline SOURCES
   ${CMAKE_CURRENT_BINARY_DIR}/git_describe.cc
 )
 target_link_libraries(agpush_pipeline PUBLIC agpush::base agpush::features agpush::sim agpush::learning
-  PRIVATE agpush::yaml agpush_opencv::calib3d agpush_opencv::imgproc agpush_opencv::core PkgConfig::URDFDOM PkgConfig::CONSOLE_BRIDGE PkgConfig::LIBARCHIVE meshoptimizer::meshoptimizer)
+  PRIVATE agpush::yaml agpush::figures agpush_opencv::calib3d agpush_opencv::imgproc agpush_opencv::core PkgConfig::URDFDOM PkgConfig::CONSOLE_BRIDGE PkgConfig::LIBARCHIVE meshoptimizer::meshoptimizer)
 # ROS 1 bags for import-real (bag_reader.h): an optional component, built
 # when Debian's ROS libraries are installed (about 80 packages, so outside
 # the runtime profile of tools/install-deps.sh; --test has them).
@@ -112,8 +112,10 @@ else()
   target_sources(agpush_pipeline PRIVATE src/generation/bag_reader_unavailable.cc)
 endif()
 
-# Scenarios default to agpush's own object catalogue.
-target_compile_definitions(agpush_pipeline PRIVATE AGPUSH_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+# Scenarios default to agpush's own object catalogue. On assets.cc alone, so
+# that moving the checkout recompiles one file.
+set_source_files_properties(src/generation/assets.cc PROPERTIES
+  COMPILE_DEFINITIONS AGPUSH_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 
 add_custom_target(agpush_git_describe
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/git_describe.cc

@@ -2,7 +2,7 @@
 #include "agpush/base/check.h"
 
 #include "agpush/base/files.h"
-#include "agpush/learning/figure_drawing.h"
+#include "agpush/figures/drawing.h"
 #include "agpush/learning/plots.h"
 #include "agpush/pipeline/dataset/poses_csv.h"
 
@@ -15,7 +15,7 @@
 
 namespace agpush::pipeline {
 namespace fs = std::filesystem;
-using namespace learning::figure;  // NOLINT: the shared drawing primitives
+using namespace figures;  // NOLINT: the shared drawing primitives
 
 namespace {
 

@@ -3,7 +3,7 @@
 #include "agpush/base/numbers.h"
 #include "agpush/features/descriptor_input.h"
 #include "agpush/features/push_action.h"
-#include "agpush/learning/figure_drawing.h"
+#include "agpush/figures/drawing.h"
 #include "agpush/learning/plots.h"
 #include "agpush/pipeline/model/training.h"
 
@@ -236,9 +236,9 @@ std::string FormatPlanCsv(const Model& model, const Plan& plan) {
 
 void WritePlanPng(const std::string& path, const Model& model, const features::ObjectCloud& cloud, const Plan& plan,
                   int arrows) {
-  learning::figure::CheckPngPath(path);
+  figures::CheckPngPath(path);
   constexpr int kSize = 700, kLegend = 220, kTop = 50;
-  cv::Mat image(kSize + kTop, kSize + kLegend, CV_8UC3, learning::figure::kWhite);
+  cv::Mat image(kSize + kTop, kSize + kLegend, CV_8UC3, figures::kWhite);
   double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY, z1 = 1e-6;
   for (const auto& p : *cloud.points) {
     x0 = std::min(x0, double(p.x)), x1 = std::max(x1, double(p.x));
@@ -260,24 +260,24 @@ void WritePlanPng(const std::string& path, const Model& model, const features::O
   for (int r = n - 1; r >= 0; --r) {  // the chosen one drawn last, on top
     const PushCandidate& c = plan.ranked[static_cast<std::size_t>(r)];
     const Eigen::Vector2d tail = c.contact_W.head<2>() - kArrow * c.direction_xy;
-    const cv::Scalar colour = learning::figure::Bgr(learning::SeriesRgb(c.predicted));
+    const cv::Scalar colour = figures::Bgr(learning::SeriesRgb(c.predicted));
     cv::arrowedLine(image, px(tail.x(), tail.y()), px(c.contact_W.x(), c.contact_W.y()), colour, r == 0 ? 4 : 1,
                     cv::LINE_AA, 0, 0.15);
   }
   const PushCandidate& best = plan.ranked.front();
-  cv::circle(image, px(best.contact_W.x(), best.contact_W.y()), 6, learning::figure::kBlack, 2, cv::LINE_AA);
+  cv::circle(image, px(best.contact_W.x(), best.contact_W.y()), 6, figures::kBlack, 2, cv::LINE_AA);
   const std::string& goal = model.header.classes[static_cast<std::size_t>(plan.goal)];
-  learning::figure::PutText(image, model.header.descriptor + ": best " + std::to_string(n) + " of " +
+  figures::PutText(image, model.header.descriptor + ": best " + std::to_string(n) + " of " +
                                          std::to_string(plan.ranked.size()) + " pushes for " + goal + " (p = " +
                                          base::FormatG9(best.probabilities[plan.goal]) + ")",
-                              10, kTop / 2, 0.6, learning::figure::kBlack);
+                              10, kTop / 2, 0.6, figures::kBlack);
   for (std::size_t k = 0; k < model.header.classes.size(); ++k) {
     const int y = kTop + 20 + 24 * static_cast<int>(k);
-    cv::line(image, {kSize + 10, y}, {kSize + 40, y}, learning::figure::Bgr(learning::SeriesRgb(static_cast<int>(k))), 3);
-    learning::figure::PutText(image, "predicted " + model.header.classes[k], kSize + 48, y, 0.45,
-                                learning::figure::kBlack);
+    cv::line(image, {kSize + 10, y}, {kSize + 40, y}, figures::Bgr(learning::SeriesRgb(static_cast<int>(k))), 3);
+    figures::PutText(image, "predicted " + model.header.classes[k], kSize + 48, y, 0.45,
+                                figures::kBlack);
   }
-  learning::figure::WritePng(path, image);
+  figures::WritePng(path, image);
 }
 
 }  // namespace agpush::pipeline

@@ -4,12 +4,12 @@
 # machine: samples/s with and without depth images on JOBS jobs, then the
 # household dataset's object x label matrix and invalid reasons (inspect).
 #
-#   tools/bench/household_throughput.sh [SAMPLES=2000] [JOBS=2] [KEEP_DIR]
+#   tools/scripts/bench/household_throughput.sh [SAMPLES=2000] [JOBS=2] [KEEP_DIR]
 #
 # KEEP_DIR, when given, keeps the household dataset with depth there (for
 # `agpush show --sheet`).
 set -euo pipefail
-here=$(cd "$(dirname "$0")/../.." && pwd)
+here=$(cd "$(dirname "$0")/../../.." && pwd)
 agpush=${AGPUSH:-$here/build/tools/agpush}
 samples=${1:-2000}
 jobs=${2:-2}

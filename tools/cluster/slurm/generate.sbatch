@@ -5,7 +5,7 @@
 # Safe to resubmit: a shard resumes where a killed or preempted task stopped.
 #
 #   sbatch --array=0-99 --export=ALL,AGPUSH=/path/agpush,SCENARIO=s.yaml,OUT=/scratch/run \
-#          tools/slurm/generate.sbatch
+#          tools/cluster/slurm/generate.sbatch
 #
 # Optional: SEED (master seed), COUNT (first N samples), JOBS (threads per
 # task, default: the CPUs Slurm gave it), NO_DEPTH=1, LAYOUT=tar (packs of

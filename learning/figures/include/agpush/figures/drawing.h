@@ -1,9 +1,11 @@
 #pragma once
 /// @file
-/// The OpenCV drawing primitives behind plots.h, shared with the other PNG
-/// figures (pipeline's sample pictures), so that every agpush figure has the
-/// same font, text placement and atomic PNG writing. Unlike plots.h this
-/// header exposes OpenCV types: include it only from figure code.
+/// The OpenCV drawing primitives behind learning/plots.h, shared with the
+/// other PNG figures (pipeline's plans and sample pictures), so that every
+/// agpush figure has the same font, text placement and atomic PNG writing.
+/// It exposes OpenCV types, so it is a target of its own (agpush::figures,
+/// linking OpenCV publicly) that learning and pipeline link privately:
+/// learning's public headers stay free of OpenCV.
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -11,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace agpush::learning::figure {
+namespace agpush::figures {
 
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 inline const cv::Scalar kBlack(0, 0, 0);
@@ -41,4 +43,4 @@ enum class Align { kLeft, kCenter, kRight };
 void PutText(cv::Mat& image, const std::string& text, int x, int y, double scale, const cv::Scalar& colour,
              int thickness = 1, Align align = Align::kLeft);
 
-}  // namespace agpush::learning::figure
+}  // namespace agpush::figures

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Submits a sharded generation and its merge, chained with afterok:
 #
-#   tools/slurm/submit.sh generate SCENARIO OUT SHARDS [sbatch options...]
-#   tools/slurm/submit.sh sweep SWEEP OUT [sbatch options...]
+#   tools/cluster/slurm/submit.sh generate SCENARIO OUT SHARDS [sbatch options...]
+#   tools/cluster/slurm/submit.sh sweep SWEEP OUT [sbatch options...]
 #
 # AGPUSH (default: build/tools/agpush beside this script) and the optional
 # variables of generate.sbatch pass through the environment. Prints the job
@@ -10,7 +10,7 @@
 # kept, interrupted ones continue.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-export AGPUSH=${AGPUSH:-$here/../../build/tools/agpush}
+export AGPUSH=${AGPUSH:-$here/../../../build/tools/agpush}
 what=${1:?usage: submit.sh generate|sweep ...}
 shift
 case "$what" in

@@ -9,7 +9,7 @@
 # a 100 000 x 584 matrix on 2 threads (and one with noise labels, the worst
 # case), with their wall time and peak RSS.
 #
-#   tools/bench/rf_compare.sh [BUILD_DIR] [--small-only] [--large]
+#   tools/scripts/bench/rf_compare.sh [BUILD_DIR] [--small-only] [--large]
 #
 # Needs build/tests/bench/rf_bench (cmake --build build --target rf_bench),
 # python3-sklearn and r-cran-ranger (tools/install-deps.sh), and /usr/bin/time
@@ -17,7 +17,7 @@
 # only as good as the slowest competitor's luck.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
-build="$here/../../build"
+build="$here/../../../build"
 small_only=0
 large=0
 for a in "$@"; do

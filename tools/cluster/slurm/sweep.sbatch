@@ -6,7 +6,7 @@
 # gathers the cells into OUT/sweep.csv and draws the plots.
 #
 #   n=$("$AGPUSH" sweep "$SWEEP" --cells)       # how many cells
-#   sbatch --array=0-$((n-1)) --export=ALL,AGPUSH=...,SWEEP=...,OUT=... tools/slurm/sweep.sbatch
+#   sbatch --array=0-$((n-1)) --export=ALL,AGPUSH=...,SWEEP=...,OUT=... tools/cluster/slurm/sweep.sbatch
 #SBATCH --job-name=agpush-sweep
 #SBATCH --cpus-per-task=2
 #SBATCH --output=agpush-sweep-%A_%a.out

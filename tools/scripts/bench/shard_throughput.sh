@@ -1,17 +1,17 @@
 #!/usr/bin/env bash
 # Shard throughput on one node: a real one-node Slurm cluster
-# (tools/slurm/local-cluster.sh) runs the generation of N samples of
+# (tools/cluster/slurm/local-cluster.sh) runs the generation of N samples of
 # scenarios/random.yaml as 1, 2 and 4 array tasks (each task 1 worker
 # thread), and the table gives samples/s against the single task.
 #
-#   tools/bench/shard_throughput.sh [SAMPLES=1000]
+#   tools/scripts/bench/shard_throughput.sh [SAMPLES=1000]
 set -euo pipefail
-here=$(cd "$(dirname "$0")/../.." && pwd)
+here=$(cd "$(dirname "$0")/../../.." && pwd)
 agpush=$here/build/tools/agpush
 samples=${1:-1000}
 work=$(mktemp -d /tmp/agpush-shard-bench.XXXXXX)
-trap '"$here/tools/slurm/local-cluster.sh" stop "$work/cluster"; rm -rf "$work"' EXIT
-eval "$("$here/tools/slurm/local-cluster.sh" start "$work/cluster")"
+trap '"$here/tools/cluster/slurm/local-cluster.sh" stop "$work/cluster"; rm -rf "$work"' EXIT
+eval "$("$here/tools/cluster/slurm/local-cluster.sh" start "$work/cluster")"
 printf '%-12s %10s %12s %14s %10s\n' "array tasks" "samples" "wall [s]" "samples/s" "vs 1 task"
 base=""
 for tasks in 1 2 4; do
@@ -20,7 +20,7 @@ for tasks in 1 2 4; do
   start=$(date +%s.%N)
   AGPUSH=$agpush SCENARIO=$here/scenarios/random.yaml OUT=$out COUNT=$samples JOBS=1 NO_DEPTH=1 \
     sbatch --parsable --wait --array=0-$((tasks - 1)) --cpus-per-task=1 --export=ALL \
-    --output="$out/logs/%A_%a.out" "$here/tools/slurm/generate.sbatch" >/dev/null
+    --output="$out/logs/%A_%a.out" "$here/tools/cluster/slurm/generate.sbatch" >/dev/null
   # sbatch --wait polls the controller every few seconds: take the end from
   # the shards' last written samples.csv instead.
   end=$(stat -c %.Y "$out"/shard-*/samples.csv | sort -n | tail -1)

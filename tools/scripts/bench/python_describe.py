@@ -2,7 +2,7 @@
 (13 704 points) from Python, against the same C++ calls timed inside the module
 (agpush._core._describe_seconds_in_cpp), alternating in one process.
 
-  PYTHONPATH=build/python /usr/bin/python3 tools/bench/python_describe.py [ROUNDS]
+  PYTHONPATH=build/python /usr/bin/python3 tools/scripts/bench/python_describe.py [ROUNDS]
 """
 import os
 import statistics
@@ -15,7 +15,7 @@ import agpush
 from agpush import _core
 
 here = os.path.dirname(os.path.abspath(__file__))
-kinect = os.path.join(here, "..", "..", "..", "shared", "data", "kinect")
+kinect = os.path.join(here, "..", "..", "..", "..", "shared", "data", "kinect")
 points, viewpoint = agpush.read_cloud(os.path.join(kinect, "milk_world.pcd"))
 trajectory = np.loadtxt(os.path.join(kinect, "milk_push.csv"), delimiter=",", skiprows=1)
 rounds = int(sys.argv[1]) if len(sys.argv) > 1 else 7

@@ -7,12 +7,12 @@
 # dataset: inspect, the C++ reader (evaluate from the stored features and
 # from the clouds) and Python's streaming Dataset.
 #
-#   tools/bench/layout_throughput.sh [SAMPLES=20000] [FEATURES=agosf-3,agvfh] [KEEP_DIR]
+#   tools/scripts/bench/layout_throughput.sh [SAMPLES=20000] [FEATURES=agosf-3,agvfh] [KEEP_DIR]
 #
 # KEEP_DIR keeps the datasets (and reuses a tar+features dataset already
 # there, e.g. for the reading rows of a large run).
 set -euo pipefail
-here=$(cd "$(dirname "$0")/../.." && pwd)
+here=$(cd "$(dirname "$0")/../../.." && pwd)
 agpush=${AGPUSH:-$here/build/tools/agpush}
 samples=${1:-20000}
 features=${2:-agosf-3,agvfh}

@@ -2,7 +2,7 @@
 """agpush.RandomForestClassifier against sklearn.ensemble.RandomForestClassifier
 with the same settings, in one process: fit time, predict time, accuracy.
 
-Usage: PYTHONPATH=build/python tools/bench/sklearn_forest.py [DATASET] [--trees 100] [--jobs 2] [--rounds 3]
+Usage: PYTHONPATH=build/python tools/scripts/bench/sklearn_forest.py [DATASET] [--trees 100] [--jobs 2] [--rounds 3]
 
 Data: scikit-learn's digits (1 797 × 64, the first 1 200 rows train) and a
 10 000 × 584 matrix: agosf-3 rows of DATASET's stored features (a tar dataset

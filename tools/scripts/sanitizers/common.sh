@@ -1,4 +1,4 @@
-# Sourced by tools/sanitize.sh and tools/fuzz.sh: the checking trees'
+# Sourced by tools/scripts/sanitize.sh and tools/scripts/fuzz.sh: the checking trees'
 # configuration and the sanitizers' run-time options, in one place.
 
 # configure BUILD_DIR SANITIZERS [cmake flags...]: a clang tree at -O1 with
@@ -25,7 +25,7 @@ sanitizer_env() {
     ubsan_log=":log_path=$2/ubsan"
   fi
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:alloc_dealloc_mismatch=0$asan_log"
-  export LSAN_OPTIONS="suppressions=$root/tools/sanitizers/lsan.supp:print_suppressions=0"
-  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$root/tools/sanitizers/ubsan.supp$ubsan_log"
-  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tools/sanitizers/tsan.supp"
+  export LSAN_OPTIONS="suppressions=$root/tools/scripts/sanitizers/lsan.supp:print_suppressions=0"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$root/tools/scripts/sanitizers/ubsan.supp$ubsan_log"
+  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/tools/scripts/sanitizers/tsan.supp"
 }

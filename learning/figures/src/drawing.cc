@@ -1,4 +1,4 @@
-#include "agpush/learning/figure_drawing.h"
+#include "agpush/figures/drawing.h"
 
 #include "agpush/base/files.h"
 #include "agpush/base/png.h"
@@ -8,7 +8,7 @@
 #include <cstring>
 #include <stdexcept>
 
-namespace agpush::learning::figure {
+namespace agpush::figures {
 
 cv::Scalar Bgr(const std::vector<int>& rgb) { return cv::Scalar(rgb[2], rgb[1], rgb[0]); }
 
@@ -46,4 +46,4 @@ void PutText(cv::Mat& image, const std::string& text, int x, int y, double scale
   cv::putText(image, text, cv::Point(left, y + size.height / 2), kFont, scale, colour, thickness, cv::LINE_AA);
 }
 
-}  // namespace agpush::learning::figure
+}  // namespace agpush::figures

@@ -4,8 +4,8 @@
 # and slurmd as root with a config under DIR. Ports come from DIR's name so
 # that two clusters never collide.
 #
-#   tools/slurm/local-cluster.sh start DIR    # prints "export SLURM_CONF=DIR/slurm.conf"
-#   tools/slurm/local-cluster.sh stop DIR     # kills the daemons by their pids
+#   tools/cluster/slurm/local-cluster.sh start DIR    # prints "export SLURM_CONF=DIR/slurm.conf"
+#   tools/cluster/slurm/local-cluster.sh stop DIR     # kills the daemons by their pids
 set -euo pipefail
 cmd=${1:?usage: local-cluster.sh start|stop DIR}
 dir=$(realpath -m "${2:?usage: local-cluster.sh start|stop DIR}")

@@ -6,15 +6,15 @@
 # fails the run and leaves the input in build-asan/fuzz/<target>/: copy it to
 # tests/fuzz/regressions/<target>/ once fixed. Prints executions per target.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 here=$(pwd)
 seconds=${AGPUSH_FUZZ_SECONDS:-45}
-source tools/sanitizers/common.sh
+source tools/scripts/sanitizers/common.sh
 if [ ! -x build-asan/tests/fuzz/pcd_fuzz ]; then
   bash tools/install-deps.sh --test
   configure build-asan address,undefined -DAGPUSH_FUZZ=ON
 fi
-# Only the targets: the tests of the tree are tools/sanitize.sh's.
+# Only the targets: the tests of the tree are tools/scripts/sanitize.sh's.
 # shellcheck disable=SC2046
 cmake --build build-asan -j"$(nproc)" --target $(cd tests/fuzz && ls ./*_fuzz.cc | sed 's|^\./||; s|\.cc$||')
 sanitizer_env "$here"  # reports stay in each target's libFuzzer log

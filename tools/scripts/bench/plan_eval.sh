@@ -6,9 +6,9 @@
 # it and plan-eval on its scenes only. Prints the tables; WORK keeps every
 # plan-eval folder (plan-eval.csv, plan-eval-trials.csv, plan-eval.png).
 #
-#   tools/bench/plan_eval.sh [TRIALS=100] [UNSEEN_TRIALS=50] [WORK=mktemp]
+#   tools/scripts/bench/plan_eval.sh [TRIALS=100] [UNSEEN_TRIALS=50] [WORK=mktemp]
 set -euo pipefail
-here=$(cd "$(dirname "$0")/../.." && pwd)
+here=$(cd "$(dirname "$0")/../../.." && pwd)
 agpush=${AGPUSH:-$here/build/tools/agpush}  # AGPUSH: another binary (e.g. a copy while rebuilding)
 trials=${1:-100}
 unseen_trials=${2:-50}

@@ -1,6 +1,6 @@
 """Describing against generating, before and after, in one run on one core.
 
-  /usr/bin/python3 tools/bench/describe_speed.py [--before BUILD] [--after BUILD]
+  /usr/bin/python3 tools/scripts/bench/describe_speed.py [--before BUILD] [--after BUILD]
       [--samples 40] [--work DIR] [--paper]
 
 BUILD is a build folder (its python/ and tools/agpush are used); --before is
@@ -26,7 +26,7 @@ import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
+ROOT = os.path.abspath(os.path.join(HERE, "..", "..", ".."))
 PAPER = ["pfh-centroid+action", "pfh-contact", "gfpfh+action", "grsd+action", "vfh-origin", "vfh-origin+action",
          "vfh-contact", "vfh-contact+action", "agvfh", "non-agsf+action", "agsf", "omsegi-2", "omsegi-3",
          "non-agosf-2+action", "agosf-2", "non-agosf-3+action", "agosf-3"]

@@ -6,7 +6,7 @@ forest's accuracy test (tests/learning/forest_accuracy_test.cc) trains on the
 same folds and compares with the stored numbers, so CI needs no scikit-learn.
 
 Run with Debian's /usr/bin/python3 (python3-sklearn):
-  /usr/bin/python3 tools/bench/sklearn_reference.py [OUT_DIR] [--jobs N]
+  /usr/bin/python3 tools/scripts/bench/sklearn_reference.py [OUT_DIR] [--jobs N]
 OUT_DIR defaults to tests/data/sklearn beside this checkout.
 
 Files per dataset NAME:
@@ -76,7 +76,7 @@ def main():
         jobs = int(args[i + 1])
         del args[i:i + 2]
     here = os.path.dirname(os.path.abspath(__file__))
-    out_dir = args[0] if args else os.path.join(here, "..", "..", "tests", "data", "sklearn")
+    out_dir = args[0] if args else os.path.join(here, "..", "..", "..", "tests", "data", "sklearn")
     os.makedirs(out_dir, exist_ok=True)
     rows = ["dataset,rows,features,classes,trials,folds,sklearn_accuracy,sklearn_fold_mean,sklearn_version\n"]
     for name, loader in (("wine", load_wine), ("breast_cancer", load_breast_cancer), ("digits", load_digits)):

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # tools/test.sh --sanitize [--quick]: every test in a clang tree built with
 # -fsanitize=address,undefined (build-asan/, which also holds the fuzz
-# targets of tools/fuzz.sh), then the tests of the threaded code (the worker
+# targets of tools/scripts/fuzz.sh), then the tests of the threaded code (the worker
 # pool, the generator's reorder buffer, parallel CV and forests) in a
 # -fsanitize=thread tree (build-tsan/). Any report fails the run; the
 # third-party reports that cannot be fixed here are suppressed, each with its
-# reason, in tools/sanitizers/.
+# reason, in tools/scripts/sanitizers/.
 #
 # --quick (what .ci/run uses, to stay inside CI's time): in build-asan only
 # the parsers' tests, the threaded tests and every fuzz target's replay of its
@@ -13,14 +13,14 @@
 # forests' thread tests (no Bullet, PCL or Mesa code to build). The full run
 # takes ~25 min of tests after a ~25 min build on the 2-core machine.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 quick=false
 [ "${1:-}" = "--quick" ] && quick=true
 bash tools/install-deps.sh --test
 here=$(pwd)
 jobs=$(nproc)
 
-source tools/sanitizers/common.sh
+source tools/scripts/sanitizers/common.sh
 logs=$here/build-asan/sanitizer-reports
 sanitizer_env "$here" "$logs"
 

@@ -4,14 +4,14 @@
 # measured in one run on this machine, and the profile of where the time
 # goes (agpush generate --profile).
 #
-#   tools/bench/generate_throughput.sh [SAMPLES=600] [REPEATS=3]
+#   tools/scripts/bench/generate_throughput.sh [SAMPLES=600] [REPEATS=3]
 #
 # Each configuration runs REPEATS times, round-robin (so that a slow spell of
 # a shared machine falls on all four alike), and the table gives the median
 # rate. AGPUSH=/path/to/agpush measures another build (e.g. an older commit's)
 # with this same script.
 set -euo pipefail
-here=$(cd "$(dirname "$0")/../.." && pwd)
+here=$(cd "$(dirname "$0")/../../.." && pwd)
 agpush=${AGPUSH:-$here/build/tools/agpush}
 samples=${1:-600}
 repeats=${2:-3}
