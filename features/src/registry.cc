@@ -1,7 +1,5 @@
 #include "agpush/features/registry.h"
 
-#include "agpush/base/field_count.h"
-
 #include "agpush/features/action_features.h"
 #include "agpush/features/agsf.h"
 #include "agpush/features/octree_cells.h"
@@ -153,36 +151,36 @@ void DescriptorOptions::Validate() const {
 // Every field below is listed by hand; these fail to compile when a field is
 // added to an options struct and not to the fingerprint, which would leave
 // stale feature caches behind.
-static_assert(base::FieldCount<DescriptorOptions>() == 7, "a new DescriptorOptions member: add it to OptionsFingerprint");
-static_assert(base::FieldCount<NormalOptions>() == 1, "a new NormalOptions field: add it to OptionsFingerprint");
-static_assert(base::FieldCount<PushActionOptions>() == 4, "a new PushActionOptions field: add it to OptionsFingerprint");
-static_assert(base::FieldCount<PfhOptions>() == 1, "a new PfhOptions field: add it to OptionsFingerprint");
-static_assert(base::FieldCount<VfhOptions>() == 1, "a new VfhOptions field: add it to OptionsFingerprint");
-static_assert(base::FieldCount<GrsdOptions>() == 1, "a new GrsdOptions field: add it to OptionsFingerprint");
-static_assert(base::FieldCount<GfpfhOptions>() == 2, "a new GfpfhOptions field: add it to OptionsFingerprint");
-static_assert(base::FieldCount<AgosfOptions>() == 1, "a new AgosfOptions field: add it to OptionsFingerprint");
+// The text is the field lists' (base::FingerprintText): "normals.k=9;push.contact_distance=...",
+// exactly as it was written out by hand before, so existing caches stay valid.
+std::string OptionsFingerprint(const DescriptorOptions& o) { return base::FingerprintText(o); }
 
-std::string OptionsFingerprint(const DescriptorOptions& o) {
-  std::ostringstream s;
-  s.precision(17);
-  s << "normals.k=" << o.normals.k << ";push.contact_distance=" << o.push.contact_distance
-    << ";push.max_explicit_contact_offset=" << o.push.max_explicit_contact_offset
-    << ";push.min_motion_after_contact=" << o.push.min_motion_after_contact
-    << ";push.min_horizontal=" << o.push.min_horizontal << ";pfh.max_pair_points=" << o.pfh.max_pair_points
-    << ";vfh.binning=" << static_cast<int>(o.vfh.binning) << ";grsd.radius=" << o.grsd.radius
-    << ";gfpfh.octree_leaf=" << o.gfpfh.octree_leaf << ";gfpfh.edge_curvature=" << o.gfpfh.edge_curvature
-    << ";agosf.count_as_fraction=" << o.agosf.count_as_fraction;
-  return s.str();
+namespace {
+
+// The name grammar: BASE["+action"], BASE a fixed family or FAMILY-DEPTH.
+constexpr const char* kActionSuffix = "+action";
+
+// Splits off the "+action" suffix: {base, with_action}.
+std::pair<std::string, bool> SplitAction(const std::string& name) {
+  const std::string suffix = kActionSuffix;
+  if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    return {name.substr(0, name.size() - suffix.size()), true};
+  }
+  return {name, false};
 }
+
+bool AllDigits(const std::string& text) {
+  return !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); });
+}
+
+}  // namespace
 
 DescriptorSpec ParseDescriptorName(const std::string& name) {
   DescriptorSpec spec;
-  std::string base = name;
-  const std::string suffix = "+action";
-  if (base.size() > suffix.size() && base.compare(base.size() - suffix.size(), suffix.size(), suffix) == 0) {
-    spec.with_action = true;
-    base = base.substr(0, base.size() - suffix.size());
-  }
+  const auto parts = SplitAction(name);
+  std::string base = parts.first;
+  spec.with_action = parts.second;
+  const std::string suffix = kActionSuffix;
   const bool fixed = std::any_of(Families().begin(), Families().end(),
                                  [&](const Family& f) { return !f.octree && base == f.name; });
   if (fixed) {
@@ -194,7 +192,7 @@ DescriptorSpec ParseDescriptorName(const std::string& name) {
     const std::string family = dash == std::string::npos ? base : base.substr(0, dash);
     FindFamily(family, true, name);
     const std::string depth = dash == std::string::npos ? "" : base.substr(dash + 1);
-    if (depth.empty() || depth.size() > 2 || !std::all_of(depth.begin(), depth.end(), ::isdigit)) {
+    if (depth.size() > 2 || !AllDigits(depth)) {
       Unknown(name, family + " needs an octree depth, e.g. " + family + "-3");
     }
     const int levels = std::stoi(depth);
@@ -209,6 +207,22 @@ DescriptorSpec ParseDescriptorName(const std::string& name) {
   spec.name = base + (spec.with_action ? suffix : "");
   if (spec.with_action) spec.dims += kActionDims;
   return spec;
+}
+
+std::vector<std::string> ExpandDescriptorRange(const std::string& name) {
+  const auto [base, with_action] = SplitAction(name);  // not captured by a lambda (C++17)
+  const auto dots = base.find("..");
+  const auto dash = dots == std::string::npos ? std::string::npos : base.rfind('-', dots);
+  if (dash == std::string::npos) return {name};
+  const std::string lo_text = base.substr(dash + 1, dots - dash - 1), hi_text = base.substr(dots + 2);
+  if (!AllDigits(lo_text) || !AllDigits(hi_text) || dash == 0) return {name};
+  const int lo = std::stoi(lo_text), hi = std::stoi(hi_text);
+  if (lo > hi) throw std::invalid_argument("descriptor range '" + name + "' is empty");
+  std::vector<std::string> out;
+  for (int d = lo; d <= hi; ++d) {
+    out.push_back(base.substr(0, dash) + "-" + std::to_string(d) + (with_action ? kActionSuffix : ""));
+  }
+  return out;
 }
 
 const std::vector<std::string>& PaperDescriptorNames() {

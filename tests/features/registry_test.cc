@@ -1,5 +1,7 @@
 #include "agpush/features/registry.h"
 
+#include "agpush/base/field_count.h"
+
 #include "agpush/features/action_features.h"
 #include "support/expect_throws_message.h"
 #include "support/test_data.h"
@@ -86,9 +88,22 @@ TEST(Registry, EveryPaperDescriptorComputesOnTheMilkCarton) {
   }
 }
 
-// A field that changes descriptor values must change the cache key. The
-// static_asserts in registry.cc catch a field missing from the list; this
-// catches one listed but not written.
+// Every member is in its struct's field list (base/field_list.h), so none is
+// missing from the fingerprint.
+TEST(OptionsFingerprint, FieldListsHoldEveryMember) {
+  EXPECT_EQ(base::VisitedFieldCount<DescriptorOptions>(), static_cast<int>(base::FieldCount<DescriptorOptions>()));
+  EXPECT_EQ(base::VisitedFieldCount<NormalOptions>(), static_cast<int>(base::FieldCount<NormalOptions>()));
+  EXPECT_EQ(base::VisitedFieldCount<PushActionOptions>(), static_cast<int>(base::FieldCount<PushActionOptions>()));
+  EXPECT_EQ(base::VisitedFieldCount<PfhOptions>(), static_cast<int>(base::FieldCount<PfhOptions>()));
+  EXPECT_EQ(base::VisitedFieldCount<VfhOptions>(), static_cast<int>(base::FieldCount<VfhOptions>()));
+  EXPECT_EQ(base::VisitedFieldCount<GrsdOptions>(), static_cast<int>(base::FieldCount<GrsdOptions>()));
+  EXPECT_EQ(base::VisitedFieldCount<GfpfhOptions>(), static_cast<int>(base::FieldCount<GfpfhOptions>()));
+  EXPECT_EQ(base::VisitedFieldCount<AgosfOptions>(), static_cast<int>(base::FieldCount<AgosfOptions>()));
+}
+
+// A field that changes descriptor values must change the cache key, and the
+// text is the one written by hand before the field lists (cache keys made
+// then stay valid).
 TEST(OptionsFingerprint, ChangesWithEveryField) {
   const DescriptorOptions defaults;
   const std::string base_text = OptionsFingerprint(defaults);

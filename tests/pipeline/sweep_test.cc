@@ -30,11 +30,12 @@ TEST(Sweep, ShippedSweepsLoad) {
   const Sweep depth = LoadSweep(test::SourcePath("scenarios/sweeps/octree-depth.yaml"));
   ASSERT_EQ(depth.axes.size(), 1u);
   EXPECT_EQ(depth.axes[0].values.size(), 15u);
-  EXPECT_EQ(depth.axes[0].values[5], "non-agosf-1+action");
+  EXPECT_EQ(depth.axes[0].values[5].text, "non-agosf-1+action");
   EXPECT_EQ(depth.cells(), 15u);
   const Sweep noise = LoadSweep(test::SourcePath("scenarios/sweeps/noise.yaml"));
   EXPECT_EQ(noise.cells(), 27u);
-  EXPECT_EQ(noise.axes[2].values, (std::vector<std::string>{"0.5", "1", "2"}));
+  EXPECT_EQ(noise.axes[2].texts(), (std::vector<std::string>{"0.5", "1", "2"}));
+  EXPECT_EQ(std::get<double>(noise.axes[2].values[0].value), 0.5);
   const Sweep curve = LoadSweep(test::SourcePath("scenarios/sweeps/learning-curve.yaml"));
   EXPECT_EQ(*curve.count, 2000);
 }

@@ -52,7 +52,9 @@ agpush_add_library(pipeline SOURCES
   src/generation/assets.cc
   src/generation/depth_frame.cc
   src/generation/scenario.cc
+  src/generation/scenario_fields.cc
   src/sweep.cc
+  src/sweep_axes.cc
   src/unseen_plan_eval.cc
   src/unseen_sweep.cc
   src/version.cc

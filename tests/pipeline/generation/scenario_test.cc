@@ -1,5 +1,8 @@
 #include "agpush/pipeline/generation/scenario.h"
 
+#include "agpush/base/field_count.h"
+#include "agpush/base/field_list.h"
+
 #include "agpush/base/files.h"
 #include "support/expect_throws_message.h"
 #include "support/test_data.h"
@@ -175,6 +178,47 @@ TEST(Scenario, ResolvedYamlRoundTrips) {
 
 // Roll is opt-in: the round scenario enables it and writes it into the
 // resolved YAML; the paper's resolved YAML has no trace of it.
+// The field lists write the resolved YAML as the hand-written writer did:
+// the paper scenario's hash is the one its datasets carry (a changed hash
+// would refuse to resume them).
+TEST(Scenario, FieldListsKeepTheResolvedText) {
+  EXPECT_EQ(ScenarioHash(LoadScenario(test::SourcePath("scenarios/paper.yaml"))), "e1fd72c7044a201f");
+  EXPECT_EQ(base::VisitedFieldCount<StartRanges>(), static_cast<int>(base::FieldCount<StartRanges>()));
+  EXPECT_EQ(base::VisitedFieldCount<PushRanges>(), static_cast<int>(base::FieldCount<PushRanges>()));
+  EXPECT_EQ(base::VisitedFieldCount<Randomisation>(), static_cast<int>(base::FieldCount<Randomisation>()));
+  EXPECT_EQ(base::VisitedFieldCount<CameraSettings>(), static_cast<int>(base::FieldCount<CameraSettings>()));
+  EXPECT_EQ(base::VisitedFieldCount<sim::CameraIntrinsics>(), static_cast<int>(base::FieldCount<sim::CameraIntrinsics>()));
+  EXPECT_EQ(base::VisitedFieldCount<sim::NoiseOptions>(), static_cast<int>(base::FieldCount<sim::NoiseOptions>()));
+}
+
+// Every NoiseOptions field is a `noise:` key; a field set away from its
+// default appears in the resolved YAML (and so in the hash), the others stay
+// out, and the resolved text reads back to the same options.
+TEST(Scenario, EveryNoiseParameterIsSettable) {
+  const std::string groups = "name: t\nsamples:\n  - {object: book, pose: flat, pushes: {centre: 2}}\n";
+  const Scenario plain = ParseScenario(groups, "t.yaml", "/");
+  const Scenario s = ParseScenario(groups + "noise: {model: gaussian, baseline: 0.08, edge_window_px: 3, "
+                                   "axial_sigma_z0: 0.5, distortion_length_px: 24}\n",
+                                   "t.yaml", "/");
+  EXPECT_EQ(s.noise.model, sim::NoiseModel::kGaussian);
+  EXPECT_EQ(s.noise.baseline, 0.08);
+  EXPECT_EQ(s.noise.edge_window_px, 3);
+  EXPECT_EQ(s.noise.axial_sigma_z0, 0.5);
+  EXPECT_EQ(s.noise.distortion_length_px, 24);
+  EXPECT_EQ(s.noise.disparity_step_px, sim::NoiseOptions{}.disparity_step_px);
+  const std::string yaml = ResolvedScenarioYaml(s);
+  EXPECT_NE(yaml.find("noise:\n  model: gaussian\n  scale: 1\n  axial_sigma_z0: 0.5\n  baseline: 0.08\n  "
+                      "distortion_length_px: 24\n  edge_window_px: 3\n"),
+            std::string::npos)
+      << yaml;
+  EXPECT_EQ(ResolvedScenarioYaml(plain).find("baseline"), std::string::npos);
+  const Scenario back = ParseScenario(yaml, "r", "/");
+  EXPECT_EQ(base::FingerprintText(back.noise), base::FingerprintText(s.noise));
+  EXPECT_EQ(ScenarioHash(back), ScenarioHash(s));
+  EXPECT_NE(ScenarioHash(s), ScenarioHash(plain));
+  EXPECT_EQ(SceneSettingsFor(s).noise.edge_window_px, 3);
+}
+
 TEST(Scenario, RollIsAClassOnlyWhereAScenarioAsksForIt) {
   const Scenario round = LoadScenario(test::SourcePath("scenarios/round.yaml"));
   EXPECT_TRUE(round.labels.rolls());
@@ -248,8 +292,13 @@ TEST(Scenario, BadFilesAreErrorsNamingLineAndKey) {
   EXPECT_EQ(ErrorOf(groups + "push: {speed: [0, 0.2]}\n"), "t.yaml:5: push: speed must be > 0, got 0");
   EXPECT_EQ(ErrorOf(groups + "physics: {time_step: 0.007}\n"),
             "t.yaml:5: physics: time_step must divide 1/60 s (the 60 Hz recording), got 0.007");
+  // The model's name is checked once, by sim::NoiseModelFromString.
   EXPECT_EQ(ErrorOf(groups + "noise: {model: kinect-v2}\n"),
-            "t.yaml:5: noise: model must be none, gaussian or kinect-v1, got 'kinect-v2'");
+            "t.yaml:5: noise: noise model: unknown name 'kinect-v2' (expected none, gaussian or kinect-v1)");
+  EXPECT_EQ(ErrorOf(groups + "noise: {edge_dropout_probability: 2}\n"),
+            "t.yaml:5: noise: noise options: edge_dropout_probability must be in [0, 1], got 2");
+  EXPECT_EQ(ErrorOf(groups + "camera: {intrinsics: {fx: 0}}\n"),
+            "t.yaml:5: camera: intrinsics: camera intrinsics: fx must be finite and > 0, got 0");
   EXPECT_EQ(ErrorOf(groups + "mixture: {count: 3}\n"), "t.yaml:1: the scenario needs exactly one of 'samples' and 'mixture'");
   EXPECT_EQ(ErrorOf("samples:\n  - {object: book, pose: flat, pushes: {centre: 0}}\n"),
             "t.yaml:1: the scenario generates no sample");

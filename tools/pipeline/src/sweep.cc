@@ -9,6 +9,7 @@
 #include "agpush/pipeline/generation/generator.h"
 #include "agpush/pipeline/generation/seeds.h"
 #include "agpush/yaml/yaml_reader.h"
+#include "sweep_axes.h"
 
 #include <algorithm>
 #include <chrono>
@@ -17,7 +18,6 @@
 #include <map>
 #include <numeric>
 #include <random>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -28,33 +28,35 @@ using yaml::YamlReader;
 
 namespace {
 
-const std::vector<std::string> kAxes = {
-    "descriptors",       "seed",          "noise.model",           "noise.scale",
-    "samples_per_class", "objects",       "randomisation.friction", "randomisation.mass",
-    "randomisation.scale", "labels.rest_face_tilt_deg", "labels.rotate_yaw_deg",
-    "labels.min_translation", "trees"};
-
-double Number(const std::string& text) { return std::strtod(text.c_str(), nullptr); }
-
-bool IsNumericAxis(const std::string& axis) {
-  return axis == "seed" || axis == "noise.scale" || axis == "trees" || axis.rfind("labels.", 0) == 0 ||
-         axis == "samples_per_class";
+// A value on a plot's x axis: numbers and counts; none for "all".
+std::optional<double> PlotX(const SweepValue& v) {
+  if (const auto* d = std::get_if<double>(&v.value)) return *d;
+  if (const auto* i = std::get_if<std::int64_t>(&v.value)) return static_cast<double>(*i);
+  if (const auto* u = std::get_if<std::uint64_t>(&v.value)) return static_cast<double>(*u);
+  return std::nullopt;
 }
 
 // One cell: the value of every axis, in Sweep::axes order.
-using Cell = std::vector<std::string>;
+using Cell = std::vector<SweepValue>;
+
+std::vector<std::string> Texts(const Cell& cell) {
+  std::vector<std::string> texts;
+  for (const auto& v : cell) texts.push_back(v.text);
+  return texts;
+}
 
 // A cell's values plus the forest and importance kind that computed it (the
 // two columns after the axes in sweep.csv), so a rerun with another backend
 // recomputes rather than reusing another forest's numbers.
-std::string CellKey(const Cell& cell, const std::string& forest, const std::string& importance_kind) {
+std::string CellKey(const std::vector<std::string>& cell, const std::string& forest, const std::string& importance_kind) {
   std::string key;
   for (const auto& v : cell) key += v + "|";
   return key + forest + "|" + importance_kind + "|";
 }
 
 std::string CellKey(const Sweep& s, const Cell& cell) {
-  return CellKey(cell, learning::ToString(s.evaluate.forest.backend), learning::ToString(s.evaluate.cv.importance_kind));
+  return CellKey(Texts(cell), learning::ToString(s.evaluate.forest.backend),
+                 learning::ToString(s.evaluate.cv.importance_kind));
 }
 
 // Every combination, the later axes varying faster and the descriptors (axis
@@ -76,94 +78,20 @@ std::vector<Cell> Cells(const Sweep& s) {
   return cells;
 }
 
-Range ParseRangeText(const std::string& text) {
-  const auto dots = text.find("..");
-  return {Number(text.substr(0, dots)), Number(text.substr(dots + 2))};
+// What the cell's values set, each through its axis's row.
+CellSettings CellSettingsFor(const Sweep& s, const Cell& cell) {
+  CellSettings c;
+  c.scenario = s.scenario;
+  c.forest = s.evaluate.forest;
+  for (std::size_t a = 0; a < s.axes.size(); ++a) FindSweepAxis(s.axes[a].name)->apply(cell[a], &c);
+  return c;
 }
 
-Scenario ScenarioFor(const Sweep& s, const Cell& cell) {
-  Scenario sc = s.scenario;
-  auto apply_ranges = [&](const std::function<void(SampleRanges*)>& f) {
-    f(&sc.defaults);
-    for (auto& g : sc.samples) f(&g.ranges);
-    if (sc.mixture)
-      for (auto& o : sc.mixture->objects) f(&o.ranges);
-  };
-  for (std::size_t a = 0; a < s.axes.size(); ++a) {
-    const std::string& axis = s.axes[a].name;
-    const std::string& v = cell[a];
-    if (axis == "seed") sc.seed = std::stoull(v);
-    else if (axis == "noise.model") sc.noise.model = sim::NoiseModelFromString(v);
-    else if (axis == "noise.scale") sc.noise.scale = Number(v);
-    else if (axis == "labels.rest_face_tilt_deg") sc.labels.rest_face_tilt_deg = Number(v);
-    else if (axis == "labels.rotate_yaw_deg") sc.labels.rotate_yaw_deg = Number(v);
-    else if (axis == "labels.min_translation") sc.labels.min_translation = Number(v);
-    else if (axis.rfind("randomisation.", 0) == 0) {
-      const Range r = ParseRangeText(v);
-      const std::string which = axis.substr(std::string("randomisation.").size());
-      apply_ranges([&](SampleRanges* ranges) {
-        if (which == "friction") ranges->randomisation.friction = r;
-        else if (which == "mass") ranges->randomisation.mass = r;
-        else ranges->randomisation.scale = r;
-      });
-    }
-  }
-  return sc;
-}
-
-std::string CellValue(const Sweep& s, const Cell& cell, const std::string& axis, const std::string& fallback) {
-  for (std::size_t a = 0; a < s.axes.size(); ++a)
-    if (s.axes[a].name == axis) return cell[a];
-  return fallback;
-}
-
-std::vector<std::string> ReadList(const YamlReader& r, const YAML::Node& n, const std::string& axis) {
-  if (!n.IsSequence() || n.size() == 0) r.Fail(n, "grid: " + axis + " must be a non-empty list of values");
-  std::vector<std::string> out;
+std::vector<SweepValue> ReadList(const YamlReader& r, const YAML::Node& n, const SweepAxisKind& axis) {
+  if (!n.IsSequence() || n.size() == 0) r.Fail(n, std::string("grid: ") + axis.name + " must be a non-empty list of values");
+  std::vector<SweepValue> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
-    const YAML::Node v = n[i];
-    const std::string what = axis + "[" + std::to_string(i) + "]";
-    if (axis == "descriptors") {
-      const std::string value = r.Scalar<std::string>(v, "grid", what);
-      try {
-        for (const auto& name : DescriptorAxisNames(value)) out.push_back(name);
-      } catch (const std::invalid_argument& e) {
-        r.Fail(v, "grid: " + what + ": " + e.what());
-      }
-    } else if (axis == "noise.model") {
-      const std::string m = r.Scalar<std::string>(v, "grid", what);
-      const auto names = sim::NoiseModelNames();
-      if (std::find(names.begin(), names.end(), m) == names.end()) {
-        r.Fail(v, "grid: " + what + ": noise model must be " + base::JoinAlternatives(names));
-      }
-      out.push_back(m);
-    } else if (axis == "samples_per_class") {
-      if (v.IsScalar() && v.Scalar() == "all") out.push_back("all");
-      else {
-        const int n_per = r.Scalar<int>(v, "grid", what);
-        if (n_per < 1) r.Fail(v, "grid: " + what + " must be >= 1 or all");
-        out.push_back(std::to_string(n_per));
-      }
-    } else if (axis == "objects") {
-      if (v.IsScalar() && v.Scalar() == "all") out.push_back("all");
-      else {
-        if (!v.IsSequence() || v.size() == 0) r.Fail(v, "grid: " + what + " must be all or a list of object names");
-        std::string joined;
-        for (std::size_t k = 0; k < v.size(); ++k) joined += (k ? "+" : "") + r.Scalar<std::string>(v[k], "grid", what);
-        out.push_back(joined);
-      }
-    } else if (axis.rfind("randomisation.", 0) == 0) {
-      if (!v.IsSequence() || v.size() != 2) r.Fail(v, "grid: " + what + " must be a range [lo, hi]");
-      const double lo = r.Number(v[0], "grid", what), hi = r.Number(v[1], "grid", what);
-      if (!(lo > 0 && lo <= hi)) r.Fail(v, "grid: " + what + " must have 0 < lo <= hi");
-      out.push_back(base::FormatShortest(lo) + ".." + base::FormatShortest(hi));
-    } else if (axis == "seed") {
-      out.push_back(std::to_string(r.Scalar<std::uint64_t>(v, "grid", what)));
-    } else if (axis == "trees") {
-      out.push_back(std::to_string(r.Integer(v, "grid", what, 1, learning::kMaxTrees)));
-    } else {
-      out.push_back(base::FormatShortest(r.Number(v, "grid", what)));
-    }
+    for (auto& v : axis.parse(r, n[i], axis.name + ("[" + std::to_string(i) + "]"))) out.push_back(std::move(v));
   }
   return out;
 }
@@ -182,7 +110,7 @@ void WritePlots(const Sweep& s, const std::vector<std::pair<Cell, double>>& resu
   auto series_name = [&](const Cell& c, std::size_t skip_axis, const std::string& descriptor) {
     std::string name = descriptor;
     for (std::size_t a = 1; a < s.axes.size(); ++a)
-      if (a != skip_axis && s.axes[a].values.size() > 1) name += " " + s.axes[a].name + "=" + c[a];
+      if (a != skip_axis && s.axes[a].values.size() > 1) name += " " + s.axes[a].name + "=" + c[a].text;
     return name;
   };
   auto write = [&](const std::string& file, const std::string& title, const std::string& x_label,
@@ -202,17 +130,16 @@ void WritePlots(const Sweep& s, const std::vector<std::pair<Cell, double>>& resu
   };
   std::map<std::string, std::map<double, double>> depth;
   for (const auto& [cell, f1] : results) {
-    const auto spec = features::ParseDescriptorName(cell[0]);
+    const auto spec = features::ParseDescriptorName(cell[0].text);
     if (spec.levels == 0) continue;
     depth[series_name(cell, 0, spec.base + (spec.with_action ? "+action" : ""))][spec.levels] = f1;
   }
   write("f1_vs_octree_depth.png", s.name + ": F1 against octree depth", "octree levels D", depth);
   for (std::size_t a = 1; a < s.axes.size(); ++a) {
-    if (!IsNumericAxis(s.axes[a].name)) continue;
+    if (!FindSweepAxis(s.axes[a].name)->numeric) continue;
     std::map<std::string, std::map<double, double>> by;
     for (const auto& [cell, f1] : results) {
-      if (cell[a] == "all") continue;
-      by[series_name(cell, a, cell[0])][Number(cell[a])] = f1;
+      if (const auto x = PlotX(cell[a])) by[series_name(cell, a, cell[0].text)][*x] = f1;
     }
     const bool curve = s.axes[a].name == "samples_per_class";
     write(curve ? "learning_curve.png" : "f1_vs_" + s.axes[a].name + ".png",
@@ -229,14 +156,9 @@ std::size_t Sweep::cells() const {
   return n;
 }
 
-std::vector<std::string> ExpandDescriptorRange(const std::string& name) {
-  static const std::regex kRange(R"(^(.*)-(\d+)\.\.(\d+)(\+action)?$)");
-  std::smatch m;
-  if (!std::regex_match(name, m, kRange)) return {name};
-  const int lo = std::stoi(m[2]), hi = std::stoi(m[3]);
-  if (lo > hi) throw std::invalid_argument("descriptor range '" + name + "' is empty");
+std::vector<std::string> SweepAxis::texts() const {
   std::vector<std::string> out;
-  for (int d = lo; d <= hi; ++d) out.push_back(m[1].str() + "-" + std::to_string(d) + m[4].str());
+  for (const auto& v : values) out.push_back(v.text);
   return out;
 }
 
@@ -311,24 +233,24 @@ Sweep ParseSweep(const std::string& text, const std::string& source, const std::
   }
   const YAML::Node grid = r.Required(root, "grid", "the sweep");
   if (grid["labels.topple_tilt_deg"]) r.Fail(grid["labels.topple_tilt_deg"], std::string("grid: ") + kRetiredToppleTilt);
-  r.CheckKeys(grid, kAxes, "grid");
+  std::vector<std::string> names;
+  for (const auto& a : SweepAxisKinds()) names.emplace_back(a.name);
+  r.CheckKeys(grid, names, "grid");
   if (grid.size() == 0) r.Fail(grid, "grid: no axis: the sweep has no cell");
-  SweepAxis descriptors{"descriptors", {"agosf-3"}};
-  if (grid["descriptors"]) descriptors.values = ReadList(r, grid["descriptors"], "descriptors");
+  SweepAxis descriptors{"descriptors", {SweepValue{"agosf-3", std::string("agosf-3")}}};
+  if (grid["descriptors"]) descriptors.values = ReadList(r, grid["descriptors"], *FindSweepAxis("descriptors"));
   s.axes.push_back(descriptors);
   for (const auto& kv : grid) {
     const std::string axis = kv.first.as<std::string>();
     if (axis == "descriptors") continue;
-    s.axes.push_back({axis, ReadList(r, kv.second, axis)});
+    s.axes.push_back({axis, ReadList(r, kv.second, *FindSweepAxis(axis))});
   }
   const sim::Catalogue catalogue = sim::LoadCatalogue(s.scenario.catalogue);
   for (const auto& a : s.axes) {
     if (a.name != "objects") continue;
     for (const auto& v : a.values) {
-      if (v == "all") continue;
-      std::stringstream ss(v);
-      std::string o;
-      while (std::getline(ss, o, '+')) {
+      const auto* objects = std::get_if<std::vector<std::string>>(&v.value);
+      for (const std::string& o : objects ? *objects : std::vector<std::string>{}) {
         try {
           catalogue.Find(o);
         } catch (const std::invalid_argument& e) {
@@ -372,7 +294,8 @@ std::map<std::string, std::string> DoneCells(const Sweep& s, const std::vector<C
       const auto f = base::SplitCsvLine(line);
       const std::size_t axes = s.axes.size();
       if (f.size() < axes + 3) continue;
-      done[CellKey(Cell(f.begin() + 1, f.begin() + 1 + static_cast<long>(axes)), f[axes + 1], f[axes + 2])] = line;
+      done[CellKey(std::vector<std::string>(f.begin() + 1, f.begin() + 1 + static_cast<long>(axes)), f[axes + 1],
+                   f[axes + 2])] = line;
     }
   }
   for (std::size_t i = 0; i < cells.size(); ++i) {
@@ -408,26 +331,21 @@ std::string CellDataset(const Sweep& s, const Scenario& scenario, const std::str
 
 // The cell's rows of the table: the object subset, then samples_per_class per
 // class (a seeded shuffle; the kept rows stay in dataset order).
-std::vector<std::size_t> CellRows(const Sweep& s, const Cell& cell, const Dataset& dataset, const FeatureTable& table) {
-  const std::string objects = CellValue(s, cell, "objects", "all");
-  std::set<std::string> keep_objects;
-  if (objects != "all") {
-    std::stringstream ss(objects);
-    for (std::string o; std::getline(ss, o, '+');) keep_objects.insert(o);
-  }
+std::vector<std::size_t> CellRows(const Sweep& s, const CellSettings& cell, const Dataset& dataset,
+                                  const FeatureTable& table) {
+  const std::set<std::string> keep_objects(cell.objects.begin(), cell.objects.end());
   std::vector<std::vector<std::size_t>> by_class(table.classes.size());
   for (std::size_t r = 0; r < table.samples.size(); ++r) {
     if (!keep_objects.empty() && !keep_objects.count(dataset.rows[table.samples[r]].object)) continue;
     by_class[static_cast<std::size_t>(table.labels[r])].push_back(r);
   }
-  const std::string per_class = CellValue(s, cell, "samples_per_class", "all");
   std::vector<std::size_t> selected;
   for (std::size_t c = 0; c < by_class.size(); ++c) {
     std::vector<std::size_t> rows_c = by_class[c];
-    if (per_class != "all") {
+    if (cell.samples_per_class) {
       std::mt19937_64 rng(SubSeed(s.evaluate.cv.seed, c));
       for (std::size_t k = rows_c.size(); k > 1; --k) std::swap(rows_c[k - 1], rows_c[rng() % k]);
-      rows_c.resize(std::min(rows_c.size(), static_cast<std::size_t>(std::stoul(per_class))));
+      rows_c.resize(std::min(rows_c.size(), static_cast<std::size_t>(*cell.samples_per_class)));
     }
     selected.insert(selected.end(), rows_c.begin(), rows_c.end());
   }
@@ -444,22 +362,21 @@ struct CellResult {
 CellResult ComputeCell(const Sweep& s, const Cell& cell, std::size_t index, const std::string& out_dir,
                        std::map<std::string, std::string>* generated) {
   const auto start = std::chrono::steady_clock::now();
-  const std::string dataset_dir = CellDataset(s, ScenarioFor(s, cell), out_dir, generated);
-  const auto spec = features::ParseDescriptorName(cell[0]);
+  const CellSettings settings = CellSettingsFor(s, cell);
+  const std::string dataset_dir = CellDataset(s, settings.scenario, out_dir, generated);
+  const auto spec = features::ParseDescriptorName(settings.descriptor);
   FeatureTableOptions fo = s.evaluate.features;
   fo.cache_dir = (fs::path(out_dir) / ".feature-cache").string();
   const Dataset dataset = ReadDataset(dataset_dir);
   const FeatureTable table = BuildFeatureTable(dataset, {spec}, fo);
-  const std::vector<std::size_t> selected = CellRows(s, cell, dataset, table);
+  const std::vector<std::size_t> selected = CellRows(s, settings, dataset, table);
   Eigen::MatrixXf X(static_cast<Eigen::Index>(selected.size()), spec.dims);
   std::vector<int> y;
   for (std::size_t k = 0; k < selected.size(); ++k) {
     X.row(static_cast<Eigen::Index>(k)) = table.descriptors[0].X.row(static_cast<Eigen::Index>(selected[k]));
     y.push_back(table.labels[selected[k]]);
   }
-  learning::ForestOptions forest = s.evaluate.forest;
-  const std::string trees = CellValue(s, cell, "trees", "");
-  if (!trees.empty()) forest.trees = std::stoi(trees);
+  const learning::ForestOptions& forest = settings.forest;
   const learning::CvResult cv = learning::RunRepeatedCv(X, y, static_cast<int>(table.classes.size()), forest,
                                                         s.evaluate.cv, learning::FitKey(spec.name));
   const auto [lo, hi] = ConfidenceInterval95(cv.f1_per_trial);
@@ -468,7 +385,7 @@ CellResult ComputeCell(const Sweep& s, const Cell& cell, std::size_t index, cons
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   CellResult r;
   r.row = std::to_string(index);
-  for (const auto& v : cell) r.row += "," + v;
+  for (const auto& v : cell) r.row += "," + v.text;
   r.row += "," + learning::ToString(forest.backend) + "," + learning::ToString(s.evaluate.cv.importance_kind);
   r.row += "," + std::to_string(spec.dims);
   for (double v : {cv.pooled_f1.macro_f1, trial_mean, lo, hi, cv.accuracy, seconds}) r.row += "," + base::FormatG9(v);
@@ -510,10 +427,10 @@ SweepSummary RunSweep(const Sweep& s, const std::string& out_dir, const std::fun
     const Cell& cell = cells[i];
     const std::string key = CellKey(s, cell);
     if (only_cell && i != *only_cell) continue;
-    if (progress) progress({i, cells.size(), summary.reused, cell[0]});
+    if (progress) progress({i, cells.size(), summary.reused, cell[0].text});
     if (done.count(key)) {
       rows.push_back(done[key]);
-      results.push_back({cell, Number(base::SplitCsvLine(done[key])[s.axes.size() + 4])});
+      results.push_back({cell, base::ParseDouble(base::SplitCsvLine(done[key])[s.axes.size() + 4], "sweep.csv f1")});
       ++summary.reused;
       continue;
     }

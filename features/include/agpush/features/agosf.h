@@ -14,6 +14,7 @@
 /// An empty cell is all zeros (the paper's choice). Dimensions: 8·Σ_{l<D} 8^l,
 /// so agosf-2 = 72 and agosf-3 = 584 (the paper's "AGOSF-2" and "AGOSF-3").
 
+#include "agpush/base/field_list.h"
 #include "agpush/features/grounding.h"
 
 #include <Eigen/Core>
@@ -25,6 +26,11 @@ namespace agpush::features {
 
 struct AgosfOptions {
   bool count_as_fraction = false;  ///< false: raw counts as in the paper; true: count / N
+  /// The field list (base/field_list.h).
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(AGPUSH_NVP(count_as_fraction));
+  }
 };
 
 constexpr int kAgosfValuesPerCell = 8;

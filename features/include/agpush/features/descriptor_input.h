@@ -14,6 +14,7 @@
 /// the normals equal pcl::NormalEstimation's bit for bit. The neighbours come
 /// from NeighbourSearch, in (squared distance, index) order.
 
+#include "agpush/base/field_list.h"
 #include "agpush/features/neighbour_search.h"
 #include "agpush/features/push_action.h"
 
@@ -26,6 +27,11 @@ namespace agpush::features {
 
 struct NormalOptions {
   int k = 9;          ///< neighbours per normal (the paper's value), >= 3
+  /// The field list (base/field_list.h).
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(AGPUSH_NVP(k));
+  }
   void Validate() const;
 };
 

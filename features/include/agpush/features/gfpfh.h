@@ -20,6 +20,7 @@
 /// distance of each line's class-transition histogram to the mean one.
 /// The 2 cm leaf keeps the O(cells²) line walk at a few milliseconds.
 
+#include "agpush/base/field_list.h"
 #include "agpush/features/descriptor_input.h"
 
 #include <cstdint>
@@ -31,6 +32,12 @@ namespace agpush::features {
 struct GfpfhOptions {
   double octree_leaf = 0.02;     ///< [m], > 0
   double edge_curvature = 0.05;  ///< curvature at or above which a point is "edge", in (0, 1/3]
+  /// The field list (base/field_list.h).
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(AGPUSH_NVP(octree_leaf));
+    a->Visit(AGPUSH_NVP(edge_curvature));
+  }
   void Validate() const;
 };
 

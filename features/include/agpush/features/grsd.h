@@ -16,6 +16,7 @@
 /// 0.6–1 m) does not turn every plane into "noise", small enough that a
 /// yoghurt bottle (r ≈ 3.5 cm) still reads as a cylinder.
 
+#include "agpush/base/field_list.h"
 #include "agpush/features/descriptor_input.h"
 
 #include <string>
@@ -25,6 +26,11 @@ namespace agpush::features {
 
 struct GrsdOptions {
   double radius = 0.02;  ///< voxel leaf and RSD search radius [m], > 0
+  /// The field list (base/field_list.h).
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(AGPUSH_NVP(radius));
+  }
   void Validate() const;
 };
 

@@ -16,6 +16,7 @@
 /// Query points: `pfh-centroid` uses the centroid with the renormalised mean
 /// normal; `pfh-contact` uses p_c with n_c as its normal.
 
+#include "agpush/base/field_list.h"
 #include "agpush/features/descriptor_input.h"
 
 #include <array>
@@ -29,6 +30,11 @@ enum class PfhQuery { kCentroid, kContact };
 
 struct PfhOptions {
   int max_pair_points = 500;  ///< cap on the subsample, >= 2
+  /// The field list (base/field_list.h).
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(AGPUSH_NVP(max_pair_points));
+  }
   void Validate() const;
 };
 

@@ -17,6 +17,7 @@
 /// Action frame A: origin p_c; +y = n_c projected on the table, normalised;
 /// +z = table up; +x = y × z (to the right of the object seen along the push).
 
+#include "agpush/base/field_list.h"
 #include "agpush/features/object_cloud.h"
 #include "agpush/features/trajectory.h"
 
@@ -31,6 +32,14 @@ struct PushActionOptions {
   double max_explicit_contact_offset = 0.02;  ///< an explicit contact farther from the cloud is an error [m]
   double min_motion_after_contact = 0.005;    ///< net fingertip motion after contact [m]
   double min_horizontal = 0.5;                ///< minimum ‖n_c,xy‖; 0.5 = at most 60° from horizontal
+  /// The field list (base/field_list.h).
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(AGPUSH_NVP(contact_distance));
+    a->Visit(AGPUSH_NVP(max_explicit_contact_offset));
+    a->Visit(AGPUSH_NVP(min_motion_after_contact));
+    a->Visit(AGPUSH_NVP(min_horizontal));
+  }
   void Validate() const;                      ///< throws std::invalid_argument naming the field
 };
 

@@ -10,6 +10,7 @@
 /// of Table II in the paper's order, and duplicates are dropped, keeping the
 /// first.
 
+#include "agpush/base/field_list.h"
 #include "agpush/features/agosf.h"
 #include "agpush/features/descriptor_input.h"
 #include "agpush/features/gfpfh.h"
@@ -31,6 +32,17 @@ struct DescriptorOptions {
   GrsdOptions grsd;
   GfpfhOptions gfpfh;
   AgosfOptions agosf;
+  /// The field list (base/field_list.h).
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(AGPUSH_NVP(normals));
+    a->Visit(AGPUSH_NVP(push));
+    a->Visit(AGPUSH_NVP(pfh));
+    a->Visit(AGPUSH_NVP(vfh));
+    a->Visit(AGPUSH_NVP(grsd));
+    a->Visit(AGPUSH_NVP(gfpfh));
+    a->Visit(AGPUSH_NVP(agosf));
+  }
   void Validate() const;
 };
 
@@ -52,6 +64,12 @@ struct DescriptorSpec {
 
 /// Parses one name. Throws std::invalid_argument naming the unknown name.
 DescriptorSpec ParseDescriptorName(const std::string& name);
+
+/// Expands an octree depth range, "agosf-1..5" (also with +action), into
+/// agosf-1, ..., agosf-5, by the same name grammar as ParseDescriptorName;
+/// other names are returned as they are. Throws std::invalid_argument for an
+/// empty range.
+std::vector<std::string> ExpandDescriptorRange(const std::string& name);
 
 /// Splits a comma-separated list, expands `paper`, drops duplicates (keeping
 /// the first) and validates every name.

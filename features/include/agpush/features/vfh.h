@@ -32,6 +32,7 @@
 /// v = u × (p_j − p_c) / ‖u × (p_j − p_c)‖, w = u × v (eqs. 3–4). The
 /// viewpoint component bins the cosine n_c · n_j.
 
+#include "agpush/base/field_list.h"
 #include "agpush/features/descriptor_input.h"
 
 #include <string>
@@ -51,6 +52,11 @@ enum class VfhViewpoint {
 
 struct VfhOptions {
   VfhAngleBinning binning = VfhAngleBinning::kPcl110;
+  /// The field list (base/field_list.h).
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(AGPUSH_NVP(binning));
+  }
 };
 
 constexpr int kVfhDims = 308;

@@ -11,6 +11,7 @@
 /// projects to u = fx * x / z + cx, v = fy * y / z + cy, so cx = (width - 1) / 2
 /// puts the principal point at the centre of the image.
 
+#include "agpush/base/field_list.h"
 #include <Eigen/Geometry>
 
 namespace agpush::sim {
@@ -22,6 +23,18 @@ struct CameraIntrinsics {
   double fx = 570.3, fy = 570.3;   ///< focal lengths [px], > 0
   double cx = 319.5, cy = 239.5;   ///< principal point [px], inside the image
   double near = 0.5, far = 4.0;    ///< measurable z-depth range [m], 0 < near < far
+  /// The field list (base/field_list.h): the scenario's `camera: intrinsics`.
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(AGPUSH_NVP(width));
+    a->Visit(AGPUSH_NVP(height));
+    a->Visit(AGPUSH_NVP(fx));
+    a->Visit(AGPUSH_NVP(fy));
+    a->Visit(AGPUSH_NVP(cx));
+    a->Visit(AGPUSH_NVP(cy));
+    a->Visit(AGPUSH_NVP(near));
+    a->Visit(AGPUSH_NVP(far));
+  }
   /// Throws std::invalid_argument naming the bad field and its value.
   void Validate() const;
 };

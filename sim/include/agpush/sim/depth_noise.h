@@ -70,6 +70,7 @@
 /// come from a ziggurat, not std::normal_distribution, so they do not depend
 /// on the standard library either.
 
+#include "agpush/base/field_list.h"
 #include "agpush/sim/camera.h"
 #include "agpush/sim/depth_image.h"
 #include "agpush/sim/depth_renderer.h"
@@ -124,6 +125,29 @@ struct NoiseOptions {
   double edge_disparity_jump_px = 1.0;   ///< disparity step between neighbours that makes an edge [px], > 0
   int edge_window_px = 2;                ///< half-width of the dropout band around edges [px], >= 0
   double edge_dropout_probability = 0.5; ///< in [0, 1]
+
+  /// The field list (base/field_list.h): the scenario's `noise:` keys, named as
+  /// the members are except `scale`.
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(AGPUSH_NVP(model));
+    a->Visit(base::MakeNameValue("scale", &noise_scale));  // the scenario key
+    a->Visit(AGPUSH_NVP(axial_sigma_base));
+    a->Visit(AGPUSH_NVP(axial_sigma_quadratic));
+    a->Visit(AGPUSH_NVP(axial_sigma_z0));
+    a->Visit(AGPUSH_NVP(lateral_sigma_px));
+    a->Visit(AGPUSH_NVP(baseline));
+    a->Visit(AGPUSH_NVP(disparity_step_px));
+    a->Visit(AGPUSH_NVP(disparity_sigma_px));
+    a->Visit(AGPUSH_NVP(matching_noise_per_slope));
+    a->Visit(AGPUSH_NVP(matching_noise_length_px));
+    a->Visit(AGPUSH_NVP(distortion_sigma_px));
+    a->Visit(AGPUSH_NVP(distortion_length_px));
+    a->Visit(AGPUSH_NVP(shadow_tolerance));
+    a->Visit(AGPUSH_NVP(edge_disparity_jump_px));
+    a->Visit(AGPUSH_NVP(edge_window_px));
+    a->Visit(AGPUSH_NVP(edge_dropout_probability));
+  }
 
   void Validate() const;  ///< throws std::invalid_argument naming the bad field
 };

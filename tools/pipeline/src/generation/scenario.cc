@@ -7,7 +7,9 @@
 #include "agpush/base/files.h"
 #include "agpush/base/numbers.h"
 #include "agpush/pipeline/generation/seeds.h"
+#include "agpush/yaml/fields.h"
 #include "agpush/yaml/yaml_reader.h"
+#include "scenario_fields.h"
 
 #include <limits>
 #include <cmath>
@@ -40,18 +42,6 @@ std::vector<sim::Label> LabelClasses(const YamlReader& r, const YAML::Node& n) {
 }
 
 
-Range ReadRange(const YamlReader& r, const YAML::Node& n, const std::string& context, const std::string& what) {
-  if (n.IsScalar()) {
-    const double v = r.Number(n, context, what);
-    return {v, v};
-  }
-  if (!n.IsSequence() || n.size() != 2) r.Fail(n, context + ": " + what + " must be a number or a range [lo, hi]");
-  const Range range{r.Number(n[0], context, what), r.Number(n[1], context, what)};
-  if (range.lo > range.hi) r.Fail(n, context + ": " + what + " must have lo <= hi, got [" + base::FormatG9(range.lo) +
-                                         ", " + base::FormatG9(range.hi) + "]");
-  return range;
-}
-
 double Positive(const YamlReader& r, const YAML::Node& n, const std::string& context, const std::string& what,
                 bool allow_zero) {
   const double v = r.Number(n, context, what);
@@ -59,55 +49,20 @@ double Positive(const YamlReader& r, const YAML::Node& n, const std::string& con
   return v;
 }
 
-void RequirePositive(const YamlReader& r, const YAML::Node& n, const Range& range, const std::string& context,
-                     const std::string& what) {
+// A range read by its field list (scenario_fields.h), with lo > 0.
+Range ReadPositiveRange(const YamlReader& r, const YAML::Node& n, const std::string& context, const std::string& what) {
+  Range range;
+  ReadValue(r, n, context, what, &range);
   if (range.lo <= 0) r.Fail(n, context + ": " + what + " must be > 0, got " + base::FormatG9(range.lo));
-}
-
-void ReadStart(const YamlReader& r, const YAML::Node& n, const std::string& context, StartRanges* s) {
-  r.CheckKeys(n, {"x", "y", "yaw_deg"}, context);
-  if (n["x"]) s->x = ReadRange(r, n["x"], context, "x");
-  if (n["y"]) s->y = ReadRange(r, n["y"], context, "y");
-  if (n["yaw_deg"]) s->yaw_deg = ReadRange(r, n["yaw_deg"], context, "yaw_deg");
-}
-
-void ReadPush(const YamlReader& r, const YAML::Node& n, const std::string& context, PushRanges* p) {
-  r.CheckKeys(n, {"speed", "distance_past_contact", "approach_distance", "direction_jitter_deg", "lateral_jitter",
-                  "vertical_jitter", "tracker_jitter", "tracker_offset"},
-              context);
-  if (n["speed"]) {
-    p->speed = ReadRange(r, n["speed"], context, "speed");
-    RequirePositive(r, n["speed"], p->speed, context, "speed");
-  }
-  if (n["distance_past_contact"]) {
-    p->distance_past_contact = ReadRange(r, n["distance_past_contact"], context, "distance_past_contact");
-    RequirePositive(r, n["distance_past_contact"], p->distance_past_contact, context, "distance_past_contact");
-  }
-  if (n["approach_distance"]) p->approach_distance = Positive(r, n["approach_distance"], context, "approach_distance", true);
-  if (n["direction_jitter_deg"]) {
-    p->direction_jitter_deg = Positive(r, n["direction_jitter_deg"], context, "direction_jitter_deg", true);
-    if (p->direction_jitter_deg > 45) r.Fail(n["direction_jitter_deg"], context + ": direction_jitter_deg must be <= 45");
-  }
-  if (n["lateral_jitter"]) p->lateral_jitter = Positive(r, n["lateral_jitter"], context, "lateral_jitter", true);
-  if (n["vertical_jitter"]) p->vertical_jitter = Positive(r, n["vertical_jitter"], context, "vertical_jitter", true);
-  if (n["tracker_jitter"]) p->tracker_jitter = Positive(r, n["tracker_jitter"], context, "tracker_jitter", true);
-  if (n["tracker_offset"]) p->tracker_offset = r.Vector3(n["tracker_offset"], context, "tracker_offset");
-}
-
-void ReadRandomisation(const YamlReader& r, const YAML::Node& n, const std::string& context, Randomisation* d) {
-  r.CheckKeys(n, {"friction", "mass", "scale"}, context);
-  for (auto [key, range] : {std::pair{"friction", &d->friction}, {"mass", &d->mass}, {"scale", &d->scale}}) {
-    if (!n[key]) continue;
-    *range = ReadRange(r, n[key], context, key);
-    RequirePositive(r, n[key], *range, context, key);
-  }
+  return range;
 }
 
 void ReadDistractors(const YamlReader& r, const YAML::Node& n, const std::string& context,
                      const sim::Catalogue& catalogue, DistractorRanges* d) {
   r.CheckKeys(n, {"count", "objects", "gap"}, context);
   if (n["count"]) {
-    const Range c = ReadRange(r, n["count"], context, "count");
+    Range c;
+    ReadValue(r, n["count"], context, "count", &c);
     if (c.lo < 0 || c.hi > 8 || c.lo != std::floor(c.lo) || c.hi != std::floor(c.hi))
       r.Fail(n["count"], context + ": count must be whole numbers in 0..8");
     d->count_lo = static_cast<int>(c.lo);
@@ -131,8 +86,7 @@ void ReadDistractors(const YamlReader& r, const YAML::Node& n, const std::string
     }
   }
   if (n["gap"]) {
-    d->gap = ReadRange(r, n["gap"], context, "gap");
-    RequirePositive(r, n["gap"], d->gap, context, "gap");
+    d->gap = ReadPositiveRange(r, n["gap"], context, "gap");
   }
   if (d->count_hi > 0 && d->objects.empty()) r.Fail(n, context + ": objects must name the distractors to draw from");
 }
@@ -140,9 +94,9 @@ void ReadDistractors(const YamlReader& r, const YAML::Node& n, const std::string
 // Overrides of a group or mixture object: start / push / randomisation / distractors.
 void ReadOverrides(const YamlReader& r, const YAML::Node& n, const std::string& context,
                    const sim::Catalogue& catalogue, SampleRanges* s) {
-  if (n["start"]) ReadStart(r, n["start"], context + ": start", &s->start);
-  if (n["push"]) ReadPush(r, n["push"], context + ": push", &s->push);
-  if (n["randomisation"]) ReadRandomisation(r, n["randomisation"], context + ": randomisation", &s->randomisation);
+  if (n["start"]) yaml::ReadFields(r, n["start"], context + ": start", &s->start);
+  if (n["push"]) yaml::ReadFields(r, n["push"], context + ": push", &s->push);
+  if (n["randomisation"]) yaml::ReadFields(r, n["randomisation"], context + ": randomisation", &s->randomisation);
   if (n["distractors"]) ReadDistractors(r, n["distractors"], context + ": distractors", catalogue, &s->distractors);
 }
 
@@ -253,35 +207,13 @@ const T& Choose(std::mt19937_64& rng, const std::vector<std::pair<T, double>>& w
   return weighted.back().first;
 }
 
-YAML::Node Num(double v) { return YAML::Node(base::FormatShortest(v)); }
-
-YAML::Node RangeNode(const Range& r) {
-  YAML::Node n(YAML::NodeType::Sequence);
-  n.SetStyle(YAML::EmitterStyle::Flow);
-  n.push_back(Num(r.lo));
-  n.push_back(Num(r.hi));
-  return n;
-}
+YAML::Node Num(double v) { return yaml::WriteValue(v); }
 
 YAML::Node RangesNode(const SampleRanges& s) {
   YAML::Node n;
-  n["start"]["x"] = RangeNode(s.start.x);
-  n["start"]["y"] = RangeNode(s.start.y);
-  n["start"]["yaw_deg"] = RangeNode(s.start.yaw_deg);
-  n["push"]["speed"] = RangeNode(s.push.speed);
-  n["push"]["distance_past_contact"] = RangeNode(s.push.distance_past_contact);
-  n["push"]["approach_distance"] = Num(s.push.approach_distance);
-  n["push"]["direction_jitter_deg"] = Num(s.push.direction_jitter_deg);
-  n["push"]["lateral_jitter"] = Num(s.push.lateral_jitter);
-  n["push"]["vertical_jitter"] = Num(s.push.vertical_jitter);
-  n["push"]["tracker_jitter"] = Num(s.push.tracker_jitter);
-  YAML::Node offset(YAML::NodeType::Sequence);
-  offset.SetStyle(YAML::EmitterStyle::Flow);
-  for (int i = 0; i < 3; ++i) offset.push_back(Num(s.push.tracker_offset[i]));
-  n["push"]["tracker_offset"] = offset;
-  n["randomisation"]["friction"] = RangeNode(s.randomisation.friction);
-  n["randomisation"]["mass"] = RangeNode(s.randomisation.mass);
-  n["randomisation"]["scale"] = RangeNode(s.randomisation.scale);
+  n["start"] = yaml::WriteFields(s.start);
+  n["push"] = yaml::WriteFields(s.push);
+  n["randomisation"] = yaml::WriteFields(s.randomisation);
   if (s.distractors.count_hi > 0) {  // only then: scenarios without clutter keep their hash
     YAML::Node count(YAML::NodeType::Sequence);
     count.SetStyle(YAML::EmitterStyle::Flow);
@@ -292,12 +224,44 @@ YAML::Node RangesNode(const SampleRanges& s) {
     objects.SetStyle(YAML::EmitterStyle::Flow);
     for (const std::string& o : s.distractors.objects) objects.push_back(o);
     n["distractors"]["objects"] = objects;
-    n["distractors"]["gap"] = RangeNode(s.distractors.gap);
+    n["distractors"]["gap"] = WriteValue(s.distractors.gap);
   }
   return n;
 }
 
 }  // namespace
+
+namespace {
+
+void RequireAtLeast(double value, double bound, bool inclusive, const char* field) {
+  if (inclusive ? value >= bound : value > bound) return;
+  throw std::invalid_argument(std::string(field) + " must be " + (inclusive ? ">= " : "> ") + base::FormatG9(bound) +
+                              ", got " + base::FormatG9(value));
+}
+
+}  // namespace
+
+void PushRanges::Validate() const {
+  RequireAtLeast(speed.lo, 0, false, "speed");
+  RequireAtLeast(distance_past_contact.lo, 0, false, "distance_past_contact");
+  RequireAtLeast(approach_distance, 0, true, "approach_distance");
+  RequireAtLeast(direction_jitter_deg, 0, true, "direction_jitter_deg");
+  if (direction_jitter_deg > 45) throw std::invalid_argument("direction_jitter_deg must be <= 45");
+  RequireAtLeast(lateral_jitter, 0, true, "lateral_jitter");
+  RequireAtLeast(vertical_jitter, 0, true, "vertical_jitter");
+  RequireAtLeast(tracker_jitter, 0, true, "tracker_jitter");
+}
+
+void Randomisation::Validate() const {
+  RequireAtLeast(friction.lo, 0, false, "friction");
+  RequireAtLeast(mass.lo, 0, false, "mass");
+  RequireAtLeast(scale.lo, 0, false, "scale");
+}
+
+void CameraSettings::Validate() const {
+  RequireAtLeast(height, 0, false, "height");
+  RequireAtLeast(look_at_distance, 0, false, "look_at_distance");
+}
 
 std::int64_t Scenario::count() const {
   if (mixture) return mixture->count;
@@ -332,9 +296,9 @@ Scenario ParseScenario(const std::string& text, const std::string& source, const
     throw;
   }
 
-  if (root["start"]) ReadStart(r, root["start"], "start", &s.defaults.start);
-  if (root["push"]) ReadPush(r, root["push"], "push", &s.defaults.push);
-  if (root["randomisation"]) ReadRandomisation(r, root["randomisation"], "randomisation", &s.defaults.randomisation);
+  if (root["start"]) yaml::ReadFields(r, root["start"], "start", &s.defaults.start);
+  if (root["push"]) yaml::ReadFields(r, root["push"], "push", &s.defaults.push);
+  if (root["randomisation"]) yaml::ReadFields(r, root["randomisation"], "randomisation", &s.defaults.randomisation);
   if (root["distractors"]) ReadDistractors(r, root["distractors"], "distractors", catalogue, &s.defaults.distractors);
   if (root["physics"]) {
     r.CheckKeys(root["physics"], {"time_step"}, "physics");
@@ -365,40 +329,8 @@ Scenario ParseScenario(const std::string& text, const std::string& source, const
       r.Fail(n, std::string("labels: ") + e.what());
     }
   }
-  if (root["camera"]) {
-    const YAML::Node n = root["camera"];
-    r.CheckKeys(n, {"height", "look_at_distance", "intrinsics"}, "camera");
-    if (n["height"]) s.camera.height = Positive(r, n["height"], "camera", "height", false);
-    if (n["look_at_distance"]) s.camera.look_at_distance = Positive(r, n["look_at_distance"], "camera", "look_at_distance", false);
-    if (n["intrinsics"]) {
-      const YAML::Node k = n["intrinsics"];
-      r.CheckKeys(k, {"width", "height", "fx", "fy", "cx", "cy", "near", "far"}, "camera: intrinsics");
-      const std::string c = "camera: intrinsics";
-      if (k["width"]) s.camera.intrinsics.width = r.Scalar<int>(k["width"], c, "width");
-      if (k["height"]) s.camera.intrinsics.height = r.Scalar<int>(k["height"], c, "height");
-      if (k["fx"]) s.camera.intrinsics.fx = Positive(r, k["fx"], c, "fx", false);
-      if (k["fy"]) s.camera.intrinsics.fy = Positive(r, k["fy"], c, "fy", false);
-      if (k["cx"]) s.camera.intrinsics.cx = r.Number(k["cx"], c, "cx");
-      if (k["cy"]) s.camera.intrinsics.cy = r.Number(k["cy"], c, "cy");
-      if (k["near"]) s.camera.intrinsics.near = Positive(r, k["near"], c, "near", false);
-      if (k["far"]) s.camera.intrinsics.far = Positive(r, k["far"], c, "far", false);
-      if (s.camera.intrinsics.width <= 0 || s.camera.intrinsics.height <= 0) r.Fail(k, c + ": width and height must be > 0");
-      if (s.camera.intrinsics.near >= s.camera.intrinsics.far) r.Fail(k, c + ": near must be < far");
-    }
-  }
-  if (root["noise"]) {
-    const YAML::Node n = root["noise"];
-    r.CheckKeys(n, {"model", "scale"}, "noise");
-    if (n["model"]) {
-      const std::string model = r.Scalar<std::string>(n["model"], "noise", "model");
-      const auto names = sim::NoiseModelNames();
-      if (std::find(names.begin(), names.end(), model) == names.end()) {
-        r.Fail(n["model"], "noise: model must be " + base::JoinAlternatives(names) + ", got '" + model + "'");
-      }
-      s.noise.model = sim::NoiseModelFromString(model);
-    }
-    if (n["scale"]) s.noise.scale = Positive(r, n["scale"], "noise", "scale", true);
-  }
+  if (root["camera"]) yaml::ReadFields(r, root["camera"], "camera", &s.camera);
+  if (root["noise"]) yaml::ReadFields(r, root["noise"], "noise", &s.noise);
 
   const bool has_samples = static_cast<bool>(root["samples"]), has_mixture = static_cast<bool>(root["mixture"]);
   if (has_samples == has_mixture) r.Fail(root, "the scenario needs exactly one of 'samples' and 'mixture'");
@@ -452,20 +384,10 @@ std::string ResolvedScenarioYaml(const Scenario& s) {
     root["labels"]["roll_deg"] = Num(s.labels.roll_deg);
     root["labels"]["roll_height_tolerance"] = Num(s.labels.roll_height_tolerance);
   }
-  root["camera"]["height"] = Num(s.camera.height);
-  root["camera"]["look_at_distance"] = Num(s.camera.look_at_distance);
-  YAML::Node k;
-  k["width"] = s.camera.intrinsics.width;
-  k["height"] = s.camera.intrinsics.height;
-  k["fx"] = Num(s.camera.intrinsics.fx);
-  k["fy"] = Num(s.camera.intrinsics.fy);
-  k["cx"] = Num(s.camera.intrinsics.cx);
-  k["cy"] = Num(s.camera.intrinsics.cy);
-  k["near"] = Num(s.camera.intrinsics.near);
-  k["far"] = Num(s.camera.intrinsics.far);
-  root["camera"]["intrinsics"] = k;
-  root["noise"]["model"] = sim::ToString(s.noise.model);
-  root["noise"]["scale"] = Num(s.noise.scale);
+  root["camera"] = yaml::WriteFields(s.camera);
+  // Model and scale always (they were the only noise keys once); the other
+  // fields only when set, so that older scenarios keep their hash.
+  root["noise"] = yaml::WriteChangedFields(s.noise, sim::NoiseOptions{}, {"model", "scale"});
   YAML::Emitter out;
   out.SetDoublePrecision(17);
   out << root;
@@ -482,8 +404,7 @@ SceneSettings SceneSettingsFor(const Scenario& scenario) {
   c.intrinsics = scenario.camera.intrinsics;
   c.intrinsics.Validate();
   c.X_WC = sim::DefaultCameraPose(scenario.camera.height, scenario.camera.look_at_distance);
-  c.noise.model = scenario.noise.model;
-  c.noise.noise_scale = scenario.noise.scale;
+  c.noise = scenario.noise;
   c.noise.Validate();
   return c;
 }

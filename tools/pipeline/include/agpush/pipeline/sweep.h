@@ -32,18 +32,33 @@
 /// depth per descriptor family, learning curves (F1 against samples per
 /// class), and F1 against every other numeric axis.
 
+#include "agpush/features/registry.h"
 #include "agpush/pipeline/evaluation/evaluation.h"
 #include "agpush/pipeline/generation/scenario.h"
 
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace agpush::pipeline {
 
+/// One value of an axis: typed, and its canonical text (sweep.csv's column,
+/// and the key by which a rerun finds the cells already computed).
+struct SweepValue {
+  std::string text;
+  /// "all" (objects, samples_per_class), a name (descriptor), a number, a
+  /// count or seed, a range, the noise model, or an object list.
+  std::variant<std::monostate, std::string, double, std::int64_t, std::uint64_t, Range, sim::NoiseModel,
+               std::vector<std::string>>
+      value;
+};
+
 struct SweepAxis {
-  std::string name;                 ///< e.g. "descriptors", "noise.scale"
-  std::vector<std::string> values;  ///< canonical text of each value, as in sweep.csv
+  std::string name;                ///< e.g. "descriptors", "noise.scale"
+  std::vector<SweepValue> values;
+  std::vector<std::string> texts() const;  ///< the values' canonical texts
 };
 
 struct Sweep {
@@ -62,8 +77,9 @@ Sweep LoadSweep(const std::string& path);
 Sweep ParseSweep(const std::string& text, const std::string& source, const std::string& base_dir);
 
 /// Expands "agosf-1..5" into agosf-1, ..., agosf-5 (also with +action); other
-/// names are kept. Throws std::invalid_argument for a bad range.
-std::vector<std::string> ExpandDescriptorRange(const std::string& name);
+/// names are kept. Throws std::invalid_argument for a bad range. The
+/// registry's, by its name grammar.
+using features::ExpandDescriptorRange;
 
 /// A descriptors axis value as canonical names: the range expanded, each
 /// name through features::ParseDescriptorName (whose errors it throws).

@@ -52,6 +52,7 @@
 /// by key. Distractors at their default (none) are left out of the resolved
 /// YAML, so scenarios without them keep their ScenarioHash.
 
+#include "agpush/base/field_list.h"
 #include "agpush/sim/camera.h"
 #include "agpush/sim/catalogue.h"
 #include "agpush/sim/clutter.h"
@@ -74,8 +75,18 @@ struct Range {
   double lo = 0, hi = 0;
 };
 
+// Each struct below names its fields once (base/field_list.h): the scenario
+// reader, the resolved YAML and the sweep read that list, and its Validate()
+// holds every check of its values.
+
 struct StartRanges {
   Range x{-0.05, 0.05}, y{0.72, 0.80}, yaw_deg{-15, 15};
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(AGPUSH_NVP(x));
+    a->Visit(AGPUSH_NVP(y));
+    a->Visit(AGPUSH_NVP(yaw_deg));
+  }
 };
 
 struct PushRanges {
@@ -87,10 +98,30 @@ struct PushRanges {
   double vertical_jitter = 0.004;
   double tracker_jitter = 0.0;
   Eigen::Vector3d tracker_offset = Eigen::Vector3d::Zero();
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(AGPUSH_NVP(speed));
+    a->Visit(AGPUSH_NVP(distance_past_contact));
+    a->Visit(AGPUSH_NVP(approach_distance));
+    a->Visit(AGPUSH_NVP(direction_jitter_deg));
+    a->Visit(AGPUSH_NVP(lateral_jitter));
+    a->Visit(AGPUSH_NVP(vertical_jitter));
+    a->Visit(AGPUSH_NVP(tracker_jitter));
+    a->Visit(AGPUSH_NVP(tracker_offset));
+  }
+  /// Speeds and distances > 0, jitters >= 0, direction jitter <= 45°.
+  void Validate() const;
 };
 
 struct Randomisation {
   Range friction{1, 1}, mass{1, 1}, scale{1, 1};
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(AGPUSH_NVP(friction));
+    a->Visit(AGPUSH_NVP(mass));
+    a->Visit(AGPUSH_NVP(scale));
+  }
+  void Validate() const;  ///< every multiplier > 0
 };
 
 /// Clutter: other catalogue objects standing near the pushed one
@@ -135,11 +166,13 @@ struct CameraSettings {
   double height = 0.6;             ///< above the table [m]
   double look_at_distance = 0.75;  ///< the table point on the optical axis, ahead of the camera's foot [m]
   sim::CameraIntrinsics intrinsics;
-};
-
-struct NoiseSettings {
-  sim::NoiseModel model = sim::NoiseModel::kKinectV1;
-  double scale = 1.0;
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(AGPUSH_NVP(height));
+    a->Visit(AGPUSH_NVP(look_at_distance));
+    a->Visit(AGPUSH_NVP(intrinsics));
+  }
+  void Validate() const;  ///< height and look_at_distance > 0 (intrinsics check themselves)
 };
 
 struct Scenario {
@@ -153,7 +186,7 @@ struct Scenario {
   double time_step = 1.0 / 240.0;
   sim::LabelThresholds labels;
   CameraSettings camera;
-  NoiseSettings noise;
+  sim::NoiseOptions noise;  ///< every field settable under `noise:` (`scale` is noise_scale)
 
   /// Samples in the scenario: the sum of the pushes, or the mixture's count.
   std::int64_t count() const;
