@@ -5,7 +5,12 @@ agpush_add_library(learning SOURCES
   src/cross_validation.cc
   src/dataset_checks.cc
   src/forest.cc
+  src/forest_binning.cc
   src/forest_file.cc
+  src/forest_grow.cc
+  src/forest_importance.cc
+  src/forest_split.cc
+  src/forest_train.cc
   src/importance.cc
   src/metrics.cc
   src/plots.cc

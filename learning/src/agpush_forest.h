@@ -82,6 +82,20 @@ struct Tree {
   std::vector<double> values;  ///< regression: the leaves' weighted mean targets
 };
 
+/// The parts of an agpush model, as a fit or a model file gives them.
+struct AgpushModelParts {
+  ForestTask task = ForestTask::kClassification;
+  int n_features = 0;
+  int n_classes = 0;  ///< classification: >= 2; regression: 0
+  int threads = 0;    ///< for prediction; 0 = hardware threads
+  std::vector<Tree> trees;
+  Eigen::VectorXf permutation;  ///< empty when importance was not computed
+  Eigen::VectorXf impurity;     ///< likewise
+};
+
+/// The model made of `parts` (an AgpushTrees model).
+std::unique_ptr<ForestModel> MakeAgpushModel(AgpushModelParts parts);
+
 /// The split of a node that maximises the weighted Gini gain (classification)
 /// or variance decrease (regression). `score` is Σ_c L_c²/n_L + Σ_c R_c²/n_R
 /// over the class weights left and right (regression: S_L²/n_L + S_R²/n_R over
