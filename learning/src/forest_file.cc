@@ -157,7 +157,9 @@ ForestFileHeader ReadForestFile(const std::string& path, std::string* payload) {
   return DecodeForestFile(std::move(bytes), path, payload);
 }
 
-ForestFileHeader DecodeForestFile(std::string bytes, const std::string& path, std::string* payload) {
+namespace {
+
+void CheckMagic(const std::string& bytes, const std::string& path) {
   const std::string magic(kForestFileMagic, sizeof(kForestFileMagic));
   if (bytes.size() < magic.size()) {
     if (magic.compare(0, bytes.size(), bytes) == 0) {
@@ -168,64 +170,100 @@ ForestFileHeader DecodeForestFile(std::string bytes, const std::string& path, st
   if (bytes.compare(0, magic.size(), magic) != 0) {
     throw std::runtime_error(path + ": not an agpush forest file (no 'AGPUSHRF' magic)");
   }
-  ByteReader header_reader(bytes, path);
-  header_reader.GetBytes(magic.size());
-  const std::uint32_t version = header_reader.GetU32();
+}
+
+// The version is checked before the file's size, so that a newer file with
+// a longer header is reported as newer, not as truncated.
+void CheckVersion(std::uint32_t version, std::size_t file_bytes, const std::string& path) {
   if (version > kForestFileVersion) {
     throw std::runtime_error(path + ": format version " + std::to_string(version) +
                              " is newer than this build reads (" + std::to_string(kForestFileVersion) + ")");
   }
   if (version == 0) throw std::runtime_error(path + ": corrupt: format version 0");
-  if (bytes.size() < kForestFileHeaderBytes + 8) {
-    throw std::runtime_error(path + ": truncated: " + std::to_string(bytes.size()) +
+  if (file_bytes < kForestFileHeaderBytes + 8) {
+    throw std::runtime_error(path + ": truncated: " + std::to_string(file_bytes) +
                              " bytes, the header and checksum alone take " +
                              std::to_string(kForestFileHeaderBytes + 8));
   }
-  const std::uint32_t backend_code = header_reader.GetU32();
-  const std::uint32_t task_code = header_reader.GetU32();
-  ForestFileHeader header;
-  header.n_features = static_cast<int>(header_reader.GetU32());
-  header.n_classes = static_cast<int>(header_reader.GetU32());
+}
+
+// The header as stored: the codes not yet checked or decoded.
+struct StoredHeader {
+  ForestFileHeader header;  // the counts and options read so far
+  std::uint32_t backend_code = 0;
+  std::uint32_t task_code = 0;
+  std::uint32_t importance = 0;
+  std::uint64_t payload_size = 0;
+};
+
+StoredHeader ReadStoredHeader(const std::string& bytes, const std::string& path) {
+  ByteReader in(bytes, path);
+  in.GetBytes(sizeof(kForestFileMagic));
+  CheckVersion(in.GetU32(), bytes.size(), path);
+  StoredHeader stored;
+  stored.backend_code = in.GetU32();
+  stored.task_code = in.GetU32();
+  ForestFileHeader& header = stored.header;
+  header.n_features = static_cast<int>(in.GetU32());
+  header.n_classes = static_cast<int>(in.GetU32());
   ForestOptions& o = header.options;
-  o.trees = static_cast<int>(header_reader.GetU32());
-  o.max_depth = static_cast<int>(header_reader.GetU32());
-  o.min_samples_per_node = static_cast<int>(header_reader.GetU32());
-  o.mtry = static_cast<int>(header_reader.GetU32());
-  const std::uint32_t importance = header_reader.GetU32();
-  const std::uint64_t payload_size = header_reader.GetU64();
+  o.trees = static_cast<int>(in.GetU32());
+  o.max_depth = static_cast<int>(in.GetU32());
+  o.min_samples_per_node = static_cast<int>(in.GetU32());
+  o.mtry = static_cast<int>(in.GetU32());
+  stored.importance = in.GetU32();
+  stored.payload_size = in.GetU64();
+  return stored;
+}
+
+// Checks the file's size against the header and its checksum, and drops the
+// checksum from *bytes.
+void CheckAndStripChecksum(std::uint64_t payload_size, const std::string& path, std::string* bytes) {
   const std::uint64_t expected = kForestFileHeaderBytes + payload_size + 8;
-  if (payload_size > bytes.size() || expected > bytes.size()) {
-    throw std::runtime_error(path + ": truncated: " + std::to_string(bytes.size()) + " bytes, the header announces " +
+  if (payload_size > bytes->size() || expected > bytes->size()) {
+    throw std::runtime_error(path + ": truncated: " + std::to_string(bytes->size()) + " bytes, the header announces " +
                              std::to_string(expected));
   }
-  if (expected < bytes.size()) {
-    throw std::runtime_error(path + ": corrupt: " + std::to_string(bytes.size() - expected) +
+  if (expected < bytes->size()) {
+    throw std::runtime_error(path + ": corrupt: " + std::to_string(bytes->size() - expected) +
                              " bytes after the checksum");
   }
-  ByteReader tail(bytes, path);
-  tail.GetBytes(bytes.size() - 8);
+  ByteReader tail(*bytes, path);
+  tail.GetBytes(bytes->size() - 8);
   const std::uint64_t stored = tail.GetU64();
-  bytes.resize(bytes.size() - 8);
-  const std::uint64_t computed = Checksum(bytes);
+  bytes->resize(bytes->size() - 8);
+  const std::uint64_t computed = Checksum(*bytes);
   if (stored != computed) {
     throw std::runtime_error(path + ": corrupt: checksum mismatch (stored " + Hex(stored) + ", computed " +
                              Hex(computed) + ")");
   }
-  switch (backend_code) {
+}
+
+ForestBackend BackendFromCode(std::uint32_t code, const std::string& path) {
+  switch (code) {
     case 0:
-      o.backend = ForestBackend::kAgpush;
-      break;
+      return ForestBackend::kAgpush;
     case 1:
-      o.backend = ForestBackend::kOpenCvRTrees;
-      break;
+      return ForestBackend::kOpenCvRTrees;
     default:
-      throw std::runtime_error(path + ": unknown backend code " + std::to_string(backend_code) +
+      throw std::runtime_error(path + ": unknown backend code " + std::to_string(code) +
                                " (known: 0 = agpush, 1 = opencv-rtrees)");
   }
-  if (task_code > 1) throw std::runtime_error(path + ": corrupt: unknown task code " + std::to_string(task_code));
-  header.task = task_code == 0 ? ForestTask::kClassification : ForestTask::kRegression;
-  if (importance > 1) throw std::runtime_error(path + ": corrupt: compute_importance is " + std::to_string(importance));
-  o.compute_importance = importance == 1;
+}
+
+// The header with its codes decoded, checked as a whole.
+ForestFileHeader DecodeStoredHeader(const StoredHeader& stored, const std::string& path) {
+  ForestFileHeader header = stored.header;
+  ForestOptions& o = header.options;
+  o.backend = BackendFromCode(stored.backend_code, path);
+  if (stored.task_code > 1) {
+    throw std::runtime_error(path + ": corrupt: unknown task code " + std::to_string(stored.task_code));
+  }
+  header.task = stored.task_code == 0 ? ForestTask::kClassification : ForestTask::kRegression;
+  if (stored.importance > 1) {
+    throw std::runtime_error(path + ": corrupt: compute_importance is " + std::to_string(stored.importance));
+  }
+  o.compute_importance = stored.importance == 1;
   try {
     o.Validate();
   } catch (const std::invalid_argument& e) {
@@ -238,6 +276,18 @@ ForestFileHeader DecodeForestFile(std::string bytes, const std::string& path, st
     throw std::runtime_error(path + ": corrupt: " + std::to_string(header.n_classes) + " classes for " +
                              ToString(header.task));
   }
+  return header;
+}
+
+}  // namespace
+
+// The checks run in the file's order (magic, version, size, checksum, then
+// the header's values), so each error names the first thing wrong.
+ForestFileHeader DecodeForestFile(std::string bytes, const std::string& path, std::string* payload) {
+  CheckMagic(bytes, path);
+  const StoredHeader stored = ReadStoredHeader(bytes, path);
+  CheckAndStripChecksum(stored.payload_size, path, &bytes);
+  const ForestFileHeader header = DecodeStoredHeader(stored, path);
   *payload = bytes.substr(kForestFileHeaderBytes);
   return header;
 }
