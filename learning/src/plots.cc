@@ -251,11 +251,17 @@ void WriteImportancePng(const std::string& path, const std::vector<std::pair<std
   WritePng(path, image);
 }
 
-void WriteLinePlotPng(const std::string& path, const std::string& title, const std::string& x_label,
-                      const std::string& y_label, const std::vector<LineSeries>& series) {
-  CheckPngPath(path);
-  if (series.empty()) throw std::invalid_argument(path + ": no series to plot");
+namespace {
+
+// The data range of a line plot.
+struct PlotRange {
   double x_lo = INFINITY, x_hi = -INFINITY, y_lo = INFINITY, y_hi = -INFINITY;
+};
+
+// The range of all the series' points, which must be finite and come in
+// (x, y) pairs.
+PlotRange CheckedLineRange(const std::string& path, const std::vector<LineSeries>& series) {
+  PlotRange r;
   for (const LineSeries& s : series) {
     if (s.x.empty() || s.x.size() != s.y.size()) {
       throw std::invalid_argument(path + ": series '" + s.name + "' has " + std::to_string(s.x.size()) + " x and " +
@@ -265,59 +271,87 @@ void WriteLinePlotPng(const std::string& path, const std::string& title, const s
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
         throw std::invalid_argument(path + ": series '" + s.name + "' point " + std::to_string(i) + " is not finite");
       }
-      x_lo = std::min(x_lo, s.x[i]);
-      x_hi = std::max(x_hi, s.x[i]);
-      y_lo = std::min(y_lo, s.y[i]);
-      y_hi = std::max(y_hi, s.y[i]);
+      r.x_lo = std::min(r.x_lo, s.x[i]);
+      r.x_hi = std::max(r.x_hi, s.x[i]);
+      r.y_lo = std::min(r.y_lo, s.y[i]);
+      r.y_hi = std::max(r.y_hi, s.y[i]);
     }
   }
+  return r;
+}
 
-  // Pad the data range so that markers clear the axes.
-  WidenEmptyRange(&x_lo, &x_hi);
-  WidenEmptyRange(&y_lo, &y_hi);
-  const double x_pad = 0.03 * (x_hi - x_lo), y_pad = 0.03 * (y_hi - y_lo);
-  x_lo -= x_pad;
-  x_hi += x_pad;
-  y_lo -= y_pad;
-  y_hi += y_pad;
+// Pads the data range so that markers clear the axes.
+void PadRange(PlotRange* r) {
+  WidenEmptyRange(&r->x_lo, &r->x_hi);
+  WidenEmptyRange(&r->y_lo, &r->y_hi);
+  const double x_pad = 0.03 * (r->x_hi - r->x_lo), y_pad = 0.03 * (r->y_hi - r->y_lo);
+  r->x_lo -= x_pad;
+  r->x_hi += x_pad;
+  r->y_lo -= y_pad;
+  r->y_hi += y_pad;
+}
+
+// Where a line plot's data land in the image.
+struct LineFrame {
+  PlotRange range;
+  int left, right, top, bottom;
+  cv::Point ToPixel(double x, double y) const {
+    const double u = (x - range.x_lo) / (range.x_hi - range.x_lo), v = (y - range.y_lo) / (range.y_hi - range.y_lo);
+    return cv::Point(left + static_cast<int>(std::lround(u * (right - left))),
+                     bottom - static_cast<int>(std::lround(v * (bottom - top))));
+  }
+};
+
+// The grid, ticks, frame and axis labels.
+void DrawLineAxes(cv::Mat& image, const LineFrame& f, const std::string& x_label, const std::string& y_label) {
+  const PlotRange& r = f.range;
+  for (double t : NiceTicks(r.x_lo, r.x_hi, 8)) {
+    const cv::Point p = f.ToPixel(t, r.y_lo);
+    cv::line(image, {p.x, f.top}, {p.x, f.bottom}, kGrid, 1);
+    cv::line(image, {p.x, f.bottom}, {p.x, f.bottom + 5}, kAxis, 1);
+    PutText(image, TickLabel(t), p.x, f.bottom + 18, 0.45, kBlack, 1, Align::kCenter);
+  }
+  for (double t : NiceTicks(r.y_lo, r.y_hi, 6)) {
+    const cv::Point p = f.ToPixel(r.x_lo, t);
+    cv::line(image, {f.left, p.y}, {f.right, p.y}, kGrid, 1);
+    cv::line(image, {f.left - 5, p.y}, {f.left, p.y}, kAxis, 1);
+    PutText(image, TickLabel(t), f.left - 9, p.y, 0.45, kBlack, 1, Align::kRight);
+  }
+  cv::rectangle(image, cv::Rect(f.left, f.top, f.right - f.left + 1, f.bottom - f.top + 1), kAxis, 1);
+  PutText(image, x_label, (f.left + f.right) / 2, f.bottom + 48, 0.6, kBlack, 1, Align::kCenter);
+  PutVerticalText(image, y_label, 22, (f.top + f.bottom) / 2, 0.6);
+}
+
+void DrawLineSeries(cv::Mat& image, const LineFrame& f, const std::vector<LineSeries>& series) {
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const cv::Scalar colour = Bgr(SeriesRgb(static_cast<int>(k)));
+    const LineSeries& s = series[k];
+    for (std::size_t i = 1; s.connect && i < s.x.size(); ++i) {
+      cv::line(image, f.ToPixel(s.x[i - 1], s.y[i - 1]), f.ToPixel(s.x[i], s.y[i]), colour, 2, cv::LINE_AA);
+    }
+    const int radius = s.connect ? 4 : 2;
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      cv::circle(image, f.ToPixel(s.x[i], s.y[i]), radius, colour, cv::FILLED, cv::LINE_AA);
+    }
+  }
+}
+
+}  // namespace
+
+void WriteLinePlotPng(const std::string& path, const std::string& title, const std::string& x_label,
+                      const std::string& y_label, const std::vector<LineSeries>& series) {
+  CheckPngPath(path);
+  if (series.empty()) throw std::invalid_argument(path + ": no series to plot");
+  PlotRange range = CheckedLineRange(path, series);
+  PadRange(&range);
 
   cv::Mat image(kPlotHeight, kPlotWidth, CV_8UC3, kWhite);
   PutTitle(image, title);
   const std::vector<std::string> names = SeriesNames(series);
   const LegendLayout layout = LayoutBesideLegend(names);
-  const int left = layout.left, right = layout.right, top = layout.top, bottom = layout.bottom;
-  const std::vector<double> x_ticks = NiceTicks(x_lo, x_hi, 8);
-  const std::vector<double> y_ticks = NiceTicks(y_lo, y_hi, 6);
-  auto to_px = [&](double x, double y) {
-    return cv::Point(left + static_cast<int>(std::lround((x - x_lo) / (x_hi - x_lo) * (right - left))),
-                     bottom - static_cast<int>(std::lround((y - y_lo) / (y_hi - y_lo) * (bottom - top))));
-  };
-  for (double t : x_ticks) {
-    const cv::Point p = to_px(t, y_lo);
-    cv::line(image, {p.x, top}, {p.x, bottom}, kGrid, 1);
-    cv::line(image, {p.x, bottom}, {p.x, bottom + 5}, kAxis, 1);
-    PutText(image, TickLabel(t), p.x, bottom + 18, 0.45, kBlack, 1, Align::kCenter);
-  }
-  for (double t : y_ticks) {
-    const cv::Point p = to_px(x_lo, t);
-    cv::line(image, {left, p.y}, {right, p.y}, kGrid, 1);
-    cv::line(image, {left - 5, p.y}, {left, p.y}, kAxis, 1);
-    PutText(image, TickLabel(t), left - 9, p.y, 0.45, kBlack, 1, Align::kRight);
-  }
-  cv::rectangle(image, cv::Rect(left, top, right - left + 1, bottom - top + 1), kAxis, 1);
-  PutText(image, x_label, (left + right) / 2, bottom + 48, 0.6, kBlack, 1, Align::kCenter);
-  PutVerticalText(image, y_label, 22, (top + bottom) / 2, 0.6);
-
-  for (std::size_t k = 0; k < series.size(); ++k) {
-    const cv::Scalar colour = Bgr(SeriesRgb(static_cast<int>(k)));
-    const LineSeries& s = series[k];
-    for (std::size_t i = 1; s.connect && i < s.x.size(); ++i) {
-      cv::line(image, to_px(s.x[i - 1], s.y[i - 1]), to_px(s.x[i], s.y[i]), colour, 2, cv::LINE_AA);
-    }
-    const int radius = s.connect ? 4 : 2;
-    for (std::size_t i = 0; i < s.x.size(); ++i) cv::circle(image, to_px(s.x[i], s.y[i]), radius, colour, cv::FILLED, cv::LINE_AA);
-  }
-
+  const LineFrame frame{range, layout.left, layout.right, layout.top, layout.bottom};
+  DrawLineAxes(image, frame, x_label, y_label);
+  DrawLineSeries(image, frame, series);
   DrawLegend(image, layout, names, [&](int k, int x, int y) {
     const cv::Scalar colour = Bgr(SeriesRgb(k));
     cv::line(image, {x, y}, {x + 26, y}, colour, 2, cv::LINE_AA);
