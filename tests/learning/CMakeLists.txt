@@ -9,9 +9,9 @@ endforeach()
 # These two look inside OpenCV (its RNG and thread count, decoded PNGs).
 agpush_add_test(forest LIBS agpush::learning agpush_learning_test_support agpush_opencv::core Threads::Threads)
 agpush_add_test(plots LIBS agpush::learning agpush_opencv::imgcodecs agpush_opencv::core)
-# These test the agpush forest's internals (learning/src headers) and its
-# model file.
-foreach(name agpush_forest forest_file)
+# These test the agpush forest's internals (learning/src headers: its pieces,
+# its growing and importance stages) and its model file.
+foreach(name agpush_forest forest_file forest_grow forest_importance)
   agpush_add_test(${name} LIBS agpush::learning agpush_learning_test_support)
   target_include_directories(${name}_test PRIVATE ${PROJECT_SOURCE_DIR}/learning/src)
 endforeach()
