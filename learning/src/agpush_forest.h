@@ -2,7 +2,10 @@
 // agpush's own random forest (ForestBackend::kAgpush): Breiman's forest on
 // quantile-binned features. The pieces are declared here, apart from the
 // ForestModel they make up, so that agpush_forest_test can check the binning
-// and the split search against brute force.
+// and the split search against brute force. The stages live in files named
+// for them: forest_binning.cc, forest_split.{h,cc} (the split kernels),
+// forest_grow.{h,cc}, forest_importance.{h,cc} and forest_train.cc;
+// agpush_forest.cc holds the model (prediction and its model file payload).
 //
 // How it is fast (the README's Learning section has the measurements):
 // - every feature is binned once per fit into at most 256 bins from the

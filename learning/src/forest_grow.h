@@ -19,8 +19,8 @@ struct GrowParams {
   int mtry = 1;
   int max_depth = 0;  // 0 = unlimited
   int min_samples_per_node = 1;
-  int n_classes = 0;                 // classification: >= 2 (the labels are in the samples); regression: 0
-  const double* targets = nullptr;   // regression: one per training row
+  int n_classes = 0;                // classification: >= 2 (the labels are in the samples); regression: 0
+  const double* targets = nullptr;  // regression: one per training row
 };
 
 // A grown tree and what importance needs of its growth.

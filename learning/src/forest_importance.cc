@@ -44,9 +44,9 @@ struct Visit {
 
 // A tree's OOB rows and, once, their paths.
 struct OobPaths {
-  std::vector<std::uint32_t> rows;  // ascending
-  std::vector<Visit> visits;        // in row order
-  std::vector<double> base_loss;    // per OOB position, unpermuted
+  std::vector<std::uint32_t> rows;     // ascending
+  std::vector<Visit> visits;           // in row order
+  std::vector<double> base_loss;       // per OOB position, unpermuted
   std::vector<std::uint8_t> permuted;  // per visit: the bin of its feature that the permutation gives it
 };
 

@@ -83,8 +83,7 @@ std::vector<std::pair<int, double>> MergeByFeature(std::vector<std::pair<int, do
 
 // One tree, from its own random stream: its bootstrap, its growth and, if
 // asked, its importances.
-TreeResult TrainTree(const ImportanceData& data, const GrowParams& params, bool compute_importance,
-                     TreeRng rng) {
+TreeResult TrainTree(const ImportanceData& data, const GrowParams& params, bool compute_importance, TreeRng rng) {
   Bootstrap bag = DrawBootstrap(data, rng);
   GrownTree grown = GrowTree(data.binned, params, std::move(bag.samples), rng);
   TreeResult result;
