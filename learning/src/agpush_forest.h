@@ -2,7 +2,10 @@
 // agpush's own random forest (ForestBackend::kAgpush): Breiman's forest on
 // quantile-binned features. The pieces are declared here, apart from the
 // ForestModel they make up, so that agpush_forest_test can check the binning
-// and the split search against brute force.
+// and the split search against brute force. The stages live in files named
+// for them: forest_binning.cc, forest_split.{h,cc} (the split kernels),
+// forest_grow.{h,cc}, forest_importance.{h,cc} and forest_train.cc;
+// agpush_forest.cc holds the model (prediction and its model file payload).
 //
 // How it is fast (the README's Learning section has the measurements):
 // - every feature is binned once per fit into at most 256 bins from the
@@ -81,6 +84,20 @@ struct Tree {
   std::vector<Node> nodes;     ///< the root first
   std::vector<double> values;  ///< regression: the leaves' weighted mean targets
 };
+
+/// The parts of an agpush model, as a fit or a model file gives them.
+struct AgpushModelParts {
+  ForestTask task = ForestTask::kClassification;
+  int n_features = 0;
+  int n_classes = 0;  ///< classification: >= 2; regression: 0
+  int threads = 0;    ///< for prediction; 0 = hardware threads
+  std::vector<Tree> trees;
+  Eigen::VectorXf permutation;  ///< empty when importance was not computed
+  Eigen::VectorXf impurity;     ///< likewise
+};
+
+/// The model made of `parts` (an AgpushTrees model).
+std::unique_ptr<ForestModel> MakeAgpushModel(AgpushModelParts parts);
 
 /// The split of a node that maximises the weighted Gini gain (classification)
 /// or variance decrease (regression). `score` is Σ_c L_c²/n_L + Σ_c R_c²/n_R
