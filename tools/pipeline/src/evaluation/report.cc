@@ -182,10 +182,11 @@ std::string FormatResultsTable(const std::vector<EvaluationReport>& reports) {
   return out;
 }
 
-std::string FormatReportMarkdown(const std::vector<EvaluationReport>& reports) {
+namespace {
+
+// The header: datasets, protocol, sample counts, held-out groups, version.
+void WriteReportHeader(std::ostringstream& md, const std::vector<EvaluationReport>& reports) {
   const EvaluationReport& first = reports.front();
-  for (const EvaluationReport& r : reports) CheckClasses(r);
-  std::ostringstream md;
   md << "# agpush evaluation\n\n";
   md << "- Dataset" << (reports.size() > 1 ? "s" : "") << ":";
   for (const auto& r : reports) md << " `" << r.dataset << "`" << (r.test_dataset.empty() ? "" : " → `" + r.test_dataset + "`");
@@ -203,52 +204,60 @@ std::string FormatReportMarkdown(const std::vector<EvaluationReport>& reports) {
   }
   md << "- agpush " << AgpushVersion() << " (" << AgpushGitDescribe() << "), " << UtcTimestamp() << "\n";
   if (reports.size() > 1) md << "- F1 is the mean ± sd over the " << reports.size() << " datasets above.\n";
+}
 
-  const auto f1 = F1ByDescriptor(reports);
+using F1Columns = std::vector<std::pair<std::string, std::vector<double>>>;
+
+// Rows numbered by the paper's Table II order, so that a descriptor missing
+// from this run leaves a gap rather than renumbering the rest.
+void WriteTableII(std::ostringstream& md, const F1Columns& f1) {
+  md << "\n## Table II, side by side\n\n";
+  md << "| # | descriptor | paper's name | paper F1 (Table II) | this run F1 | difference |\n|---|---|---|---|---|---|\n";
+  int row = 0;
+  for (const auto& p : PaperTableII()) {
+    ++row;
+    const auto it = std::find_if(f1.begin(), f1.end(), [&](const auto& e) { return e.first == p.descriptor; });
+    if (it == f1.end()) continue;
+    const Stat s = Summarise(it->second);
+    md << "| " << row << " | `" << p.descriptor << "` | " << p.paper_name << " | " << base::FormatFixed4(p.table_ii_f1)
+       << (p.text_f1 ? (p.descriptor == "agosf-3" ? " [a]" : " [b]") : "") << " | " << MeanSd(s) << " | "
+       << (s.mean - p.table_ii_f1 >= 0 ? "+" : "") << base::FormatFixed4(s.mean - p.table_ii_f1) << " |\n";
+  }
+  md << "\n[a] The paper's text gives 0.9588 for AGOSF-3, computed from its confusion matrix (Table III); Table II "
+        "prints 0.9526.\n[b] The paper's text gives 0.8618 for AGVFH (Table IV); Table II prints 0.8889.\n";
+}
+
+// Table II, the rank correlation and the paper's findings; nothing when no
+// descriptor of this run is in the paper.
+void WritePaperComparison(std::ostringstream& md, const F1Columns& f1, const std::map<std::string, double>& means) {
   std::vector<double> ours, paper;
-  std::map<std::string, double> means;
-  bool any_paper = false;
   for (const auto& [name, values] : f1) {
-    means[name] = Summarise(values).mean;
     if (const PaperRow* p = PaperRowFor(name)) {
-      any_paper = true;
-      ours.push_back(means[name]);
+      ours.push_back(Summarise(values).mean);
       paper.push_back(p->table_ii_f1);
     }
   }
-  if (any_paper) {
-    md << "\n## Table II, side by side\n\n";
-    md << "| # | descriptor | paper's name | paper F1 (Table II) | this run F1 | difference |\n|---|---|---|---|---|---|\n";
-    int row = 0;
-    for (const auto& p : PaperTableII()) {
-      ++row;
-      const auto it = std::find_if(f1.begin(), f1.end(), [&](const auto& e) { return e.first == p.descriptor; });
-      if (it == f1.end()) continue;
-      const Stat s = Summarise(it->second);
-      md << "| " << row << " | `" << p.descriptor << "` | " << p.paper_name << " | " << base::FormatFixed4(p.table_ii_f1)
-         << (p.text_f1 ? (p.descriptor == "agosf-3" ? " [a]" : " [b]") : "") << " | " << MeanSd(s) << " | "
-         << (s.mean - p.table_ii_f1 >= 0 ? "+" : "") << base::FormatFixed4(s.mean - p.table_ii_f1) << " |\n";
-    }
-    md << "\n[a] The paper's text gives 0.9588 for AGOSF-3, computed from its confusion matrix (Table III); Table II "
-          "prints 0.9526.\n[b] The paper's text gives 0.8618 for AGVFH (Table IV); Table II prints 0.8889.\n";
-    if (ours.size() >= 2) {
-      md << "\nSpearman rank correlation between the two F1 columns over " << ours.size()
-         << " rows: **" << base::FormatFixed4(SpearmanRank(ours, paper)) << "**.\n";
-    }
-    const auto findings = CheckPaperFindings(means);
-    if (!findings.empty()) {
-      md << "\n## The paper's findings\n\n";
-      for (const auto& f : findings) md << "- " << f.statement << ": **" << (f.holds ? "holds" : "does not hold") << "** (" << f.detail << ")\n";
-    }
+  if (ours.empty()) return;
+  WriteTableII(md, f1);
+  if (ours.size() >= 2) {
+    md << "\nSpearman rank correlation between the two F1 columns over " << ours.size()
+       << " rows: **" << base::FormatFixed4(SpearmanRank(ours, paper)) << "**.\n";
   }
-
-  if (first.protocol == Protocol::kGroupedCv && !f1.empty()) {
-    const auto best = std::max_element(means.begin(), means.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
-    md << "\n## Generalisation to unseen " << first.options.group_by << "s\n\nWith each " << first.options.group_by
-       << " held out in turn, `" << best->first << "` generalises best (F1 " << base::FormatFixed4(best->second)
-       << "); the paper measured no such thing.\n";
+  const auto findings = CheckPaperFindings(means);
+  if (!findings.empty()) {
+    md << "\n## The paper's findings\n\n";
+    for (const auto& f : findings) md << "- " << f.statement << ": **" << (f.holds ? "holds" : "does not hold") << "** (" << f.detail << ")\n";
   }
+}
 
+void WriteGeneralisation(std::ostringstream& md, const EvaluationReport& first, const std::map<std::string, double>& means) {
+  const auto best = std::max_element(means.begin(), means.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  md << "\n## Generalisation to unseen " << first.options.group_by << "s\n\nWith each " << first.options.group_by
+     << " held out in turn, `" << best->first << "` generalises best (F1 " << base::FormatFixed4(best->second)
+     << "); the paper measured no such thing.\n";
+}
+
+void WriteAllDescriptors(std::ostringstream& md, const EvaluationReport& first) {
   md << "\n## All descriptors\n\n| descriptor | dims | F1 | per-fold mean F1 | accuracy | classes left out | seconds |\n|---|---|---|---|---|---|---|\n";
   for (const auto& r : first.results) {
     std::string excluded;
@@ -258,25 +267,43 @@ std::string FormatReportMarkdown(const std::vector<EvaluationReport>& reports) {
   }
   md << "\nA class with TP + FP + FN = 0 over all trials and folds (absent and never predicted) has no F1 and is "
         "left out of the macro mean; the table names it.\n";
+}
+
+void WriteConfusionSection(std::ostringstream& md, const DescriptorResult& r, const std::vector<std::string>& classes) {
+  md << "\n### `" << r.spec.name << "`\n\n![confusion](confusion/" << r.spec.name << ".png)\n\n| truth \\ prediction |";
+  for (const auto& n : classes) md << " " << n << " |";
+  md << "\n|---|";
+  for (std::size_t c = 0; c < classes.size(); ++c) md << "---|";
+  md << "\n";
+  for (int i = 0; i < r.cv.pooled.rows(); ++i) {
+    md << "| " << classes[static_cast<std::size_t>(i)] << " |";
+    for (int j = 0; j < r.cv.pooled.cols(); ++j) md << " " << r.cv.pooled(i, j) << " |";
+    md << "\n";
+  }
+  if (!r.top_importance.empty()) {
+    md << "\nTop " << r.top_importance.size() << " importances: ";
+    for (std::size_t i = 0; i < r.top_importance.size(); ++i) md << (i ? ", " : "") << "`" << r.top_importance[i].first << "`";
+    md << "\n\n![importance](importance/" << r.spec.name << ".png)\n";
+  }
+}
+
+}  // namespace
+
+std::string FormatReportMarkdown(const std::vector<EvaluationReport>& reports) {
+  const EvaluationReport& first = reports.front();
+  for (const EvaluationReport& r : reports) CheckClasses(r);
+  std::ostringstream md;
+  WriteReportHeader(md, reports);
+
+  const auto f1 = F1ByDescriptor(reports);
+  std::map<std::string, double> means;
+  for (const auto& [name, values] : f1) means[name] = Summarise(values).mean;
+  WritePaperComparison(md, f1, means);
+  if (first.protocol == Protocol::kGroupedCv && !f1.empty()) WriteGeneralisation(md, first, means);
+  WriteAllDescriptors(md, first);
 
   md << "\n## Pooled confusion matrices and importances\n";
-  for (const auto& r : first.results) {
-    md << "\n### `" << r.spec.name << "`\n\n![confusion](confusion/" << r.spec.name << ".png)\n\n| truth \\ prediction |";
-    for (const auto& n : first.classes) md << " " << n << " |";
-    md << "\n|---|";
-    for (std::size_t c = 0; c < first.classes.size(); ++c) md << "---|";
-    md << "\n";
-    for (int i = 0; i < r.cv.pooled.rows(); ++i) {
-      md << "| " << first.classes[static_cast<std::size_t>(i)] << " |";
-      for (int j = 0; j < r.cv.pooled.cols(); ++j) md << " " << r.cv.pooled(i, j) << " |";
-      md << "\n";
-    }
-    if (!r.top_importance.empty()) {
-      md << "\nTop " << r.top_importance.size() << " importances: ";
-      for (std::size_t i = 0; i < r.top_importance.size(); ++i) md << (i ? ", " : "") << "`" << r.top_importance[i].first << "`";
-      md << "\n\n![importance](importance/" << r.spec.name << ".png)\n";
-    }
-  }
+  for (const auto& r : first.results) WriteConfusionSection(md, r, first.classes);
   return md.str();
 }
 
