@@ -71,13 +71,9 @@ Shard ReadShard(const std::string& dir) {
   return s;
 }
 
-}  // namespace
-
-MergeSummary MergeDatasets(const std::string& out_dir, const std::vector<std::string>& shard_dirs) {
-  if (shard_dirs.empty()) throw std::invalid_argument("merge: no shard directories given");
-  std::vector<Shard> shards;
-  for (const auto& d : shard_dirs) shards.push_back(ReadShard(d));
-
+// Every shard is of the first one's dataset, and each shard index is given
+// exactly once.
+void CheckShardSet(const std::vector<Shard>& shards) {
   const DatasetMeta& first = shards.front().meta;
   std::map<int, std::string> by_index;
   for (const auto& s : shards) {
@@ -99,25 +95,36 @@ MergeSummary MergeDatasets(const std::string& out_dir, const std::vector<std::st
       throw std::invalid_argument("merge: shard " + std::to_string(i) + "/" + std::to_string(first.shard_count) + " is missing");
     }
   }
-  std::vector<const std::string*> line_of(static_cast<std::size_t>(first.count), nullptr);
-  std::vector<const Shard*> shard_of(static_cast<std::size_t>(first.count), nullptr);
+}
+
+/// For each sample id of the dataset, its samples.csv row and the shard holding it.
+struct SampleOwners {
+  std::vector<const std::string*> line_of;
+  std::vector<const Shard*> shard_of;
+};
+
+// Each id in [0, count) must come from exactly one shard.
+SampleOwners AssignSamples(const std::vector<Shard>& shards, std::int64_t count) {
+  SampleOwners owners;
+  owners.line_of.assign(static_cast<std::size_t>(count), nullptr);
+  owners.shard_of.assign(static_cast<std::size_t>(count), nullptr);
   for (const auto& s : shards) {
     for (std::size_t k = 0; k < s.ids.size(); ++k) {
       const std::int64_t id = s.ids[k];
-      if (id < 0 || id >= first.count) {
+      if (id < 0 || id >= count) {
         throw std::invalid_argument("merge: " + s.layout.root.string() + ": sample " + SampleId(id) + " is outside the " +
-                                    std::to_string(first.count) + " samples of the dataset");
+                                    std::to_string(count) + " samples of the dataset");
       }
-      if (line_of[static_cast<std::size_t>(id)]) {
+      if (owners.line_of[static_cast<std::size_t>(id)]) {
         throw std::invalid_argument("merge: sample " + SampleId(id) + " appears twice");
       }
-      line_of[static_cast<std::size_t>(id)] = &s.lines[k];
-      shard_of[static_cast<std::size_t>(id)] = &s;
+      owners.line_of[static_cast<std::size_t>(id)] = &s.lines[k];
+      owners.shard_of[static_cast<std::size_t>(id)] = &s;
     }
   }
   std::int64_t missing = 0, first_missing = -1;
-  for (std::int64_t id = 0; id < first.count; ++id) {
-    if (!line_of[static_cast<std::size_t>(id)]) {
+  for (std::int64_t id = 0; id < count; ++id) {
+    if (!owners.line_of[static_cast<std::size_t>(id)]) {
       if (first_missing < 0) first_missing = id;
       ++missing;
     }
@@ -126,30 +133,47 @@ MergeSummary MergeDatasets(const std::string& out_dir, const std::vector<std::st
     throw std::invalid_argument("merge: " + std::to_string(missing) + " sample(s) missing, the first " +
                                 SampleId(first_missing) + "; is every shard complete?");
   }
+  return owners;
+}
+
+// Links (or copies) sample id's files into out: its whole pack when id opens
+// one (tar layout), else each per-sample file that exists. Returns the count.
+int LinkSampleFiles(const DatasetMeta& first, const DatasetLayout& out, const Shard& s, std::int64_t id) {
+  if (first.layout == StorageLayout::kTar) {
+    if (id % first.pack_size != 0) return 0;
+    LinkOrCopy(s.layout.Pack(s.layout.PackOf(id)), out.Pack(out.PackOf(id)));
+    return 1;
+  }
+  std::error_code ec;
+  int files = 0;
+  for (const auto& [from, to] : {std::pair{s.layout.Cloud(id), out.Cloud(id)}, {s.layout.Trajectory(id), out.Trajectory(id)},
+                                 {s.layout.Poses(id), out.Poses(id)}, {s.layout.Depth(id), out.Depth(id)}}) {
+    if (!fs::exists(from, ec)) continue;
+    LinkOrCopy(from, to);
+    ++files;
+  }
+  return files;
+}
+
+}  // namespace
+
+MergeSummary MergeDatasets(const std::string& out_dir, const std::vector<std::string>& shard_dirs) {
+  if (shard_dirs.empty()) throw std::invalid_argument("merge: no shard directories given");
+  std::vector<Shard> shards;
+  for (const auto& d : shard_dirs) shards.push_back(ReadShard(d));
+  CheckShardSet(shards);
+  const DatasetMeta& first = shards.front().meta;
+  const SampleOwners owners = AssignSamples(shards, first.count);
 
   PrepareDerivedFolder("merge", out_dir, shard_dirs);
-  std::error_code ec;
   const DatasetLayout out = first.LayoutAt(out_dir);
   MergeSummary summary;
   summary.shards = static_cast<int>(shards.size());
   // Shards of one dataset (the same scenario hash) share the header.
   std::string csv = shards.front().header + "\n";
   for (std::int64_t id = 0; id < first.count; ++id) {
-    const Shard& s = *shard_of[static_cast<std::size_t>(id)];
-    csv += *line_of[static_cast<std::size_t>(id)] + "\n";
-    if (first.layout == StorageLayout::kTar) {
-      if (id % first.pack_size == 0) {
-        LinkOrCopy(s.layout.Pack(s.layout.PackOf(id)), out.Pack(out.PackOf(id)));
-        ++summary.files;
-      }
-      continue;
-    }
-    for (const auto& [from, to] : {std::pair{s.layout.Cloud(id), out.Cloud(id)}, {s.layout.Trajectory(id), out.Trajectory(id)},
-                                   {s.layout.Poses(id), out.Poses(id)}, {s.layout.Depth(id), out.Depth(id)}}) {
-      if (!fs::exists(from, ec)) continue;
-      LinkOrCopy(from, to);
-      ++summary.files;
-    }
+    csv += *owners.line_of[static_cast<std::size_t>(id)] + "\n";
+    summary.files += LinkSampleFiles(first, out, *owners.shard_of[static_cast<std::size_t>(id)], id);
   }
   if (!first.features.empty()) {
     std::vector<DatasetLayout> layouts;
