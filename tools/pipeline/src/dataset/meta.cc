@@ -103,17 +103,13 @@ void WriteDatasetMeta(const std::string& path, const DatasetMeta& m) {
   base::WriteFileAtomically(path, std::string(out.c_str()) + "\n");
 }
 
-DatasetMeta ReadDatasetMeta(const std::string& path) {
-  const YAML::Node root = yaml::ParseYaml(base::ReadTextFile(path, "dataset"), path);
-  const yaml::YamlReader r(path);
-  r.CheckKeys(root, {"format", "agpush_version", "git_describe", "created", "scenario_file", "scenario_hash", "seed",
-                     "count", "layout", "pack_size", "shard", "depth", "depth_png", "features", "source", "camera", "scenario"},
-              "dataset.yaml");
-  const std::string c = "dataset.yaml";
-  if (r.Scalar<std::string>(r.Required(root, "format", c), c, "format") != "agpush-dataset 1") {
-    r.Fail(root["format"], "format: expected 'agpush-dataset 1'");
-  }
-  DatasetMeta m;
+namespace {
+
+const char* const kContext = "dataset.yaml";
+
+// The provenance strings, seed and count; all required.
+void ReadIdentity(const yaml::YamlReader& r, const YAML::Node& root, DatasetMeta& m) {
+  const std::string c = kContext;
   m.agpush_version = r.Scalar<std::string>(r.Required(root, "agpush_version", c), c, "agpush_version");
   m.git_describe = r.Scalar<std::string>(r.Required(root, "git_describe", c), c, "git_describe");
   m.created = r.Scalar<std::string>(r.Required(root, "created", c), c, "created");
@@ -121,6 +117,12 @@ DatasetMeta ReadDatasetMeta(const std::string& path) {
   m.scenario_hash = r.Scalar<std::string>(r.Required(root, "scenario_hash", c), c, "scenario_hash");
   m.seed = r.Scalar<std::uint64_t>(r.Required(root, "seed", c), c, "seed");
   m.count = r.Integer<std::int64_t>(r.Required(root, "count", c), c, "count", 0, std::numeric_limits<std::int64_t>::max());
+}
+
+// The shard, layout and pack size, which constrain one another; returns the
+// shard node for the range check made last.
+YAML::Node ReadStorage(const yaml::YamlReader& r, const YAML::Node& root, DatasetMeta& m) {
+  const std::string c = kContext;
   const YAML::Node shard = r.Required(root, "shard", c);
   r.CheckKeys(shard, {"index", "count", "by"}, "shard");
   m.shard_index = r.Scalar<int>(r.Required(shard, "index", "shard"), "shard", "index");
@@ -142,7 +144,11 @@ DatasetMeta ReadDatasetMeta(const std::string& path) {
     m.pack_size = r.Integer<std::int64_t>(root["pack_size"], c, "pack_size", 1, kMaxSamplesPerPack);
   }
   if (m.layout == StorageLayout::kTar && !m.shard_by_packs) r.Fail(shard, "shard: a tar-layout dataset is sharded by packs");
-  m.depth = r.Scalar<bool>(r.Required(root, "depth", c), c, "depth");
+  return shard;
+}
+
+// The optional depth_png and features records.
+void ReadStoredFormats(const yaml::YamlReader& r, const YAML::Node& root, DatasetMeta& m) {
   if (const YAML::Node png = root["depth_png"]) {
     r.CheckKeys(png, {"encoder", "level"}, "depth_png");
     m.depth_png_encoder = r.Scalar<std::string>(r.Required(png, "encoder", "depth_png"), "depth_png", "encoder");
@@ -155,20 +161,43 @@ DatasetMeta ReadDatasetMeta(const std::string& path) {
     for (const auto& d : list) m.features.push_back(r.Scalar<std::string>(d, "features", "descriptors"));
     m.features_options = r.Scalar<std::string>(r.Required(f, "options", "features"), "features", "options");
   }
-  if (root["source"]) m.source = r.Scalar<std::string>(root["source"], c, "source");
-  if (const YAML::Node cam = root["camera"]) {
-    r.CheckKeys(cam, {"width", "height", "fx", "fy", "cx", "cy"}, "camera");
-    DatasetMeta::Pinhole p;
-    p.width = r.Integer<int>(r.Required(cam, "width", "camera"), "camera", "width", 1, kMaxImageSize);
-    p.height = r.Integer<int>(r.Required(cam, "height", "camera"), "camera", "height", 1, kMaxImageSize);
-    p.fx = r.Number(r.Required(cam, "fx", "camera"), "camera", "fx");
-    p.fy = r.Number(r.Required(cam, "fy", "camera"), "camera", "fy");
-    p.cx = r.Number(r.Required(cam, "cx", "camera"), "camera", "cx");
-    p.cy = r.Number(r.Required(cam, "cy", "camera"), "camera", "cy");
-    if (!(p.fx > 0)) r.Fail(cam["fx"], "camera: fx must be > 0");
-    if (!(p.fy > 0)) r.Fail(cam["fy"], "camera: fy must be > 0");
-    m.camera = p;
+}
+
+DatasetMeta::Pinhole ReadCamera(const yaml::YamlReader& r, const YAML::Node& cam) {
+  r.CheckKeys(cam, {"width", "height", "fx", "fy", "cx", "cy"}, "camera");
+  DatasetMeta::Pinhole p;
+  p.width = r.Integer<int>(r.Required(cam, "width", "camera"), "camera", "width", 1, kMaxImageSize);
+  p.height = r.Integer<int>(r.Required(cam, "height", "camera"), "camera", "height", 1, kMaxImageSize);
+  p.fx = r.Number(r.Required(cam, "fx", "camera"), "camera", "fx");
+  p.fy = r.Number(r.Required(cam, "fy", "camera"), "camera", "fy");
+  p.cx = r.Number(r.Required(cam, "cx", "camera"), "camera", "cx");
+  p.cy = r.Number(r.Required(cam, "cy", "camera"), "camera", "cy");
+  if (!(p.fx > 0)) r.Fail(cam["fx"], "camera: fx must be > 0");
+  if (!(p.fy > 0)) r.Fail(cam["fy"], "camera: fy must be > 0");
+  return p;
+}
+
+}  // namespace
+
+// The records are read in file order, so that the first error reported is
+// the first one in the file.
+DatasetMeta ReadDatasetMeta(const std::string& path) {
+  const YAML::Node root = yaml::ParseYaml(base::ReadTextFile(path, "dataset"), path);
+  const yaml::YamlReader r(path);
+  r.CheckKeys(root, {"format", "agpush_version", "git_describe", "created", "scenario_file", "scenario_hash", "seed",
+                     "count", "layout", "pack_size", "shard", "depth", "depth_png", "features", "source", "camera", "scenario"},
+              "dataset.yaml");
+  const std::string c = kContext;
+  if (r.Scalar<std::string>(r.Required(root, "format", c), c, "format") != "agpush-dataset 1") {
+    r.Fail(root["format"], "format: expected 'agpush-dataset 1'");
   }
+  DatasetMeta m;
+  ReadIdentity(r, root, m);
+  const YAML::Node shard = ReadStorage(r, root, m);
+  m.depth = r.Scalar<bool>(r.Required(root, "depth", c), c, "depth");
+  ReadStoredFormats(r, root, m);
+  if (root["source"]) m.source = r.Scalar<std::string>(root["source"], c, "source");
+  if (const YAML::Node cam = root["camera"]) m.camera = ReadCamera(r, cam);
   if (root["scenario"] && !root["scenario"].IsNull()) {
     YAML::Emitter out;
     out.SetDoublePrecision(17);
