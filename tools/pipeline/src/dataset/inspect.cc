@@ -38,6 +38,66 @@ void Check(InspectReport* r, const F& f) {
   }
 }
 
+// Counts the row in the object × label matrix or under its invalid reason,
+// and notes a repeated or out-of-order id.
+void TallyRow(InspectReport* r, const std::vector<SampleRow>& rows, std::size_t k, std::set<std::int64_t>& seen) {
+  const SampleRow& row = rows[k];
+  const std::string id = SampleId(row.index);
+  ++r->rows;
+  if (!seen.insert(row.index).second) Problem(r, "sample " + id + " appears twice in samples.csv");
+  if (k > 0 && row.index < rows[k - 1].index) Problem(r, "samples.csv is not in id order at " + id);
+  if (!r->matrix.count(row.object)) {
+    r->objects.push_back(row.object);
+    r->matrix[row.object].assign(sim::ClassLabels().size(), 0);
+  }
+  if (row.valid()) {
+    ++r->valid;
+    const int c = sim::ClassLabelIndex(row.label);
+    if (c >= 0) ++r->matrix[row.object][static_cast<std::size_t>(c)];
+  } else {
+    ++r->invalid;
+    ++r->invalid_reasons[sim::ToString(row.reason)];
+  }
+}
+
+// Reads each of the row's files; meta is null when dataset.yaml could not be
+// read, and then whether depth images belong is unknown.
+void CheckSampleFiles(InspectReport* r, const SampleSource& source, const SampleRow& row, const DatasetMeta* meta) {
+  Check(r, [&] { source.Trajectory(row.index); });
+  Check(r, [&] { source.Poses(row.index); });
+  if (row.points > 0) {
+    Check(r, [&] {
+      const auto cloud = source.Cloud(row.index);
+      if (static_cast<std::int64_t>(cloud.points->size()) != row.points) {
+        throw std::runtime_error(source.Where(row.index, SampleFile::kCloud) + ": " +
+                                 std::to_string(cloud.points->size()) + " points, samples.csv says " +
+                                 std::to_string(row.points));
+      }
+    });
+  } else if (row.valid()) {
+    Problem(r, "sample " + SampleId(row.index) + " is valid but has no cloud (points = 0)");
+  }
+  const bool depth = meta && meta->depth;
+  if (depth && source.Has(row.index, SampleFile::kDepth)) {
+    Check(r, [&] { source.Depth(row.index); });
+  } else if (depth && row.points > 0) {
+    Problem(r, source.Where(row.index, SampleFile::kDepth) + ": missing");
+  }
+}
+
+// Each stored feature table must hold a row for every valid sample.
+void CheckStoredFeatures(InspectReport* r, const DatasetLayout& layout, const DatasetMeta& meta,
+                         const std::vector<SampleRow>& rows) {
+  std::vector<std::int64_t> valid;
+  for (const SampleRow& row : rows) {
+    if (row.valid()) valid.push_back(row.index);
+  }
+  Check(r, [&] {
+    for (const FeatureStore& store : ReadFeatureStores(layout, meta.features)) {
+      Check(r, [&] { ReadStoredFeatures(layout, meta.count, store, valid); });
+    }
+  });
+}
 
 }  // namespace
 
@@ -65,54 +125,10 @@ InspectReport InspectDataset(const std::string& dir) {
   const auto source = SampleSource::Open(layout);
   std::set<std::int64_t> seen;
   for (std::size_t k = 0; k < rows.size(); ++k) {
-    const SampleRow& row = rows[k];
-    const std::string id = SampleId(row.index);
-    ++r.rows;
-    if (!seen.insert(row.index).second) Problem(&r, "sample " + id + " appears twice in samples.csv");
-    if (k > 0 && row.index < rows[k - 1].index) Problem(&r, "samples.csv is not in id order at " + id);
-    if (!r.matrix.count(row.object)) {
-      r.objects.push_back(row.object);
-      r.matrix[row.object].assign(sim::ClassLabels().size(), 0);
-    }
-    if (row.valid()) {
-      ++r.valid;
-      const int c = sim::ClassLabelIndex(row.label);
-      if (c >= 0) ++r.matrix[row.object][static_cast<std::size_t>(c)];
-    } else {
-      ++r.invalid;
-      ++r.invalid_reasons[sim::ToString(row.reason)];
-    }
-    Check(&r, [&] { source->Trajectory(row.index); });
-    Check(&r, [&] { source->Poses(row.index); });
-    if (row.points > 0) {
-      Check(&r, [&] {
-        const auto cloud = source->Cloud(row.index);
-        if (static_cast<std::int64_t>(cloud.points->size()) != row.points) {
-          throw std::runtime_error(source->Where(row.index, SampleFile::kCloud) + ": " +
-                                   std::to_string(cloud.points->size()) + " points, samples.csv says " +
-                                   std::to_string(row.points));
-        }
-      });
-    } else if (row.valid()) {
-      Problem(&r, "sample " + id + " is valid but has no cloud (points = 0)");
-    }
-    if (have_meta && meta.depth && source->Has(row.index, SampleFile::kDepth)) {
-      Check(&r, [&] { source->Depth(row.index); });
-    } else if (have_meta && meta.depth && row.points > 0) {
-      Problem(&r, source->Where(row.index, SampleFile::kDepth) + ": missing");
-    }
+    TallyRow(&r, rows, k, seen);
+    CheckSampleFiles(&r, *source, rows[k], have_meta ? &meta : nullptr);
   }
-  if (have_meta && !meta.features.empty()) {
-    std::vector<std::int64_t> valid;
-    for (const SampleRow& row : rows) {
-      if (row.valid()) valid.push_back(row.index);
-    }
-    Check(&r, [&] {
-      for (const FeatureStore& store : ReadFeatureStores(layout, meta.features)) {
-        Check(&r, [&] { ReadStoredFeatures(layout, meta.count, store, valid); });
-      }
-    });
-  }
+  if (have_meta && !meta.features.empty()) CheckStoredFeatures(&r, layout, meta, rows);
   return r;
 }
 
