@@ -164,55 +164,74 @@ void CheckTableFitsInMemory(const Dataset& d, const std::vector<features::Descri
   }
 }
 
-FeatureTable BuildFeatureTable(const Dataset& d, const std::vector<features::DescriptorSpec>& specs,
-                               const FeatureTableOptions& options, const ProgressFn& progress) {
-  options.Validate();
-  CheckTableFitsInMemory(d, specs);
+namespace {
+
+/// Each descriptor's values as the table is built, in specs order.
+struct TableValues {
+  std::vector<CachedDescriptor> values;
+  std::vector<fs::path> cache_paths;  ///< empty where no cache was asked or the dataset stores the descriptor
+  std::vector<std::size_t> missing;   ///< the descriptors neither stored nor cached, to compute
+};
+
+// Takes each descriptor from the dataset's stored features, else from the
+// cache; any other is zeroed and listed as missing.
+TableValues LoadKnownValues(const Dataset& d, const std::vector<features::DescriptorSpec>& specs,
+                            const FeatureTableOptions& options) {
   // Hashing every cloud costs a read of the dataset: only when the cache is asked.
   std::string fingerprint;
   const std::string options_hash = base::ContentHash(features::OptionsFingerprint(options.descriptors)).substr(0, 8);
   const std::size_t n = d.valid.size();
-
-  std::vector<CachedDescriptor> values(specs.size());
-  std::vector<fs::path> cache_paths(specs.size());
-  std::vector<std::size_t> missing;
+  TableValues t;
+  t.values.resize(specs.size());
+  t.cache_paths.resize(specs.size());
   for (std::size_t s = 0; s < specs.size(); ++s) {
-    if (ReadDatasetFeatures(d, specs[s], options, &values[s])) continue;
+    if (ReadDatasetFeatures(d, specs[s], options, &t.values[s])) continue;
     if (!options.cache_dir.empty()) {
       if (fingerprint.empty()) fingerprint = DatasetFingerprint(d);
-      cache_paths[s] = fs::path(options.cache_dir) / fingerprint /
-                       (specs[s].name + "-v" + std::to_string(features::kDescriptorVersion) + "-" + options_hash);
-      if (ReadCache(cache_paths[s], d, specs[s].dims, &values[s])) continue;
+      t.cache_paths[s] = fs::path(options.cache_dir) / fingerprint /
+                         (specs[s].name + "-v" + std::to_string(features::kDescriptorVersion) + "-" + options_hash);
+      if (ReadCache(t.cache_paths[s], d, specs[s].dims, &t.values[s])) continue;
     }
-    values[s] = CachedDescriptor{Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(n), specs[s].dims), {}};
-    missing.push_back(s);
+    t.values[s] = CachedDescriptor{Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(n), specs[s].dims), {}};
+    t.missing.push_back(s);
   }
+  return t;
+}
 
-  if (!missing.empty()) {
-    std::vector<std::vector<std::string>> failures(n, std::vector<std::string>(missing.size()));
-    std::mutex progress_mutex;
-    std::size_t done = 0;
-    base::ParallelFor(static_cast<std::int64_t>(n), options.jobs, [&](std::int64_t task) {
-      const auto k = static_cast<std::size_t>(task);
-      ComputeMissing(d, d.valid[k], specs, missing, options, &values, k, &failures[k]);
-      if (!progress) return;
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      progress(++done, n);
-    });
-    for (std::size_t k = 0; k < n; ++k) {
-      for (std::size_t m = 0; m < missing.size(); ++m) {
-        if (!failures[k][m].empty()) values[missing[m]].failed[d.rows[d.valid[k]].index] = failures[k][m];
-      }
-    }
-    for (std::size_t s : missing) {
-      if (!options.cache_dir.empty()) WriteCache(cache_paths[s], d, values[s]);
+// Computes the missing descriptors of every valid sample in parallel, then
+// records the failures and caches the results.
+void ComputeMissingValues(const Dataset& d, const std::vector<features::DescriptorSpec>& specs,
+                          const FeatureTableOptions& options, const ProgressFn& progress, TableValues& t) {
+  const std::size_t n = d.valid.size();
+  std::vector<std::vector<std::string>> failures(n, std::vector<std::string>(t.missing.size()));
+  std::mutex progress_mutex;
+  std::size_t done = 0;
+  base::ParallelFor(static_cast<std::int64_t>(n), options.jobs, [&](std::int64_t task) {
+    const auto k = static_cast<std::size_t>(task);
+    ComputeMissing(d, d.valid[k], specs, t.missing, options, &t.values, k, &failures[k]);
+    if (!progress) return;
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    progress(++done, n);
+  });
+  // Recorded after the parallel loop: the failed maps are not thread-safe.
+  for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t m = 0; m < t.missing.size(); ++m) {
+      if (!failures[k][m].empty()) t.values[t.missing[m]].failed[d.rows[d.valid[k]].index] = failures[k][m];
     }
   }
+  for (std::size_t s : t.missing) {
+    if (!options.cache_dir.empty()) WriteCache(t.cache_paths[s], d, t.values[s]);
+  }
+}
 
+// The table keeps the samples every descriptor could describe; a sample
+// that failed for any descriptor is skipped, with the reason.
+FeatureTable AssembleTable(const Dataset& d, const std::vector<features::DescriptorSpec>& specs, const TableValues& t) {
+  const std::size_t n = d.valid.size();
   FeatureTable table;
   table.classes = d.classes;
   std::map<std::int64_t, std::string> skipped;
-  for (const auto& v : values) skipped.insert(v.failed.begin(), v.failed.end());
+  for (const auto& v : t.values) skipped.insert(v.failed.begin(), v.failed.end());
   std::vector<Eigen::Index> keep;
   for (std::size_t k = 0; k < n; ++k) {
     const auto& row = d.rows[d.valid[k]];
@@ -226,12 +245,23 @@ FeatureTable BuildFeatureTable(const Dataset& d, const std::vector<features::Des
     DescriptorMatrix m;
     m.spec = specs[s];
     m.feature_names = features::FeatureNames(specs[s]);
-    m.from_cache = std::find(missing.begin(), missing.end(), s) == missing.end();
+    m.from_cache = std::find(t.missing.begin(), t.missing.end(), s) == t.missing.end();
     m.X.resize(static_cast<Eigen::Index>(keep.size()), specs[s].dims);
-    for (std::size_t r = 0; r < keep.size(); ++r) m.X.row(static_cast<Eigen::Index>(r)) = values[s].X.row(keep[r]);
+    for (std::size_t r = 0; r < keep.size(); ++r) m.X.row(static_cast<Eigen::Index>(r)) = t.values[s].X.row(keep[r]);
     table.descriptors.push_back(std::move(m));
   }
   return table;
+}
+
+}  // namespace
+
+FeatureTable BuildFeatureTable(const Dataset& d, const std::vector<features::DescriptorSpec>& specs,
+                               const FeatureTableOptions& options, const ProgressFn& progress) {
+  options.Validate();
+  CheckTableFitsInMemory(d, specs);
+  TableValues t = LoadKnownValues(d, specs, options);
+  if (!t.missing.empty()) ComputeMissingValues(d, specs, options, progress, t);
+  return AssembleTable(d, specs, t);
 }
 
 }  // namespace agpush::pipeline
