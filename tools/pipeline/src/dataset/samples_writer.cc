@@ -27,6 +27,81 @@ std::runtime_error WriteError(const fs::path& path, int err) {
   return std::runtime_error(path.string() + ": cannot write: " + std::strerror(err));
 }
 
+// samples.csv's text, created with its header when absent or empty. A torn
+// last line is cut off: it is rebuilt from its pending row, or the sample is
+// generated again.
+std::string RepairedSamplesCsv(const fs::path& csv, bool dimensions) {
+  std::string text;
+  if (fs::exists(csv)) text = base::ReadTextFile(csv.string(), "samples");
+  const auto last_newline = text.rfind('\n');
+  const std::size_t keep = last_newline == std::string::npos ? 0 : last_newline + 1;
+  if (keep < text.size() || text.empty()) {
+    text.resize(keep);
+    if (text.empty()) text = SamplesCsvHeader(dimensions) + "\n";
+    base::WriteFileAtomically(csv.string(), text);
+  }
+  return text;
+}
+
+// How many rows the text holds, each of which must be the next id of the
+// sequence: a resumed run appends to its own dataset only.
+std::int64_t CountContinuingRows(const std::string& text, const fs::path& csv, bool dimensions,
+                                 const IndexSequence& sequence) {
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  if (line != SamplesCsvHeader(dimensions)) throw std::runtime_error(csv.string() + ":1: not a samples.csv header");
+  std::int64_t next = 0;
+  int line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    const SampleRow row = ParseSampleRow(line, csv.string() + ":" + std::to_string(line_no));
+    if (next >= sequence.count || row.index != sequence.at(next)) {
+      throw std::runtime_error(csv.string() + ":" + std::to_string(line_no) + ": id " + SampleId(row.index) +
+                               " does not continue this dataset's id sequence (expected " +
+                               (next < sequence.count ? SampleId(sequence.at(next)) : std::string("no more rows")) +
+                               "); is this the same scenario, seed and shard?");
+    }
+    ++next;
+  }
+  return next;
+}
+
+/// A row found in .pending/ that samples.csv does not hold yet.
+struct PendingRow {
+  std::int64_t position;
+  std::string line;
+};
+
+// Pending rows: kept when they continue the sequence, dropped (with stale
+// temporaries) when already in samples.csv or when packs are written, since
+// a pack member cannot be rebuilt from a row.
+std::vector<PendingRow> RecoverPendingRows(const fs::path& pending_dir, const IndexSequence& sequence,
+                                           std::int64_t next, bool drop_all) {
+  std::vector<PendingRow> kept;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(pending_dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.find(".tmp.") != std::string::npos) {
+      fs::remove(entry.path(), ec);
+      continue;
+    }
+    const std::string body = base::ReadTextFile(entry.path().string(), "pending row");
+    const std::string row_line = body.substr(0, body.find('\n'));
+    const SampleRow row = ParseSampleRow(row_line, entry.path().string());
+    const std::int64_t pos = sequence.PositionOf(row.index);
+    if (pos < 0) {
+      throw std::runtime_error(entry.path().string() + ": sample " + SampleId(row.index) + " is not in this dataset");
+    }
+    if (pos < next || drop_all) {
+      fs::remove(entry.path(), ec);
+    } else {
+      kept.push_back({pos, row_line});
+    }
+  }
+  return kept;
+}
+
 }  // namespace
 
 PackAppender::PackAppender(const DatasetLayout& layout, const IndexSequence& sequence)
@@ -58,58 +133,12 @@ SamplesWriter::SamplesWriter(const DatasetLayout& layout, const IndexSequence& s
   std::error_code ec;
   fs::create_directories(layout_.PendingDir(), ec);
   if (ec) throw std::runtime_error(layout_.PendingDir().string() + ": cannot create: " + ec.message());
-
-  std::string text;
-  if (fs::exists(csv)) text = base::ReadTextFile(csv.string(), "samples");
-  // A torn last line is cut off: it is rebuilt from its pending row, or the
-  // sample is generated again.
-  const auto last_newline = text.rfind('\n');
-  const std::size_t keep = last_newline == std::string::npos ? 0 : last_newline + 1;
-  if (keep < text.size() || text.empty()) {
-    text.resize(keep);
-    if (text.empty()) text = SamplesCsvHeader(dimensions_) + "\n";
-    base::WriteFileAtomically(csv.string(), text);
-  }
-  std::istringstream in(text);
-  std::string line;
-  std::getline(in, line);
-  if (line != SamplesCsvHeader(dimensions_)) throw std::runtime_error(csv.string() + ":1: not a samples.csv header");
-  int line_no = 1;
-  while (std::getline(in, line)) {
-    ++line_no;
-    const SampleRow row = ParseSampleRow(line, csv.string() + ":" + std::to_string(line_no));
-    if (next_ >= sequence_.count || row.index != sequence_.at(next_)) {
-      throw std::runtime_error(csv.string() + ":" + std::to_string(line_no) + ": id " + SampleId(row.index) +
-                               " does not continue this dataset's id sequence (expected " +
-                               (next_ < sequence_.count ? SampleId(sequence_.at(next_)) : std::string("no more rows")) +
-                               "); is this the same scenario, seed and shard?");
-    }
-    ++next_;
-  }
+  next_ = CountContinuingRows(RepairedSamplesCsv(csv, dimensions_), csv, dimensions_, sequence_);
 
   file_.reset(std::fopen(csv.c_str(), "ab"));
   if (!file_) throw WriteError(csv, errno);
-
-  // Pending rows: appended when they continue the sequence, dropped when
-  // already in samples.csv, kept in the buffer otherwise.
-  for (const auto& entry : fs::directory_iterator(layout_.PendingDir())) {
-    const std::string name = entry.path().filename().string();
-    if (name.find(".tmp.") != std::string::npos) {
-      fs::remove(entry.path(), ec);
-      continue;
-    }
-    const std::string body = base::ReadTextFile(entry.path().string(), "pending row");
-    const std::string row_line = body.substr(0, body.find('\n'));
-    const SampleRow row = ParseSampleRow(row_line, entry.path().string());
-    const std::int64_t pos = sequence_.PositionOf(row.index);
-    if (pos < 0) {
-      throw std::runtime_error(entry.path().string() + ": sample " + SampleId(row.index) + " is not in this dataset");
-    }
-    if (pos < next_ || packs_) {
-      fs::remove(entry.path(), ec);
-    } else {
-      buffer_[pos] = Waiting{row_line, {}, {}, true};
-    }
+  for (PendingRow& p : RecoverPendingRows(layout_.PendingDir(), sequence_, next_, packs_ != nullptr)) {
+    buffer_[p.position] = Waiting{std::move(p.line), {}, {}, true};
   }
   std::lock_guard<std::mutex> lock(mutex_);
   AppendContiguousLocked();
