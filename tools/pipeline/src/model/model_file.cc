@@ -65,6 +65,82 @@ class HeaderReader {
   std::size_t pos_ = 0;
 };
 
+std::string ReadModelBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot read the model file");
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string magic = "agpush-model: ";
+  if (bytes.compare(0, magic.size(), magic) != 0) {
+    throw std::runtime_error(path + ": not an agpush model file (it does not start with 'agpush-model:'; a bare "
+                             "forest from TrainedForest::Save is not a model)");
+  }
+  return bytes;
+}
+
+std::int64_t ReadHeaderVersion(HeaderReader& r, const std::string& path) {
+  const std::int64_t version = r.Number("agpush-model", base::ParseInt64);
+  if (version > kModelFileVersion) {
+    throw std::runtime_error(path + ": model header version " + std::to_string(version) +
+                             " is newer than this build reads (" + std::to_string(kModelFileVersion) + ")");
+  }
+  if (version < 1) throw std::runtime_error(path + ": corrupt model header version " + std::to_string(version));
+  return version;
+}
+
+// The fields after the version, through the feature names; version 1 has no
+// objects line. A feature count beyond the file's size is corrupt, caught
+// before the loop tries to read that many lines.
+ModelHeader ReadHeaderFields(HeaderReader& r, std::int64_t version, std::size_t file_size, const std::string& path) {
+  ModelHeader h;
+  h.agpush_version = r.Value("agpush_version");
+  h.descriptor = r.Value("descriptor");
+  h.descriptor_fingerprint = r.Value("descriptor_fingerprint");
+  h.target = r.Value("target");
+  h.classes = Split(r.Value("classes"));
+  h.scenario_hash = r.Value("scenario_hash");
+  h.seed = r.Number("seed", base::ParseUint64);
+  h.samples = r.Number("samples", base::ParseInt64);
+  if (version >= 2) h.objects = Split(r.Value("objects"));
+  const std::int64_t n_features = r.Number("features", base::ParseInt64);
+  if (n_features < 1 || static_cast<std::size_t>(n_features) > file_size) {
+    throw std::runtime_error(path + ": corrupt model header: " + std::to_string(n_features) + " features");
+  }
+  for (std::int64_t i = 0; i < n_features; ++i) h.features.push_back(r.Line());
+  return h;
+}
+
+// Version 3 on checksums the header; an older one only warns, since it can
+// still be read and saved again.
+void CheckHeaderChecksum(HeaderReader& r, const std::string& bytes, std::int64_t version, const std::string& path) {
+  if (version >= 3) {
+    const std::string covered = bytes.substr(0, r.position());
+    const std::string stored = r.Value("header_checksum");
+    if (stored != base::ContentHash(covered)) {
+      throw std::runtime_error(path + ": corrupt model header: header_checksum is " + stored.substr(0, 20) +
+                               ", its bytes give " + base::ContentHash(covered) +
+                               " (the header was edited or damaged; retrain or restore the file)");
+    }
+  } else {
+    std::cerr << "agpush: warning: " << path << ": model header version " << version
+              << " has no checksum, so a damaged class name or class order would go unnoticed; save it again "
+                 "(agpush.load_model(path).save(path)) or retrain to protect it\n";
+  }
+}
+
+void CheckForestMatchesHeader(const learning::TrainedForest& forest, const ModelHeader& h, const std::string& path) {
+  const auto n_features = static_cast<std::int64_t>(h.features.size());
+  if (forest.n_features() != n_features) {
+    throw std::runtime_error(path + ": corrupt: the header names " + std::to_string(n_features) +
+                             " features, the forest has " + std::to_string(forest.n_features()));
+  }
+  const bool classification = h.classification();
+  if (classification != (forest.task() == learning::ForestTask::kClassification) ||
+      (classification && static_cast<int>(h.classes.size()) != forest.n_classes())) {
+    throw std::runtime_error(path + ": corrupt: target '" + h.target + "' with " + std::to_string(h.classes.size()) +
+                             " classes does not match its " + learning::ToString(forest.task()) + " forest");
+  }
+}
+
 }  // namespace
 
 std::string DescriptorFingerprint(const features::DescriptorOptions& options) {
@@ -87,50 +163,12 @@ void SaveModel(const std::string& path, const Model& model) {
 }
 
 Model LoadModel(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot read the model file");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string magic = "agpush-model: ";
-  if (bytes.compare(0, magic.size(), magic) != 0) {
-    throw std::runtime_error(path + ": not an agpush model file (it does not start with 'agpush-model:'; a bare "
-                             "forest from TrainedForest::Save is not a model)");
-  }
+  const std::string bytes = ReadModelBytes(path);
   HeaderReader r(bytes, path);
-  const std::int64_t version = r.Number("agpush-model", base::ParseInt64);
-  if (version > kModelFileVersion) {
-    throw std::runtime_error(path + ": model header version " + std::to_string(version) +
-                             " is newer than this build reads (" + std::to_string(kModelFileVersion) + ")");
-  }
-  if (version < 1) throw std::runtime_error(path + ": corrupt model header version " + std::to_string(version));
-  ModelHeader h;
-  h.agpush_version = r.Value("agpush_version");
-  h.descriptor = r.Value("descriptor");
-  h.descriptor_fingerprint = r.Value("descriptor_fingerprint");
-  h.target = r.Value("target");
-  h.classes = Split(r.Value("classes"));
-  h.scenario_hash = r.Value("scenario_hash");
-  h.seed = r.Number("seed", base::ParseUint64);
-  h.samples = r.Number("samples", base::ParseInt64);
-  if (version >= 2) h.objects = Split(r.Value("objects"));
-  const std::int64_t n_features = r.Number("features", base::ParseInt64);
-  if (n_features < 1 || static_cast<std::size_t>(n_features) > bytes.size()) {
-    throw std::runtime_error(path + ": corrupt model header: " + std::to_string(n_features) + " features");
-  }
-  for (std::int64_t i = 0; i < n_features; ++i) h.features.push_back(r.Line());
+  const std::int64_t version = ReadHeaderVersion(r, path);
+  ModelHeader h = ReadHeaderFields(r, version, bytes.size(), path);
   const std::int64_t forest_bytes = r.Number("forest_bytes", base::ParseInt64);
-  if (version >= 3) {
-    const std::string covered = bytes.substr(0, r.position());
-    const std::string stored = r.Value("header_checksum");
-    if (stored != base::ContentHash(covered)) {
-      throw std::runtime_error(path + ": corrupt model header: header_checksum is " + stored.substr(0, 20) +
-                               ", its bytes give " + base::ContentHash(covered) +
-                               " (the header was edited or damaged; retrain or restore the file)");
-    }
-  } else {
-    std::cerr << "agpush: warning: " << path << ": model header version " << version
-              << " has no checksum, so a damaged class name or class order would go unnoticed; save it again "
-                 "(agpush.load_model(path).save(path)) or retrain to protect it\n";
-  }
+  CheckHeaderChecksum(r, bytes, version, path);
   if (!r.Line().empty()) throw std::runtime_error(path + ": corrupt model header: no empty line before the forest");
   if (forest_bytes < 0 || bytes.size() - r.position() != static_cast<std::size_t>(forest_bytes)) {
     throw std::runtime_error(path + ": truncated or corrupt: the header announces a forest of " +
@@ -138,16 +176,7 @@ Model LoadModel(const std::string& path) {
                              " follow");
   }
   learning::TrainedForest forest = learning::TrainedForest::FromBytes(bytes.substr(r.position()), path);
-  if (forest.n_features() != n_features) {
-    throw std::runtime_error(path + ": corrupt: the header names " + std::to_string(n_features) +
-                             " features, the forest has " + std::to_string(forest.n_features()));
-  }
-  const bool classification = h.classification();
-  if (classification != (forest.task() == learning::ForestTask::kClassification) ||
-      (classification && static_cast<int>(h.classes.size()) != forest.n_classes())) {
-    throw std::runtime_error(path + ": corrupt: target '" + h.target + "' with " + std::to_string(h.classes.size()) +
-                             " classes does not match its " + learning::ToString(forest.task()) + " forest");
-  }
+  CheckForestMatchesHeader(forest, h, path);
   return Model{std::move(h), std::move(forest)};
 }
 
