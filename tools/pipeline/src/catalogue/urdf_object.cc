@@ -104,19 +104,11 @@ std::string FallbackVisual(const fs::path& folder, const std::string& collision)
   return IsFile(collision) ? collision : "";
 }
 
-}  // namespace
-
-UrdfObject ReadUrdfObject(const std::string& urdf_path) {
-  const std::string xml = base::ReadTextFile(urdf_path, "URDF");
-  std::string messages;
-  const urdf::ModelInterfaceSharedPtr model = ParseQuietly(xml, &messages);
-  if (!model) {
-    throw std::invalid_argument(urdf_path + ": not a URDF" + (messages.empty() ? "" : " (urdfdom: " + messages + ")"));
-  }
+// The object is the link that carries geometry; a collection's objects
+// have exactly one.
+urdf::LinkSharedPtr MeshLink(const urdf::ModelInterface& model, const std::string& urdf_path) {
   std::vector<urdf::LinkSharedPtr> links;
-  model->getLinks(links);
-  // The object is the link that carries geometry; a collection's objects
-  // have exactly one.
+  model.getLinks(links);
   urdf::LinkSharedPtr link;
   for (const auto& l : links) {
     if ((l->visual && MeshOf(l->visual->geometry)) || (l->collision && MeshOf(l->collision->geometry))) {
@@ -128,6 +120,45 @@ UrdfObject ReadUrdfObject(const std::string& urdf_path) {
     }
   }
   if (!link) throw std::invalid_argument(urdf_path + ": no link with a mesh (" + std::to_string(links.size()) + " links)");
+  return link;
+}
+
+// Stands in for a mesh the URDF lacks or names but the folder does not hold:
+// the visual mesh for the collision mesh, another mesh of the folder for the
+// visual one. Each substitution is a note.
+void SubstituteMissingMeshes(UrdfObject& o, bool has_visual, bool has_collision, const fs::path& folder,
+                             const std::string& urdf_path) {
+  if (!has_collision || !IsFile(o.collision.path)) {
+    if (has_collision) o.notes.push_back("collision mesh " + o.collision.path + " is missing; using the visual mesh");
+    o.collision = o.visual;
+    o.collision.path = has_visual ? o.visual.path : "";
+  }
+  if (!has_visual || !IsFile(o.visual.path)) {
+    const std::string named = has_visual ? fs::path(o.visual.path).filename().string() : "";
+    const std::string fallback = FallbackVisual(folder, o.collision.path);
+    if (fallback.empty()) {
+      throw std::invalid_argument(urdf_path + ": no usable mesh: " +
+                                  (named.empty() ? std::string("the link names none") : named + " is missing") +
+                                  " and the folder holds no other mesh");
+    }
+    o.notes.push_back((named.empty() ? std::string("no visual mesh") : "visual mesh " + named + " is missing") +
+                      "; using " + fs::path(fallback).filename().string());
+    const UrdfMesh kept = has_visual ? o.visual : o.collision;
+    o.visual = {fallback, kept.scale, kept.origin};
+  }
+  if (!IsFile(o.collision.path)) o.collision = o.visual;
+}
+
+}  // namespace
+
+UrdfObject ReadUrdfObject(const std::string& urdf_path) {
+  const std::string xml = base::ReadTextFile(urdf_path, "URDF");
+  std::string messages;
+  const urdf::ModelInterfaceSharedPtr model = ParseQuietly(xml, &messages);
+  if (!model) {
+    throw std::invalid_argument(urdf_path + ": not a URDF" + (messages.empty() ? "" : " (urdfdom: " + messages + ")"));
+  }
+  const urdf::LinkSharedPtr link = MeshLink(*model, urdf_path);
 
   const fs::path folder = fs::absolute(urdf_path).lexically_normal().parent_path();
   UrdfObject o;
@@ -143,25 +174,7 @@ UrdfObject ReadUrdfObject(const std::string& urdf_path) {
     o.collision = {Resolve(folder, collision->filename), UniformScale(*collision, urdf_path + ": collision"),
                    PoseOf(link->collision->origin)};
   }
-  if (!collision || !IsFile(o.collision.path)) {
-    if (collision) o.notes.push_back("collision mesh " + o.collision.path + " is missing; using the visual mesh");
-    o.collision = o.visual;
-    o.collision.path = visual ? o.visual.path : "";
-  }
-  if (!visual || !IsFile(o.visual.path)) {
-    const std::string named = visual ? fs::path(o.visual.path).filename().string() : "";
-    const std::string fallback = FallbackVisual(folder, o.collision.path);
-    if (fallback.empty()) {
-      throw std::invalid_argument(urdf_path + ": no usable mesh: " +
-                                  (named.empty() ? std::string("the link names none") : named + " is missing") +
-                                  " and the folder holds no other mesh");
-    }
-    o.notes.push_back((named.empty() ? std::string("no visual mesh") : "visual mesh " + named + " is missing") +
-                      "; using " + fs::path(fallback).filename().string());
-    const UrdfMesh kept = visual ? o.visual : o.collision;
-    o.visual = {fallback, kept.scale, kept.origin};
-  }
-  if (!IsFile(o.collision.path)) o.collision = o.visual;
+  SubstituteMissingMeshes(o, visual != nullptr, collision != nullptr, folder, urdf_path);
   if (o.visual.scale != o.collision.scale) {
     throw std::invalid_argument(urdf_path + ": the visual mesh is scaled by " + base::FormatG9(o.visual.scale) +
                                 " and the collision mesh by " + base::FormatG9(o.collision.scale) +
