@@ -14,13 +14,13 @@
 namespace agpush::pipeline {
 namespace fs = std::filesystem;
 
-ConvertSummary ConvertDataset(const std::string& dir, StorageLayout to, const std::string& out_dir,
-                              std::int64_t pack_size) {
-  DatasetLayout in{dir};
+namespace {
+
+// Only a whole dataset (unsharded, nothing pending) changes layout, and only
+// to another layout.
+void CheckConvertible(const std::string& dir, const DatasetLayout& in, const DatasetMeta& meta, StorageLayout to,
+                      std::int64_t pack_size) {
   std::error_code ec;
-  if (!fs::is_regular_file(in.DatasetYaml(), ec)) throw std::invalid_argument("convert: " + dir + ": not a dataset (no dataset.yaml)");
-  DatasetMeta meta = ReadDatasetMeta(in.DatasetYaml().string());
-  in = meta.LayoutAt(dir);
   if (to != StorageLayout::kTar && pack_size != kSamplesPerPack) {
     throw std::invalid_argument("convert: the pack size (--pack-size) applies to the tar layout only");
   }
@@ -36,14 +36,14 @@ ConvertSummary ConvertDataset(const std::string& dir, StorageLayout to, const st
   if (fs::exists(in.PendingDir(), ec)) {
     throw std::invalid_argument("convert: " + dir + " is incomplete (rows pending in .pending/); rerun its generate command");
   }
-  const std::vector<SampleRow> rows = ReadSamplesCsv(in.SamplesCsv().string());
-  RequireConsistentDataset(in, rows);
-  const SampleSource source(in, meta.layout);
-  PrepareDerivedFolder("convert", out_dir, {dir});
-  const DatasetLayout out{out_dir, pack_size};
-  ConvertSummary summary;
+}
+
+// Writes each row's files into out, as pack members or as files.
+void CopySampleFiles(const std::vector<SampleRow>& rows, const SampleSource& source, const DatasetLayout& out,
+                     StorageLayout to, std::int64_t count, ConvertSummary& summary) {
+  std::error_code ec;
   IndexSequence all;
-  all.count = meta.count;
+  all.count = count;
   PackAppender packs(out, all);
   for (const SampleRow& row : rows) {
     std::vector<PackMember> members;
@@ -62,6 +62,25 @@ ConvertSummary ConvertDataset(const std::string& dir, StorageLayout to, const st
     if (to == StorageLayout::kTar) packs.Append(row.index, members);
     ++summary.samples;
   }
+}
+
+}  // namespace
+
+ConvertSummary ConvertDataset(const std::string& dir, StorageLayout to, const std::string& out_dir,
+                              std::int64_t pack_size) {
+  DatasetLayout in{dir};
+  std::error_code ec;
+  if (!fs::is_regular_file(in.DatasetYaml(), ec)) throw std::invalid_argument("convert: " + dir + ": not a dataset (no dataset.yaml)");
+  DatasetMeta meta = ReadDatasetMeta(in.DatasetYaml().string());
+  in = meta.LayoutAt(dir);
+  CheckConvertible(dir, in, meta, to, pack_size);
+  const std::vector<SampleRow> rows = ReadSamplesCsv(in.SamplesCsv().string());
+  RequireConsistentDataset(in, rows);
+  const SampleSource source(in, meta.layout);
+  PrepareDerivedFolder("convert", out_dir, {dir});
+  const DatasetLayout out{out_dir, pack_size};
+  ConvertSummary summary;
+  CopySampleFiles(rows, source, out, to, meta.count, summary);
   // Stored features regrouped into the new layout's packs.
   if (!meta.features.empty()) MergeStoredFeatures(out, meta.count, {in}, ReadFeatureStores(in, meta.features));
   for (const char* name : {"samples.csv", "cameras.csv"}) {
