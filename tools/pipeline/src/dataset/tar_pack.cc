@@ -118,6 +118,60 @@ void PackWriter::Finish() {
   base::NoteFileWrite();
 }
 
+namespace {
+
+// Lists the members libarchive reads from a, up to the end marker or a clean
+// end of file; stops with scan.torn at a member the file cuts short.
+void ScanMembers(archive* a, int fd, std::uint64_t file_size, const fs::path& path, PackScan& scan) {
+  archive_entry* entry = nullptr;
+  for (;;) {
+    const int status = archive_read_next_header(a, &entry);
+    if (status == ARCHIVE_EOF) return;
+    const std::uint64_t header = scan.complete_bytes;
+    if (status != ARCHIVE_OK) {
+      // A header cut short by a crash, or zero bytes: a torn tail. Anything
+      // a whole block long that libarchive refuses is corruption.
+      char block[kBlock];
+      if (file_size - header < kBlock || !ReadAt(fd, header, kBlock, block)) {
+        scan.torn = true;
+        return;
+      }
+      throw ArchiveError(path, "corrupt tar header at byte " + std::to_string(header), a);
+    }
+    const std::string name = archive_entry_pathname(entry) ? archive_entry_pathname(entry) : "";
+    if (archive_entry_filetype(entry) != AE_IFREG || archive_format(a) != ARCHIVE_FORMAT_TAR_USTAR ||
+        archive_read_header_position(a) != static_cast<la_int64_t>(header)) {
+      throw std::runtime_error(path.string() + ": member '" + name + "' at byte " + std::to_string(header) +
+                               " is not a plain ustar file as agpush writes them (pax, GNU or link headers)");
+    }
+    PackEntry e;
+    e.name = name;
+    e.size = static_cast<std::uint64_t>(archive_entry_size(entry));
+    e.data = header + kBlock;
+    e.end = e.data + Padded(e.size);
+    if (e.end > file_size) {
+      scan.torn = true;
+      return;
+    }
+    scan.entries.push_back(e);
+    scan.complete_bytes = e.end;
+    if (archive_read_data_skip(a) != ARCHIVE_OK) throw ArchiveError(path, "cannot read member '" + name + "'", a);
+  }
+}
+
+// libarchive ends at the marker, or at a clean end of file (a pack still
+// being written); the marker is two zero blocks and nothing else.
+void CheckEndMarker(int fd, std::uint64_t file_size, PackScan& scan) {
+  const std::uint64_t tail = file_size - scan.complete_bytes;
+  if (tail == 0) return;
+  std::string rest(static_cast<std::size_t>(std::min<std::uint64_t>(tail, 2 * kBlock)), '\0');
+  ReadAt(fd, scan.complete_bytes, rest.size(), rest.data());
+  scan.finished = tail == 2 * kBlock && rest == std::string(2 * kBlock, '\0');
+  scan.torn = !scan.finished;
+}
+
+}  // namespace
+
 PackScan ScanPack(const fs::path& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw std::runtime_error(path.string() + ": missing pack");
@@ -136,48 +190,8 @@ PackScan ScanPack(const fs::path& path) {
   if (archive_read_open_fd(a.get(), fd.get(), 10240) != ARCHIVE_OK) {
     throw ArchiveError(path, "not a tar pack", a.get());
   }
-  archive_entry* entry = nullptr;
-  for (;;) {
-    const int status = archive_read_next_header(a.get(), &entry);
-    if (status == ARCHIVE_EOF) break;
-    const std::uint64_t header = scan.complete_bytes;
-    if (status != ARCHIVE_OK) {
-      // A header cut short by a crash, or zero bytes: a torn tail. Anything
-      // a whole block long that libarchive refuses is corruption.
-      char block[kBlock];
-      if (file_size - header < kBlock || !ReadAt(fd.get(), header, kBlock, block)) {
-        scan.torn = true;
-        return scan;
-      }
-      throw ArchiveError(path, "corrupt tar header at byte " + std::to_string(header), a.get());
-    }
-    const std::string name = archive_entry_pathname(entry) ? archive_entry_pathname(entry) : "";
-    if (archive_entry_filetype(entry) != AE_IFREG || archive_format(a.get()) != ARCHIVE_FORMAT_TAR_USTAR ||
-        archive_read_header_position(a.get()) != static_cast<la_int64_t>(header)) {
-      throw std::runtime_error(path.string() + ": member '" + name + "' at byte " + std::to_string(header) +
-                               " is not a plain ustar file as agpush writes them (pax, GNU or link headers)");
-    }
-    PackEntry e;
-    e.name = name;
-    e.size = static_cast<std::uint64_t>(archive_entry_size(entry));
-    e.data = header + kBlock;
-    e.end = e.data + Padded(e.size);
-    if (e.end > file_size) {
-      scan.torn = true;
-      return scan;
-    }
-    scan.entries.push_back(e);
-    scan.complete_bytes = e.end;
-    if (archive_read_data_skip(a.get()) != ARCHIVE_OK) throw ArchiveError(path, "cannot read member '" + name + "'", a.get());
-  }
-  // libarchive ends at the marker, or at a clean end of file (a pack still
-  // being written); the marker is two zero blocks and nothing else.
-  const std::uint64_t tail = file_size - scan.complete_bytes;
-  if (tail == 0) return scan;
-  std::string rest(static_cast<std::size_t>(std::min<std::uint64_t>(tail, 2 * kBlock)), '\0');
-  ReadAt(fd.get(), scan.complete_bytes, rest.size(), rest.data());
-  scan.finished = tail == 2 * kBlock && rest == std::string(2 * kBlock, '\0');
-  scan.torn = !scan.finished;
+  ScanMembers(a.get(), fd.get(), file_size, path, scan);
+  if (!scan.torn) CheckEndMarker(fd.get(), file_size, scan);
   return scan;
 }
 
