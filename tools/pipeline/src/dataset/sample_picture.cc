@@ -78,11 +78,11 @@ cv::Point ToCv(const Eigen::Vector2i& p) { return {p.x(), p.y()}; }
 // Light blue (low) to navy (high): the ColorBrewer "Blues" ramp of plots.h's heatmap.
 cv::Scalar HeightColour(double fraction) { return Bgr(learning::HeatmapRgb(0.3 + 0.7 * std::clamp(fraction, 0.0, 1.0))); }
 
-void DrawTopDown(cv::Mat& image, const SampleContent& c, const TopDownMapping& m, bool small) {
-  const cv::Rect panel(m.left, m.top, m.size, m.size);
-  image(panel).setTo(kWhite);
-  cv::Mat view = image(panel);
-  // Grid lines at multiples of kGridStep in W, so that distances can be read off.
+// The pixel of table point (x, y) within the panel view.
+cv::Point PanelPixel(const TopDownMapping& m, double x, double y) { return ToCv(m.Pixel(x, y)) - cv::Point(m.left, m.top); }
+
+// Grid lines at multiples of kGridStep in W, so that distances can be read off.
+void DrawTopDownGrid(cv::Mat& view, const TopDownMapping& m) {
   const double half = m.size / 2.0 * m.metres_per_pixel;
   for (double x = std::ceil((m.centre_x - half) / kGridStep) * kGridStep; x <= m.centre_x + half; x += kGridStep) {
     const int u = m.Pixel(x, 0).x() - m.left;
@@ -92,34 +92,39 @@ void DrawTopDown(cv::Mat& image, const SampleContent& c, const TopDownMapping& m
     const int v = m.Pixel(0, y).y() - m.top;
     cv::line(view, {0, v}, {m.size - 1, v}, kGrid, 1);
   }
-  auto local = [&](double x, double y) { return ToCv(m.Pixel(x, y)) - cv::Point(m.left, m.top); };
-  const int dot = small ? 1 : 2;
+}
 
-  if (c.cloud && c.poses.size() >= 2) {
+// The cloud moved to the object's final pose, then the cloud as seen,
+// coloured by height, over it.
+void DrawTopDownCloud(cv::Mat& view, const SampleContent& c, const TopDownMapping& m, int dot) {
+  if (!c.cloud) return;
+  if (c.poses.size() >= 2) {
     const Eigen::Isometry3d motion = FinalMotion(c.poses);
     for (const auto& p : c.cloud->points->points) {
       const Eigen::Vector3d q = motion * p.getVector3fMap().cast<double>();
-      cv::circle(view, local(q.x(), q.y()), dot - 1, Bgr(FinalPoseRgb()), cv::FILLED);
+      cv::circle(view, PanelPixel(m, q.x(), q.y()), dot - 1, Bgr(FinalPoseRgb()), cv::FILLED);
     }
   }
-  if (c.cloud) {
-    std::vector<Eigen::Vector3d> points;
-    for (const auto& p : c.cloud->points->points) points.push_back(p.getVector3fMap().cast<double>());
-    // Lowest first, so that the top of the object stays visible.
-    std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) { return a.z() < b.z(); });
-    const double lo = points.front().z(), hi = points.back().z();
-    for (const auto& p : points) {
-      cv::circle(view, local(p.x(), p.y()), dot - 1, HeightColour(hi > lo ? (p.z() - lo) / (hi - lo) : 1.0), cv::FILLED);
-    }
+  std::vector<Eigen::Vector3d> points;
+  for (const auto& p : c.cloud->points->points) points.push_back(p.getVector3fMap().cast<double>());
+  // Lowest first, so that the top of the object stays visible.
+  std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) { return a.z() < b.z(); });
+  const double lo = points.front().z(), hi = points.back().z();
+  for (const auto& p : points) {
+    cv::circle(view, PanelPixel(m, p.x(), p.y()), dot - 1, HeightColour(hi > lo ? (p.z() - lo) / (hi - lo) : 1.0), cv::FILLED);
   }
+}
+
+// The object's path, the fingertip's path, the push arrow and the contact.
+void DrawTopDownPush(cv::Mat& view, const SampleContent& c, const TopDownMapping& m, bool small) {
   if (c.poses.size() >= 2) {
     std::vector<cv::Point> path;
-    for (const auto& p : c.poses) path.push_back(local(p.p_WO.x(), p.p_WO.y()));
+    for (const auto& p : c.poses) path.push_back(PanelPixel(m, p.p_WO.x(), p.p_WO.y()));
     cv::polylines(view, path, false, Bgr(FinalPoseRgb()), small ? 1 : 2, cv::LINE_AA);
   }
   if (c.trajectory.size() >= 2) {
     std::vector<cv::Point> path;
-    for (const auto& s : c.trajectory) path.push_back(local(s.p_WF.x(), s.p_WF.y()));
+    for (const auto& s : c.trajectory) path.push_back(PanelPixel(m, s.p_WF.x(), s.p_WF.y()));
     cv::polylines(view, path, false, Bgr(TrajectoryRgb()), 1, cv::LINE_AA);
   }
   const SampleRow& r = c.row;
@@ -129,12 +134,21 @@ void DrawTopDown(cv::Mat& image, const SampleContent& c, const TopDownMapping& m
     const Eigen::Vector2d tip = HasContact(r) ? Eigen::Vector2d(r.contact_true_x, r.contact_true_y)
                                               : Eigen::Vector2d(c.trajectory.front().p_WF.head<2>()) + kArrowLength * d;
     const Eigen::Vector2d tail = tip - kArrowLength * d;
-    cv::arrowedLine(view, local(tail.x(), tail.y()), local(tip.x(), tip.y()), Bgr(PushArrowRgb()), small ? 1 : 2,
-                    cv::LINE_8, 0, 0.25);
+    cv::arrowedLine(view, PanelPixel(m, tail.x(), tail.y()), PanelPixel(m, tip.x(), tip.y()), Bgr(PushArrowRgb()),
+                    small ? 1 : 2, cv::LINE_8, 0, 0.25);
   }
   if (HasContact(r)) {
-    cv::circle(view, local(r.contact_true_x, r.contact_true_y), small ? 3 : 5, Bgr(ContactRgb()), cv::FILLED);
+    cv::circle(view, PanelPixel(m, r.contact_true_x, r.contact_true_y), small ? 3 : 5, Bgr(ContactRgb()), cv::FILLED);
   }
+}
+
+void DrawTopDown(cv::Mat& image, const SampleContent& c, const TopDownMapping& m, bool small) {
+  const cv::Rect panel(m.left, m.top, m.size, m.size);
+  image(panel).setTo(kWhite);
+  cv::Mat view = image(panel);
+  DrawTopDownGrid(view, m);
+  DrawTopDownCloud(view, c, m, small ? 1 : 2);
+  DrawTopDownPush(view, c, m, small);
   if (!small) {
     PutText(view, "top-down, x right, y up; grid 5 cm", 6, m.size - 12, 0.45, kAxis);
   }
