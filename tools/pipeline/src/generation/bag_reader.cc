@@ -125,6 +125,27 @@ DepthFrame FrameOfImage(const sensor_msgs::Image& m, const DepthCamera& camera, 
                               " is not supported (16UC1 in depth_scale units, 32FC1 in metres)");
 }
 
+// The bag's topics with their message types.
+std::map<std::string, std::string> TopicTypes(const rosbag::Bag& bag) {
+  std::map<std::string, std::string> topics;
+  rosbag::View all(bag);
+  for (const rosbag::ConnectionInfo* c : all.getConnections()) topics[c->topic] = c->datatype;
+  return topics;
+}
+
+// Each topic the source names must be in the bag with a type agpush reads.
+void CheckSourceTopics(const std::string& file, const std::map<std::string, std::string>& topics, const BagSource& source) {
+  if (!source.cloud_topic.empty()) {
+    CheckType(file, topics, source.cloud_topic, {"sensor_msgs/PointCloud2"});
+  } else {
+    CheckType(file, topics, source.depth_topic, {"sensor_msgs/Image"});
+    CheckType(file, topics, source.camera_info_topic, {"sensor_msgs/CameraInfo"});
+  }
+  if (!source.fingertip_topic.empty()) {
+    CheckType(file, topics, source.fingertip_topic, {"geometry_msgs/PointStamped", "geometry_msgs/PoseStamped"});
+  }
+}
+
 }  // namespace
 
 bool BagSupportBuilt() { return true; }
@@ -140,7 +161,61 @@ struct BagReader::Impl {
   std::vector<Stamped<sensor_msgs::CameraInfo>> infos;
   std::vector<Tip> tips;
   std::unique_ptr<tf2::BufferCore> tf;
+
+  void Collect(const rosbag::MessageInstance& m, bool tf_topics);
+  void CollectTf(const rosbag::MessageInstance& m);
+  void SortByTime();
 };
+
+// Keeps a message of one of the source's topics; a topic name left empty
+// matches none.
+void BagReader::Impl::Collect(const rosbag::MessageInstance& m, bool tf_topics) {
+  const std::string& topic = m.getTopic();
+  if (topic == source.cloud_topic && !topic.empty()) {
+    auto msg = m.instantiate<sensor_msgs::PointCloud2>();
+    clouds.push_back({msg->header.stamp.toSec(), msg});
+  } else if (topic == source.depth_topic && !topic.empty()) {
+    auto msg = m.instantiate<sensor_msgs::Image>();
+    images.push_back({msg->header.stamp.toSec(), msg});
+  } else if (topic == source.camera_info_topic && !topic.empty()) {
+    auto msg = m.instantiate<sensor_msgs::CameraInfo>();
+    infos.push_back({msg->header.stamp.toSec(), msg});
+  } else if (topic == source.fingertip_topic && !topic.empty()) {
+    if (auto p = m.instantiate<geometry_msgs::PointStamped>()) {
+      tips.push_back({p->header.stamp.toSec(), {p->point.x, p->point.y, p->point.z}, p->header.frame_id});
+    } else if (auto q = m.instantiate<geometry_msgs::PoseStamped>()) {
+      tips.push_back({q->header.stamp.toSec(), {q->pose.position.x, q->pose.position.y, q->pose.position.z},
+                      q->header.frame_id});
+    }
+  } else if ((topic == "/tf" || topic == "/tf_static") && tf_topics) {
+    CollectTf(m);
+  }
+}
+
+// Every transform goes into the buffer (all of time: a push window may lie
+// anywhere in the bag); one of the fingertip frame on /tf is also a tip.
+void BagReader::Impl::CollectTf(const rosbag::MessageInstance& m) {
+  const std::string& topic = m.getTopic();
+  if (!tf) tf = std::make_unique<tf2::BufferCore>(ros::Duration(std::numeric_limits<std::int32_t>::max()));
+  auto msg = m.instantiate<tf2_msgs::TFMessage>();
+  for (const auto& t : msg->transforms) {
+    tf->setTransform(t, "bag", topic == "/tf_static");
+    if (!source.fingertip_frame.empty() && t.child_frame_id == source.fingertip_frame && topic == "/tf") {
+      tips.push_back({t.header.stamp.toSec(), {t.transform.translation.x, t.transform.translation.y,
+                                               t.transform.translation.z},
+                      t.header.frame_id});
+    }
+  }
+}
+
+// Stable: messages with one stamp keep their order in the bag.
+void BagReader::Impl::SortByTime() {
+  auto by_time = [](const auto& a, const auto& b) { return a.t < b.t; };
+  std::stable_sort(clouds.begin(), clouds.end(), by_time);
+  std::stable_sort(images.begin(), images.end(), by_time);
+  std::stable_sort(infos.begin(), infos.end(), by_time);
+  std::stable_sort(tips.begin(), tips.end(), by_time);
+}
 
 BagReader::BagReader(const BagSource& source) : impl_(std::make_unique<Impl>()) {
   Impl& d = *impl_;
@@ -154,63 +229,15 @@ BagReader::BagReader(const BagSource& source) : impl_(std::make_unique<Impl>()) 
   } catch (const rosbag::BagException& e) {
     throw std::runtime_error(file + ": not a ROS bag (" + e.what() + ")");
   }
-  std::map<std::string, std::string> topics;
-  {
-    rosbag::View all(bag);
-    for (const rosbag::ConnectionInfo* c : all.getConnections()) topics[c->topic] = c->datatype;
-  }
-  if (!source.cloud_topic.empty()) {
-    CheckType(file, topics, source.cloud_topic, {"sensor_msgs/PointCloud2"});
-  } else {
-    CheckType(file, topics, source.depth_topic, {"sensor_msgs/Image"});
-    CheckType(file, topics, source.camera_info_topic, {"sensor_msgs/CameraInfo"});
-  }
-  if (!source.fingertip_topic.empty()) {
-    CheckType(file, topics, source.fingertip_topic, {"geometry_msgs/PointStamped", "geometry_msgs/PoseStamped"});
-  }
+  const std::map<std::string, std::string> topics = TopicTypes(bag);
+  CheckSourceTopics(file, topics, source);
   const bool tf_topics = topics.count("/tf") || topics.count("/tf_static");
   rosbag::View view(bag);
-  double last = 0;
-  for (const rosbag::MessageInstance& m : view) {
-    const std::string& topic = m.getTopic();
-    last = std::max(last, m.getTime().toSec());
-    if (topic == source.cloud_topic && !topic.empty()) {
-      auto msg = m.instantiate<sensor_msgs::PointCloud2>();
-      d.clouds.push_back({msg->header.stamp.toSec(), msg});
-    } else if (topic == source.depth_topic && !topic.empty()) {
-      auto msg = m.instantiate<sensor_msgs::Image>();
-      d.images.push_back({msg->header.stamp.toSec(), msg});
-    } else if (topic == source.camera_info_topic && !topic.empty()) {
-      auto msg = m.instantiate<sensor_msgs::CameraInfo>();
-      d.infos.push_back({msg->header.stamp.toSec(), msg});
-    } else if (topic == source.fingertip_topic && !topic.empty()) {
-      if (auto p = m.instantiate<geometry_msgs::PointStamped>()) {
-        d.tips.push_back({p->header.stamp.toSec(), {p->point.x, p->point.y, p->point.z}, p->header.frame_id});
-      } else if (auto q = m.instantiate<geometry_msgs::PoseStamped>()) {
-        d.tips.push_back({q->header.stamp.toSec(), {q->pose.position.x, q->pose.position.y, q->pose.position.z},
-                          q->header.frame_id});
-      }
-    } else if ((topic == "/tf" || topic == "/tf_static") && tf_topics) {
-      if (!d.tf) d.tf = std::make_unique<tf2::BufferCore>(ros::Duration(std::numeric_limits<std::int32_t>::max()));
-      auto msg = m.instantiate<tf2_msgs::TFMessage>();
-      for (const auto& t : msg->transforms) {
-        d.tf->setTransform(t, "bag", topic == "/tf_static");
-        if (!source.fingertip_frame.empty() && t.child_frame_id == source.fingertip_frame && topic == "/tf") {
-          d.tips.push_back({t.header.stamp.toSec(), {t.transform.translation.x, t.transform.translation.y,
-                                                     t.transform.translation.z},
-                            t.header.frame_id});
-        }
-      }
-    }
-  }
+  for (const rosbag::MessageInstance& m : view) d.Collect(m, tf_topics);
   if (!source.fingertip_frame.empty() && (!d.tf || !d.tf->_frameExists(source.fingertip_frame))) {
     throw std::invalid_argument(file + ": TF frame " + source.fingertip_frame + " never appears on /tf or /tf_static");
   }
-  auto by_time = [](const auto& a, const auto& b) { return a.t < b.t; };
-  std::stable_sort(d.clouds.begin(), d.clouds.end(), by_time);
-  std::stable_sort(d.images.begin(), d.images.end(), by_time);
-  std::stable_sort(d.infos.begin(), d.infos.end(), by_time);
-  std::stable_sort(d.tips.begin(), d.tips.end(), by_time);
+  d.SortByTime();
 }
 
 BagReader::~BagReader() = default;
