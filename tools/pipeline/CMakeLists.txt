@@ -40,6 +40,7 @@ agpush_add_library(pipeline SOURCES
   src/model/plan_evaluation.cc
   src/model/plan_evaluation_report.cc
   src/model/planning.cc
+  src/model/push_input.cc
   src/model/training.cc
   src/evaluation/report.cc
   src/generation/embedded_paper.cc
