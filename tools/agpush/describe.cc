@@ -7,6 +7,7 @@
 #include "agpush/base/files.h"
 #include "agpush/base/numbers.h"
 #include "agpush/features/registry.h"
+#include "agpush/pipeline/model/push_input.h"
 
 #include <iostream>
 #include <sstream>
@@ -64,8 +65,7 @@ int RunDescribe(const std::vector<std::string>& argv) {
   if (contact_option->count()) contact = ParseContact(contact_text);
 
   features::DescriptorOptions options;
-  const features::DescriptorInput input =
-      features::PrepareDescriptorInput(cloud, trajectory, contact, options.normals, options.push);
+  const features::DescriptorInput input = pipeline::PreparePushInput(cloud, trajectory, contact, options);
 
   const std::vector<Eigen::VectorXf> rows = features::ComputeDescriptorsOrThrow(input, specs, options);
   int width = 0;

@@ -1,7 +1,5 @@
 #include "push_input.h"
 
-#include "agpush/features/push_action.h"
-
 #include <stdexcept>
 
 namespace agpush::python {
@@ -18,22 +16,15 @@ PushArguments ReadPushArguments(const py::object& contact, const py::object& tra
   if (!contact.is_none()) a.contact_W = VectorFrom(contact.cast<DoubleArray>(), 3, "contact (x, y, z)");
   if (!push.is_none()) {
     const Eigen::VectorXd p = VectorFrom(push.cast<DoubleArray>(), 5, "push (x, y, z, dx, dy)");
-    a.planned_contact_W = p.head<3>();
-    a.planned_direction_xy = p.tail<2>();
+    a.planned = pipeline::PlannedPush{p.head<3>(), p.tail<2>()};
   }
   return a;
 }
 
 features::DescriptorInput PrepareInput(const features::ObjectCloud& cloud, const PushArguments& push,
                                        const features::DescriptorOptions& options) {
-  if (push.trajectory) {
-    return features::PrepareDescriptorInput(cloud, *push.trajectory, push.contact_W, options.normals, options.push);
-  }
-  features::DescriptorInput input = features::PrepareCloudInput(cloud, options.normals);
-  features::SetPush(features::PlannedPushAction(cloud, *input.tree, *push.planned_contact_W, push.planned_direction_xy,
-                                                options.push),
-                    &input);
-  return input;
+  if (push.trajectory) return pipeline::PreparePushInput(cloud, *push.trajectory, push.contact_W, options);
+  return pipeline::PreparePushInput(cloud, *push.planned, options);
 }
 
 }  // namespace agpush::python

@@ -7,6 +7,7 @@
 
 #include "agpush/features/descriptor_input.h"
 #include "agpush/features/registry.h"
+#include "agpush/pipeline/model/push_input.h"
 
 #include <optional>
 
@@ -15,8 +16,7 @@ namespace agpush::python {
 struct PushArguments {
   std::optional<features::Trajectory> trajectory;
   std::optional<Eigen::Vector3d> contact_W;
-  std::optional<Eigen::Vector3d> planned_contact_W;
-  Eigen::Vector2d planned_direction_xy = Eigen::Vector2d::Zero();
+  std::optional<pipeline::PlannedPush> planned;
 };
 
 /// Reads the Python arguments (None = not given; needs the GIL). Throws
@@ -24,7 +24,8 @@ struct PushArguments {
 /// or when contact comes without a trajectory.
 PushArguments ReadPushArguments(const py::object& contact, const py::object& trajectory, const py::object& push);
 
-/// The described input (no Python objects: call it without the GIL).
+/// The described input, as the CLI builds it (pipeline::PreparePushInput; no
+/// Python objects: call it without the GIL).
 features::DescriptorInput PrepareInput(const features::ObjectCloud& cloud, const PushArguments& push,
                                        const features::DescriptorOptions& options);
 
