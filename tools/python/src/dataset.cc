@@ -203,64 +203,42 @@ void WriteDepth(const std::string& path, const py::array_t<std::uint16_t, py::ar
   sim::WriteDepthPngMillimetres(path, mm.data(), static_cast<int>(mm.shape(1)), static_cast<int>(mm.shape(0)), options);
 }
 
-}  // namespace
+// The per-sample readers' docstrings: one id, the same errors.
+std::string WithIdDoc(const char* summary, const char* returns, const char* more_value_errors = "") {
+  return std::string(summary) +
+         "\n\n"
+         "Parameters\n"
+         "----------\n"
+         "id : int or str\n"
+         "    The sample's id, or its 8-digit file-name id (\"00000012\").\n\n"
+         "Returns\n"
+         "-------\n" +
+         returns +
+         "\n\n"
+         "Raises\n"
+         "------\n"
+         "ValueError\n"
+         "    An id that is not a sample of samples.csv" +
+         more_value_errors +
+         ".\n"
+         "OSError\n"
+         "    The sample's file is missing or unreadable.";
+}
 
-void BindDataset(py::module_& m) {
-  // The per-sample readers' docstrings: one id, the same errors.
-  const auto with_id = [](const char* summary, const char* returns, const char* more_value_errors = "") {
-    return std::string(summary) +
-           "\n\n"
-           "Parameters\n"
-           "----------\n"
-           "id : int or str\n"
-           "    The sample's id, or its 8-digit file-name id (\"00000012\").\n\n"
-           "Returns\n"
-           "-------\n" +
-           returns +
-           "\n\n"
-           "Raises\n"
-           "------\n"
-           "ValueError\n"
-           "    An id that is not a sample of samples.csv" +
-           more_value_errors +
-           ".\n"
-           "OSError\n"
-           "    The sample's file is missing or unreadable.";
-  };
-  const std::string cloud_doc =
-      with_id("The sample's segmented object cloud, as read_cloud gives it.",
-              "points : (N, 3) numpy.ndarray of float32\n"
-              "    The points in the table frame [m].\n"
-              "viewpoint : (7,) numpy.ndarray of float64\n"
-              "    The PCD VIEWPOINT x y z qw qx qy qz (the camera pose).");
-  const std::string trajectory_doc =
-      with_id("The sample's fingertip trajectory.",
-              "(M, 4) numpy.ndarray of float64\n"
-              "    t [s], x, y, z [m] in the table frame.");
-  const std::string poses_doc =
-      with_id("The sample's object poses.",
-              "(M, 8) numpy.ndarray of float64\n"
-              "    t [s], x, y, z [m] (the centre of mass in the table frame), qw, qx, qy, qz.");
-  const std::string depth_doc =
-      with_id("The sample's depth image.",
-              "(H, W) numpy.ndarray of uint16\n"
-              "    Depth in millimetres, 0 = no measurement.",
-              ", or a PNG that is not 16-bit single-channel");
-  py::class_<PyDataset>(m, "Dataset",
-                        "An agpush dataset folder (from generate, merge or import-real), in either layout\n"
-                        "(per-sample files or tar packs, read in place).")
-      .def(py::init<const std::string&>(), py::arg("path"),
-           "Reads a dataset's samples.csv and checks that every valid sample has its files.\n\n"
-           "Parameters\n"
-           "----------\n"
-           "path : str\n"
-           "    The dataset folder.\n\n"
-           "Raises\n"
-           "------\n"
-           "OSError\n"
-           "    No such folder, no samples.csv, or a valid sample's cloud or trajectory is missing.\n"
-           "ValueError\n"
-           "    A malformed samples.csv or dataset.yaml.")
+// The constructor and the whole-dataset reads (ids, samples.csv).
+void BindDatasetTable(py::class_<PyDataset>& c) {
+  c.def(py::init<const std::string&>(), py::arg("path"),
+        "Reads a dataset's samples.csv and checks that every valid sample has its files.\n\n"
+        "Parameters\n"
+        "----------\n"
+        "path : str\n"
+        "    The dataset folder.\n\n"
+        "Raises\n"
+        "------\n"
+        "OSError\n"
+        "    No such folder, no samples.csv, or a valid sample's cloud or trajectory is missing.\n"
+        "ValueError\n"
+        "    A malformed samples.csv or dataset.yaml.")
       .def_property_readonly("path", &PyDataset::path, "str: the dataset folder.")
       .def_property_readonly("classes", &PyDataset::Classes,
                              "list of str: the labels its valid samples hold, in agpush's class order.")
@@ -282,33 +260,63 @@ void BindDataset(py::module_& m) {
            "    id, points, distractors (int64); seed (uint64); object, pose, push_category, label,\n"
            "    status, reason (str, \"\" where empty); start_x, start_y, start_yaw_deg, scale, mass,\n"
            "    friction, contact_true_x/y/z, push_dx/dy/dz, disp_x/y/z, yaw_change_deg, tilt_deg,\n"
-           "    travel_m (float64; metres and degrees as named).")
-      .def("cloud", &PyDataset::Cloud, py::arg("id"), cloud_doc.c_str())
+           "    travel_m (float64; metres and degrees as named).");
+}
+
+// One sample's files, by id.
+void BindDatasetSampleFiles(py::class_<PyDataset>& c) {
+  const std::string cloud_doc =
+      WithIdDoc("The sample's segmented object cloud, as read_cloud gives it.",
+                "points : (N, 3) numpy.ndarray of float32\n"
+                "    The points in the table frame [m].\n"
+                "viewpoint : (7,) numpy.ndarray of float64\n"
+                "    The PCD VIEWPOINT x y z qw qx qy qz (the camera pose).");
+  const std::string trajectory_doc =
+      WithIdDoc("The sample's fingertip trajectory.",
+                "(M, 4) numpy.ndarray of float64\n"
+                "    t [s], x, y, z [m] in the table frame.");
+  const std::string poses_doc =
+      WithIdDoc("The sample's object poses.",
+                "(M, 8) numpy.ndarray of float64\n"
+                "    t [s], x, y, z [m] (the centre of mass in the table frame), qw, qx, qy, qz.");
+  const std::string depth_doc =
+      WithIdDoc("The sample's depth image.",
+                "(H, W) numpy.ndarray of uint16\n"
+                "    Depth in millimetres, 0 = no measurement.",
+                ", or a PNG that is not 16-bit single-channel");
+  c.def("cloud", &PyDataset::Cloud, py::arg("id"), cloud_doc.c_str())
       .def("trajectory", &PyDataset::Trajectory, py::arg("id"), trajectory_doc.c_str())
       .def("poses", &PyDataset::Poses, py::arg("id"), poses_doc.c_str())
-      .def("depth", &PyDataset::Depth, py::arg("id"), depth_doc.c_str())
-      .def("features", &PyDataset::Features, py::arg("name"),
-           "One descriptor's rows of the valid samples it describes, in id order.\n\n"
-           "Read from the matrices generate --features stored, or computed (on every core) when the\n"
-           "dataset stores none for it. Samples whose push cannot be described are left out.\n\n"
-           "Parameters\n"
-           "----------\n"
-           "name : str\n"
-           "    One descriptor name (see descriptor_names).\n\n"
-           "Returns\n"
-           "-------\n"
-           "X : (n, dims) numpy.ndarray of float32\n"
-           "    A row per sample.\n"
-           "y : (n,) numpy.ndarray of str\n"
-           "    Their labels.\n"
-           "ids : (n,) numpy.ndarray of int64\n"
-           "    Their sample ids.\n\n"
-           "Raises\n"
-           "------\n"
-           "ValueError\n"
-           "    An unknown descriptor name.\n"
-           "OSError\n"
-           "    A sample's or the stored features' file is missing, unreadable or inconsistent.");
+      .def("depth", &PyDataset::Depth, py::arg("id"), depth_doc.c_str());
+}
+
+void BindDatasetFeatures(py::class_<PyDataset>& c) {
+  c.def("features", &PyDataset::Features, py::arg("name"),
+        "One descriptor's rows of the valid samples it describes, in id order.\n\n"
+        "Read from the matrices generate --features stored, or computed (on every core) when the\n"
+        "dataset stores none for it. Samples whose push cannot be described are left out.\n\n"
+        "Parameters\n"
+        "----------\n"
+        "name : str\n"
+        "    One descriptor name (see descriptor_names).\n\n"
+        "Returns\n"
+        "-------\n"
+        "X : (n, dims) numpy.ndarray of float32\n"
+        "    A row per sample.\n"
+        "y : (n,) numpy.ndarray of str\n"
+        "    Their labels.\n"
+        "ids : (n,) numpy.ndarray of int64\n"
+        "    Their sample ids.\n\n"
+        "Raises\n"
+        "------\n"
+        "ValueError\n"
+        "    An unknown descriptor name.\n"
+        "OSError\n"
+        "    A sample's or the stored features' file is missing, unreadable or inconsistent.");
+}
+
+// What generate writes per sample from the camera: the cloud and depth image.
+void BindSensorWriters(py::module_& m) {
   m.def("write_cloud", &WriteCloud, py::arg("path"), py::arg("points"), py::arg("viewpoint"),
         "Writes a cloud as generate does: binary_compressed PCD with VIEWPOINT = viewpoint, atomically.\n\n"
         "Parameters\n"
@@ -347,6 +355,10 @@ void BindDataset(py::module_& m) {
         "    depth is not 2-D, or level is outside 0..9.\n"
         "OSError\n"
         "    The file cannot be written.");
+}
+
+// What generate writes per sample from the simulation: fingertip and object motion.
+void BindMotionWriters(py::module_& m) {
   m.def(
       "write_trajectory",
       [](const std::string& path, const DoubleArray& a) {
@@ -391,6 +403,19 @@ void BindDataset(py::module_& m) {
       "    A wrong shape.\n"
       "OSError\n"
       "    The file cannot be written.");
+}
+
+}  // namespace
+
+void BindDataset(py::module_& m) {
+  py::class_<PyDataset> dataset(m, "Dataset",
+                                "An agpush dataset folder (from generate, merge or import-real), in either layout\n"
+                                "(per-sample files or tar packs, read in place).");
+  BindDatasetTable(dataset);
+  BindDatasetSampleFiles(dataset);
+  BindDatasetFeatures(dataset);
+  BindSensorWriters(m);
+  BindMotionWriters(m);
 }
 
 }  // namespace agpush::python

@@ -72,9 +72,7 @@ double DescribeSecondsInCpp(const FloatArray& points, const DoubleArray& viewpoi
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / repeats;
 }
 
-}  // namespace
-
-void BindDescribe(py::module_& m) {
+void BindDescribeFunction(py::module_& m) {
   m.def("describe", &Describe, py::arg("points"), py::arg("viewpoint"), py::arg("contact") = py::none(),
         py::arg("trajectory") = py::none(), py::arg("push") = py::none(),
         py::arg("descriptors") = std::vector<std::string>{"agosf-3"},
@@ -109,6 +107,10 @@ void BindDescribe(py::module_& m) {
         "    (the trajectory never reaches the cloud, the contact is too far from it, ...).\n"
         "TypeError\n"
         "    A complex array.");
+}
+
+// What describe takes and gives: the descriptor names and their values' names.
+void BindDescriptorNames(py::module_& m) {
   m.def("descriptor_names", &DescriptorNames,
         "Every descriptor name describe takes.\n\n"
         "The octree families are listed at 1..8 levels; any name but 'action' also takes a\n"
@@ -133,6 +135,9 @@ void BindDescribe(py::module_& m) {
       "------\n"
       "ValueError\n"
       "    An unknown descriptor name.");
+}
+
+void BindReadCloud(py::module_& m) {
   m.def(
       "read_cloud",
       [](const std::string& path) {
@@ -157,6 +162,14 @@ void BindDescribe(py::module_& m) {
       "    The file is missing or unreadable.\n"
       "ValueError\n"
       "    The cloud is not a valid object cloud (non-finite points, a bad viewpoint, ...).");
+}
+
+}  // namespace
+
+void BindDescribe(py::module_& m) {
+  BindDescribeFunction(m);
+  BindDescriptorNames(m);
+  BindReadCloud(m);
   m.def("_describe_seconds_in_cpp", &DescribeSecondsInCpp, py::arg("points"), py::arg("viewpoint"),
         py::arg("trajectory"), py::arg("name"), py::arg("repeats"));
 }

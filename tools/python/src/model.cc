@@ -123,29 +123,22 @@ py::object Plan(const PyModel& m, const FloatArray& points, const DoubleArray& v
   return out;
 }
 
-}  // namespace
-
-void BindModel(py::module_& m) {
-  const char* push_doc =
-      "points (N, 3) and viewpoint (x y z qw qx qy qz) as for describe; push (x, y, z, dx, dy) or\n"
-      "trajectory (M, 4) with an optional contact.";
-  py::class_<PyModel>(m, "Model",
-                      "A random forest from agpush train, with what it was trained on (its model file's header).\n\n"
-                      "Made by train or load_model; predict, predict_proba and plan apply it.")
-      .def("save", [](const PyModel& self, const std::string& path) { pipeline::SaveModel(path, self.model); },
-           py::arg("path"),
-           "Writes the model file (atomically), as agpush train does.\n\n"
-           "Parameters\n"
-           "----------\n"
-           "path : str\n"
-           "    The model file to write (e.g. agosf-3.agmodel); its folder must exist.\n\n"
-           "Returns\n"
-           "-------\n"
-           "None\n\n"
-           "Raises\n"
-           "------\n"
-           "OSError\n"
-           "    The file cannot be written.")
+// The model file and what its header says it was trained on.
+void BindModelHeader(py::class_<PyModel>& c) {
+  c.def("save", [](const PyModel& self, const std::string& path) { pipeline::SaveModel(path, self.model); },
+        py::arg("path"),
+        "Writes the model file (atomically), as agpush train does.\n\n"
+        "Parameters\n"
+        "----------\n"
+        "path : str\n"
+        "    The model file to write (e.g. agosf-3.agmodel); its folder must exist.\n\n"
+        "Returns\n"
+        "-------\n"
+        "None\n\n"
+        "Raises\n"
+        "------\n"
+        "OSError\n"
+        "    The file cannot be written.")
       .def_property_readonly("descriptor", [](const PyModel& s) { return s.model.header.descriptor; },
                              "str: the descriptor it was trained on (canonical name).")
       .def_property_readonly("target", [](const PyModel& s) { return s.model.header.target; },
@@ -157,18 +150,23 @@ void BindModel(py::module_& m) {
       .def_property_readonly("samples", [](const PyModel& s) { return s.model.header.samples; },
                              "int: the number of training rows.")
       .def_property_readonly("objects", [](const PyModel& s) { return s.model.header.objects; },
-                             "list of str: the catalogue objects trained on, sorted (empty from a version-1 file).")
-      .def_property_readonly(
-          "feature_importances_",
-          [](const PyModel& s) {
-            if (!s.model.forest.options().compute_importance) {
-              throw py::attribute_error(s.source + " was trained without importances: train(..., compute_importance=True)");
-            }
-            return ToArray(s.model.forest.VariableImportance(learning::ImportanceKind::kImpurity));
-          },
-          "(n_features,) float32 array: impurity importance per feature (normalised to sum 1, as\n"
-          "scikit-learn's), in feature_names order; AttributeError unless trained with\n"
-          "compute_importance=True.")
+                             "list of str: the catalogue objects trained on, sorted (empty from a version-1 file).");
+}
+
+// The forest itself, on feature rows: its importances, and the batch
+// predictions of the package's Model.predict (__init__.py).
+void BindModelForest(py::class_<PyModel>& c) {
+  c.def_property_readonly(
+      "feature_importances_",
+      [](const PyModel& s) {
+        if (!s.model.forest.options().compute_importance) {
+          throw py::attribute_error(s.source + " was trained without importances: train(..., compute_importance=True)");
+        }
+        return ToArray(s.model.forest.VariableImportance(learning::ImportanceKind::kImpurity));
+      },
+      "(n_features,) float32 array: impurity importance per feature (normalised to sum 1, as\n"
+      "scikit-learn's), in feature_names order; AttributeError unless trained with\n"
+      "compute_importance=True.")
       .def(
           "_rows_proba",
           [](const PyModel& s, const FloatArray& X) {
@@ -185,10 +183,17 @@ void BindModel(py::module_& m) {
             py::gil_scoped_release release;
             return Eigen::VectorXd(s.model.forest.PredictValue(M));
           },
-          py::arg("X"))
-      .def("predict", &Predict, py::arg("points"), py::arg("viewpoint"), py::arg("push") = py::none(),
-           py::arg("trajectory") = py::none(), py::arg("contact") = py::none(),
-           (std::string("The predicted class name (regression: the value). ") + push_doc).c_str())
+          py::arg("X"));
+}
+
+// Applied to one cloud: a push's outcome, or the pushes ranked for a goal.
+void BindModelPredict(py::class_<PyModel>& c) {
+  const char* push_doc =
+      "points (N, 3) and viewpoint (x y z qw qx qy qz) as for describe; push (x, y, z, dx, dy) or\n"
+      "trajectory (M, 4) with an optional contact.";
+  c.def("predict", &Predict, py::arg("points"), py::arg("viewpoint"), py::arg("push") = py::none(),
+        py::arg("trajectory") = py::none(), py::arg("contact") = py::none(),
+        (std::string("The predicted class name (regression: the value). ") + push_doc).c_str())
       .def("predict_proba", &PredictProba, py::arg("points"), py::arg("viewpoint"), py::arg("push") = py::none(),
            py::arg("trajectory") = py::none(), py::arg("contact") = py::none(),
            (std::string("Vote fractions per class, in Model.classes order. ") + push_doc).c_str())
@@ -223,6 +228,10 @@ void BindModel(py::module_& m) {
            "    cloud no candidate push meets.\n"
            "TypeError\n"
            "    A candidates that is not an integer.");
+}
+
+// How a Model is made.
+void BindTrainAndLoad(py::module_& m) {
   m.def("train", &Train, py::arg("dataset"), py::arg("descriptor"), py::arg("target") = "label",
         "One descriptor's forest on every valid, describable sample of a dataset, as `agpush train`.\n\n"
         "Parameters\n"
@@ -268,6 +277,18 @@ void BindModel(py::module_& m) {
       "------\n"
       "OSError\n"
       "    The file is missing, unreadable, not a model file, or corrupt.");
+}
+
+}  // namespace
+
+void BindModel(py::module_& m) {
+  py::class_<PyModel> model(m, "Model",
+                            "A random forest from agpush train, with what it was trained on (its model file's header).\n\n"
+                            "Made by train or load_model; predict, predict_proba and plan apply it.");
+  BindModelHeader(model);
+  BindModelForest(model);
+  BindModelPredict(model);
+  BindTrainAndLoad(m);
 }
 
 }  // namespace agpush::python

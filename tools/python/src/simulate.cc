@@ -80,56 +80,45 @@ class Simulator {
   pipeline::SceneSettings scene_;
 };
 
-}  // namespace
+// The docstrings' shared parts: what a sample is, its index, and the errors
+// of loading a scenario with a seed.
+constexpr const char* kSampleReturnsDoc =
+    "Returns\n"
+    "-------\n"
+    "dict\n"
+    "    id (int); status, reason (\"\" when valid) and label (str); row (str, its samples.csv line);\n"
+    "    motion (dict: displacement (dx, dy, dz) [m], yaw_change_deg, tilt_deg, travel_m);\n"
+    "    cloud ((points (N, 3) float32, viewpoint (7,) float64), or None when nothing was\n"
+    "    segmented); depth ((H, W) uint16 millimetres, 0 = no measurement, or None);\n"
+    "    trajectory ((M, 4) float64 fingertip t [s], x, y, z [m] at 60 Hz) and poses ((M, 8)\n"
+    "    float64 object poses t, x, y, z, qw, qx, qy, qz). Written with write_cloud,\n"
+    "    write_depth_png, write_trajectory and write_poses they are the bytes agpush generate\n"
+    "    writes for the sample.\n\n";
+constexpr const char* kIndexParameterDoc =
+    "index : int\n"
+    "    The sample's id: 0 <= index < the scenario's count (any index >= 0 for a mixture).\n";
+constexpr const char* kSeedErrorsDoc =
+    "Raises\n"
+    "------\n"
+    "ValueError\n"
+    "    A malformed scenario (naming file, line and key), an index outside the scenario, or a\n"
+    "    seed outside 0..2**64-1.\n"
+    "TypeError\n"
+    "    A seed that is not an integer.\n"
+    "OSError\n"
+    "    The scenario or its catalogue cannot be read.";
 
-void BindSimulate(py::module_& m) {
-  // Before any OSMesa context exists, once per process (Mesa reads it once).
-  pipeline::ConfigureRasterizerOnce();
-  const std::string sample_returns =
-      "Returns\n"
-      "-------\n"
-      "dict\n"
-      "    id (int); status, reason (\"\" when valid) and label (str); row (str, its samples.csv line);\n"
-      "    motion (dict: displacement (dx, dy, dz) [m], yaw_change_deg, tilt_deg, travel_m);\n"
-      "    cloud ((points (N, 3) float32, viewpoint (7,) float64), or None when nothing was\n"
-      "    segmented); depth ((H, W) uint16 millimetres, 0 = no measurement, or None);\n"
-      "    trajectory ((M, 4) float64 fingertip t [s], x, y, z [m] at 60 Hz) and poses ((M, 8)\n"
-      "    float64 object poses t, x, y, z, qw, qx, qy, qz). Written with write_cloud,\n"
-      "    write_depth_png, write_trajectory and write_poses they are the bytes agpush generate\n"
-      "    writes for the sample.\n\n";
-  const std::string index_parameter =
-      "index : int\n"
-      "    The sample's id: 0 <= index < the scenario's count (any index >= 0 for a mixture).\n";
-  const std::string seed_errors =
-      "Raises\n"
-      "------\n"
-      "ValueError\n"
-      "    A malformed scenario (naming file, line and key), an index outside the scenario, or a\n"
-      "    seed outside 0..2**64-1.\n"
-      "TypeError\n"
-      "    A seed that is not an integer.\n"
-      "OSError\n"
-      "    The scenario or its catalogue cannot be read.";
+// A scenario loaded once, to simulate many samples.
+void BindSimulator(py::module_& m) {
   const std::string simulate_doc =
       "Simulates, renders and segments one sample of the scenario, in memory.\n\n"
       "Parameters\n"
       "----------\n" +
-      index_parameter + "\n" + sample_returns +
+      std::string(kIndexParameterDoc) + "\n" + kSampleReturnsDoc +
       "Raises\n"
       "------\n"
       "ValueError\n"
       "    An index outside the scenario.";
-  const std::string function_doc =
-      "Sample `index` of a scenario file, as agpush generate makes it (a sample depends only on\n"
-      "the scenario, its seed and the index).\n\n"
-      "Parameters\n"
-      "----------\n"
-      "scenario : str\n"
-      "    The scenario YAML file.\n" +
-      index_parameter +
-      "seed : int, optional\n"
-      "    Replaces the scenario's seed.\n\n" +
-      sample_returns + seed_errors;
   py::class_<Simulator>(m, "Simulator",
                         "A scenario loaded once (meshes, catalogue) to simulate many samples; threads may\n"
                         "simulate concurrently.")
@@ -156,12 +145,36 @@ void BindSimulate(py::module_& m) {
       .def_property_readonly("count", &Simulator::count,
                              "int: the samples the scenario arranges (-1: a mixture, unbounded).")
       .def_property_readonly("seed", &Simulator::seed, "int: the seed it simulates with (the scenario's, or seed=).");
+}
+
+// One sample, loading the scenario for it.
+void BindSimulateFunction(py::module_& m) {
+  const std::string function_doc =
+      std::string("Sample `index` of a scenario file, as agpush generate makes it (a sample depends only on\n"
+                  "the scenario, its seed and the index).\n\n"
+                  "Parameters\n"
+                  "----------\n"
+                  "scenario : str\n"
+                  "    The scenario YAML file.\n") +
+      kIndexParameterDoc +
+      "seed : int, optional\n"
+      "    Replaces the scenario's seed.\n\n" +
+      kSampleReturnsDoc + kSeedErrorsDoc;
   m.def(
       "simulate",
       [](const std::string& scenario, std::int64_t index, const py::object& seed) {
         return Simulator(scenario, OptionalSeed(seed, "seed")).Simulate(index);
       },
       py::arg("scenario"), py::arg("index"), py::arg("seed") = py::none(), function_doc.c_str());
+}
+
+}  // namespace
+
+void BindSimulate(py::module_& m) {
+  // Before any OSMesa context exists, once per process (Mesa reads it once).
+  pipeline::ConfigureRasterizerOnce();
+  BindSimulator(m);
+  BindSimulateFunction(m);
 }
 
 }  // namespace agpush::python
