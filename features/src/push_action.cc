@@ -70,59 +70,57 @@ PushAction PlannedPushAction(const ObjectCloud& cloud, const pcl::search::Search
   return push;
 }
 
-PushAction EstimatePushAction(const ObjectCloud& cloud, const pcl::search::Search<pcl::PointXYZ>& tree,
-                              const Trajectory& trajectory, const std::optional<Eigen::Vector3d>& contact_W,
-                              const PushActionOptions& options) {
-  options.Validate();
-  if (trajectory.empty()) throw std::invalid_argument("push: the trajectory is empty");
-  PushAction push;
-  if (contact_W) {
-    const auto [offset, index] = Nearest(tree, *contact_W);
-    (void)index;
-    if (offset > options.max_explicit_contact_offset) {
-      throw std::invalid_argument("push: the given contact " + Vec(*contact_W) + " is " + base::FormatG9(offset) +
-                                  " m from the cloud, more than max_explicit_contact_offset = " +
-                                  base::FormatG9(options.max_explicit_contact_offset) + " m");
-    }
-    push.p_Wc = *contact_W;
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < trajectory.size(); ++i) {
-      const double d = (trajectory[i].p_WF - *contact_W).norm();
-      if (d < best) {
-        best = d;
-        push.contact_sample = i;
-      }
-    }
-  } else {
-    bool found = false;
-    double closest = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < trajectory.size() && !found; ++i) {
-      const auto [d, index] = Nearest(tree, trajectory[i].p_WF);
-      closest = std::min(closest, d);
-      if (d < options.contact_distance) {
-        found = true;
-        push.contact_sample = i;
-        push.p_Wc = (*cloud.points)[index].getVector3fMap().cast<double>();
-      }
-    }
-    if (!found) {
-      throw std::invalid_argument("push: the trajectory never reaches the cloud (closest approach " + base::FormatG9(closest) +
-                                  " m, contact_distance " + base::FormatG9(options.contact_distance) + " m)");
-    }
-  }
+namespace {
 
-  const std::size_t first = push.contact_sample;
+// An explicit contact must lie on the cloud, within max_explicit_contact_offset.
+void CheckOnCloud(const pcl::search::Search<pcl::PointXYZ>& tree, const Eigen::Vector3d& contact_W,
+                  const PushActionOptions& options) {
+  const auto [offset, index] = Nearest(tree, contact_W);
+  (void)index;
+  if (offset > options.max_explicit_contact_offset) {
+    throw std::invalid_argument("push: the given contact " + Vec(contact_W) + " is " + base::FormatG9(offset) +
+                                " m from the cloud, more than max_explicit_contact_offset = " +
+                                base::FormatG9(options.max_explicit_contact_offset) + " m");
+  }
+}
+
+// The trajectory sample nearest to p_W (the first of equals).
+std::size_t NearestSample(const Trajectory& trajectory, const Eigen::Vector3d& p_W) {
+  std::size_t nearest = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < trajectory.size(); ++i) {
+    const double d = (trajectory[i].p_WF - p_W).norm();
+    if (d < best) {
+      best = d;
+      nearest = i;
+    }
+  }
+  return nearest;
+}
+
+// No explicit contact: the first sample within contact_distance of the
+// cloud, and the cloud point nearest to it (p_Wc and contact_sample only).
+PushAction FirstContact(const ObjectCloud& cloud, const pcl::search::Search<pcl::PointXYZ>& tree,
+                        const Trajectory& trajectory, const PushActionOptions& options) {
+  PushAction push;
+  double closest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < trajectory.size(); ++i) {
+    const auto [d, index] = Nearest(tree, trajectory[i].p_WF);
+    closest = std::min(closest, d);
+    if (d < options.contact_distance) {
+      push.contact_sample = i;
+      push.p_Wc = (*cloud.points)[index].getVector3fMap().cast<double>();
+      return push;
+    }
+  }
+  throw std::invalid_argument("push: the trajectory never reaches the cloud (closest approach " + base::FormatG9(closest) +
+                              " m, contact_distance " + base::FormatG9(options.contact_distance) + " m)");
+}
+
+// The principal direction of the samples from `first` on, signed along the
+// net motion `net`.
+Eigen::Vector3d PrincipalDirection(const Trajectory& trajectory, std::size_t first, const Eigen::Vector3d& net) {
   const std::size_t count = trajectory.size() - first;
-  if (count < 2) {
-    throw std::invalid_argument("push: fewer than 2 trajectory samples from the contact on (sample " +
-                                std::to_string(first) + " of " + std::to_string(trajectory.size()) + ")");
-  }
-  const Eigen::Vector3d net = trajectory.back().p_WF - trajectory[first].p_WF;
-  if (net.norm() < options.min_motion_after_contact) {
-    throw std::invalid_argument("push: the fingertip moves only " + base::FormatG9(net.norm()) +
-                                " m after contact, less than min_motion_after_contact = " +
-                                base::FormatG9(options.min_motion_after_contact) + " m (push too short)");
-  }
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (std::size_t i = first; i < trajectory.size(); ++i) mean += trajectory[i].p_WF;
   mean /= static_cast<double>(count);
@@ -134,12 +132,48 @@ PushAction EstimatePushAction(const ObjectCloud& cloud, const pcl::search::Searc
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
   Eigen::Vector3d n = eig.eigenvectors().col(2).normalized();  // largest eigenvalue last
   if (n.dot(net) < 0) n = -n;
+  return n;
+}
+
+// The push vector from the contact sample on, after checking that enough
+// motion follows the contact and that the push is horizontal enough.
+Eigen::Vector3d PushVector(const Trajectory& trajectory, std::size_t first, const PushActionOptions& options) {
+  const std::size_t count = trajectory.size() - first;
+  if (count < 2) {
+    throw std::invalid_argument("push: fewer than 2 trajectory samples from the contact on (sample " +
+                                std::to_string(first) + " of " + std::to_string(trajectory.size()) + ")");
+  }
+  const Eigen::Vector3d net = trajectory.back().p_WF - trajectory[first].p_WF;
+  if (net.norm() < options.min_motion_after_contact) {
+    throw std::invalid_argument("push: the fingertip moves only " + base::FormatG9(net.norm()) +
+                                " m after contact, less than min_motion_after_contact = " +
+                                base::FormatG9(options.min_motion_after_contact) + " m (push too short)");
+  }
+  const Eigen::Vector3d n = PrincipalDirection(trajectory, first, net);
   const double horizontal = n.head<2>().norm();
   if (horizontal < options.min_horizontal) {
     throw std::invalid_argument("push: the push vector " + Vec(n) + " is too vertical: its horizontal part " +
                                 base::FormatG9(horizontal) + " is below min_horizontal = " + base::FormatG9(options.min_horizontal));
   }
-  push.n_W = n;
+  return n;
+}
+
+}  // namespace
+
+PushAction EstimatePushAction(const ObjectCloud& cloud, const pcl::search::Search<pcl::PointXYZ>& tree,
+                              const Trajectory& trajectory, const std::optional<Eigen::Vector3d>& contact_W,
+                              const PushActionOptions& options) {
+  options.Validate();
+  if (trajectory.empty()) throw std::invalid_argument("push: the trajectory is empty");
+  PushAction push;
+  if (contact_W) {
+    CheckOnCloud(tree, *contact_W, options);
+    push.p_Wc = *contact_W;
+    push.contact_sample = NearestSample(trajectory, *contact_W);
+  } else {
+    push = FirstContact(cloud, tree, trajectory, options);
+  }
+  push.n_W = PushVector(trajectory, push.contact_sample, options);
   push.X_WA = MakeActionFrame(push.p_Wc, push.n_W);
   return push;
 }
