@@ -120,35 +120,35 @@ std::string ResolveMesh(const yaml::YamlReader& r, const fs::path& base, const s
   return path;
 }
 
-ObjectSpec ReadObject(const yaml::YamlReader& r, const YAML::Node& n, const fs::path& base, std::size_t index) {
-  const std::string where = "object #" + std::to_string(index + 1);
-  if (!n.IsMap()) r.Fail(n, where + " must be a mapping");
-  ObjectSpec spec;
-  spec.name = r.Scalar<std::string>(r.Required(n, "name", where), where, "name");
-  if (!base::IsPlainName(spec.name)) r.Fail(n["name"], where + ": name '" + spec.name + "' must match [A-Za-z0-9_-]+");
-  const std::string context = "object '" + spec.name + "'";
-  r.CheckKeys(n,
-              {"name", "visual_mesh", "collision_mesh", "convex_pieces", "mesh_scale", "mass", "friction",
-               "restitution", "rolling_friction", "spinning_friction", "visual_origin", "collision_origin", "poses",
-               "kind", "solid", "procedural"},
-              context);
+// How errors name an object once its name is known.
+std::string ObjectContext(const std::string& name) { return "object '" + name + "'"; }
 
-  if (n["kind"]) {
-    spec.kind = r.Scalar<std::string>(n["kind"], context, "kind");
-    const auto& kinds = ObjectKinds();
-    if (std::find(kinds.begin(), kinds.end(), spec.kind) == kinds.end()) {
-      r.Fail(n["kind"], context + ": kind '" + spec.kind + "' is not one of " + base::JoinNames(kinds));
-    }
+// The optional kind, one of ObjectKinds().
+void ReadKind(const yaml::YamlReader& r, const YAML::Node& n, const std::string& context, ObjectSpec* spec) {
+  if (!n["kind"]) return;
+  spec->kind = r.Scalar<std::string>(n["kind"], context, "kind");
+  const auto& kinds = ObjectKinds();
+  if (std::find(kinds.begin(), kinds.end(), spec->kind) == kinds.end()) {
+    r.Fail(n["kind"], context + ": kind '" + spec->kind + "' is not one of " + base::JoinNames(kinds));
   }
-  if (n["procedural"]) return ReadProcedural(r, n, std::move(spec), context);
-  spec.visual_mesh = ResolveMesh(r, base, spec.name, "visual_mesh",
-                                 r.Scalar<std::string>(r.Required(n, "visual_mesh", context), context, "visual_mesh"));
-  spec.collision_mesh = n["collision_mesh"]
-                            ? ResolveMesh(r, base, spec.name, "collision_mesh",
-                                          r.Scalar<std::string>(n["collision_mesh"], context, "collision_mesh"))
-                            : spec.visual_mesh;
-  if (n["convex_pieces"]) spec.convex_pieces = r.Scalar<bool>(n["convex_pieces"], context, "convex_pieces");
+}
 
+// The mesh files, relative to the catalogue's folder; the collision mesh
+// defaults to the visual one.
+void ReadMeshes(const yaml::YamlReader& r, const YAML::Node& n, const fs::path& base, ObjectSpec* spec) {
+  const std::string context = ObjectContext(spec->name);
+  spec->visual_mesh = ResolveMesh(r, base, spec->name, "visual_mesh",
+                                  r.Scalar<std::string>(r.Required(n, "visual_mesh", context), context, "visual_mesh"));
+  spec->collision_mesh = n["collision_mesh"]
+                             ? ResolveMesh(r, base, spec->name, "collision_mesh",
+                                           r.Scalar<std::string>(n["collision_mesh"], context, "collision_mesh"))
+                             : spec->visual_mesh;
+  if (n["convex_pieces"]) spec->convex_pieces = r.Scalar<bool>(n["convex_pieces"], context, "convex_pieces");
+}
+
+// Scale, mass and contact coefficients: all read first, then checked, so
+// that a missing key is reported before a bad value.
+void ReadPhysics(const yaml::YamlReader& r, const YAML::Node& n, const std::string& context, ObjectSpec* spec) {
   auto number = [&](const char* key, bool required, double fallback) {
     const YAML::Node v = n[key];
     if (!v) {
@@ -157,48 +157,70 @@ ObjectSpec ReadObject(const yaml::YamlReader& r, const YAML::Node& n, const fs::
     }
     return r.Number(v, context, key);
   };
-  spec.mesh_scale = number("mesh_scale", false, 1.0);
-  spec.mass = number("mass", true, 0);
-  spec.friction = number("friction", true, 0);
-  spec.restitution = number("restitution", false, 0);
-  spec.rolling_friction = number("rolling_friction", false, 0);
-  spec.spinning_friction = number("spinning_friction", false, 0);
-  if (!(spec.mesh_scale > 0)) r.FailValue(spec.name, "mesh_scale must be > 0, got " + base::FormatG9(spec.mesh_scale));
-  if (!(spec.mass > 0)) r.FailValue(spec.name, "mass must be > 0, got " + base::FormatG9(spec.mass));
-  if (!(spec.friction >= 0)) r.FailValue(spec.name, "friction must be >= 0, got " + base::FormatG9(spec.friction));
-  if (!(spec.restitution >= 0 && spec.restitution <= 1))
-    r.FailValue(spec.name, "restitution must be in [0, 1], got " + base::FormatG9(spec.restitution));
-  if (!(spec.rolling_friction >= 0))
-    r.FailValue(spec.name, "rolling_friction must be >= 0, got " + base::FormatG9(spec.rolling_friction));
-  if (!(spec.spinning_friction >= 0))
-    r.FailValue(spec.name, "spinning_friction must be >= 0, got " + base::FormatG9(spec.spinning_friction));
+  spec->mesh_scale = number("mesh_scale", false, 1.0);
+  spec->mass = number("mass", true, 0);
+  spec->friction = number("friction", true, 0);
+  spec->restitution = number("restitution", false, 0);
+  spec->rolling_friction = number("rolling_friction", false, 0);
+  spec->spinning_friction = number("spinning_friction", false, 0);
+  const std::string& name = spec->name;
+  if (!(spec->mesh_scale > 0)) r.FailValue(name, "mesh_scale must be > 0, got " + base::FormatG9(spec->mesh_scale));
+  if (!(spec->mass > 0)) r.FailValue(name, "mass must be > 0, got " + base::FormatG9(spec->mass));
+  if (!(spec->friction >= 0)) r.FailValue(name, "friction must be >= 0, got " + base::FormatG9(spec->friction));
+  if (!(spec->restitution >= 0 && spec->restitution <= 1))
+    r.FailValue(name, "restitution must be in [0, 1], got " + base::FormatG9(spec->restitution));
+  if (!(spec->rolling_friction >= 0))
+    r.FailValue(name, "rolling_friction must be >= 0, got " + base::FormatG9(spec->rolling_friction));
+  if (!(spec->spinning_friction >= 0))
+    r.FailValue(name, "spinning_friction must be >= 0, got " + base::FormatG9(spec->spinning_friction));
+}
+
+// One entry of `poses`; `spec` holds the poses read before it.
+RestingPose ReadPose(const yaml::YamlReader& r, const YAML::Node& p, const std::string& context,
+                     const ObjectSpec& spec) {
+  r.CheckKeys(p, {"name", "rpy_deg", "can_topple", "probability", "drops", "usable", "reason"}, context + " pose");
+  RestingPose pose;
+  pose.name = r.Scalar<std::string>(r.Required(p, "name", context + " pose"), context, "pose name");
+  if (!base::IsPlainName(pose.name)) r.FailValue(spec.name, "pose name '" + pose.name + "' must match [A-Za-z0-9_-]+");
+  for (const auto& other : spec.poses)
+    if (other.name == pose.name) r.FailValue(spec.name, "duplicate pose '" + pose.name + "'");
+  const std::string pose_context = context + " pose '" + pose.name + "'";
+  pose.q_OP = QuaternionFromRpy(kDegToRad * r.Vector3(r.Required(p, "rpy_deg", pose_context), pose_context, "rpy_deg"));
+  pose.can_topple = r.Scalar<bool>(r.Required(p, "can_topple", pose_context), pose_context, "can_topple");
+  if (p["probability"]) {
+    pose.probability = r.Number(p["probability"], pose_context, "probability");
+    if (!(pose.probability >= 0 && pose.probability <= 1)) r.Fail(p["probability"], pose_context + ": probability must be in [0, 1]");
+  }
+  if (p["drops"]) pose.drops = r.Integer<int>(p["drops"], pose_context, "drops", 0, 1000000000);
+  if (p["usable"]) pose.usable = r.Scalar<bool>(p["usable"], pose_context, "usable");
+  if (p["reason"]) pose.reason = r.Scalar<std::string>(p["reason"], pose_context, "reason");
+  if (!pose.usable && pose.reason.empty()) r.Fail(p, pose_context + ": an unusable pose needs a reason");
+  return pose;
+}
+
+ObjectSpec ReadObject(const yaml::YamlReader& r, const YAML::Node& n, const fs::path& base, std::size_t index) {
+  const std::string where = "object #" + std::to_string(index + 1);
+  if (!n.IsMap()) r.Fail(n, where + " must be a mapping");
+  ObjectSpec spec;
+  spec.name = r.Scalar<std::string>(r.Required(n, "name", where), where, "name");
+  if (!base::IsPlainName(spec.name)) r.Fail(n["name"], where + ": name '" + spec.name + "' must match [A-Za-z0-9_-]+");
+  const std::string context = ObjectContext(spec.name);
+  r.CheckKeys(n,
+              {"name", "visual_mesh", "collision_mesh", "convex_pieces", "mesh_scale", "mass", "friction",
+               "restitution", "rolling_friction", "spinning_friction", "visual_origin", "collision_origin", "poses",
+               "kind", "solid", "procedural"},
+              context);
+  ReadKind(r, n, context, &spec);
+  if (n["procedural"]) return ReadProcedural(r, n, std::move(spec), context);
+  ReadMeshes(r, n, base, &spec);
+  ReadPhysics(r, n, context, &spec);
   if (n["visual_origin"]) spec.X_OV = ReadOrigin(r, n["visual_origin"], context + " visual_origin");
   if (n["collision_origin"]) spec.X_OC = ReadOrigin(r, n["collision_origin"], context + " collision_origin");
-
   if (n["solid"]) spec.solid = ReadSolid(r, n["solid"], context + " solid");
 
   const YAML::Node poses = r.Required(n, "poses", context);
   if (!poses.IsSequence() || poses.size() == 0) r.FailValue(spec.name, "poses must be a non-empty list");
-  for (const auto& p : poses) {
-    r.CheckKeys(p, {"name", "rpy_deg", "can_topple", "probability", "drops", "usable", "reason"}, context + " pose");
-    RestingPose pose;
-    pose.name = r.Scalar<std::string>(r.Required(p, "name", context + " pose"), context, "pose name");
-    if (!base::IsPlainName(pose.name)) r.FailValue(spec.name, "pose name '" + pose.name + "' must match [A-Za-z0-9_-]+");
-    for (const auto& other : spec.poses)
-      if (other.name == pose.name) r.FailValue(spec.name, "duplicate pose '" + pose.name + "'");
-    const std::string pose_context = context + " pose '" + pose.name + "'";
-    pose.q_OP = QuaternionFromRpy(kDegToRad * r.Vector3(r.Required(p, "rpy_deg", pose_context), pose_context, "rpy_deg"));
-    pose.can_topple = r.Scalar<bool>(r.Required(p, "can_topple", pose_context), pose_context, "can_topple");
-    if (p["probability"]) {
-      pose.probability = r.Number(p["probability"], pose_context, "probability");
-      if (!(pose.probability >= 0 && pose.probability <= 1)) r.Fail(p["probability"], pose_context + ": probability must be in [0, 1]");
-    }
-    if (p["drops"]) pose.drops = r.Integer<int>(p["drops"], pose_context, "drops", 0, 1000000000);
-    if (p["usable"]) pose.usable = r.Scalar<bool>(p["usable"], pose_context, "usable");
-    if (p["reason"]) pose.reason = r.Scalar<std::string>(p["reason"], pose_context, "reason");
-    if (!pose.usable && pose.reason.empty()) r.Fail(p, pose_context + ": an unusable pose needs a reason");
-    spec.poses.push_back(pose);
-  }
+  for (const auto& p : poses) spec.poses.push_back(ReadPose(r, p, context, spec));
   return spec;
 }
 
