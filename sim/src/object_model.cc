@@ -93,14 +93,11 @@ ObjectModel BuildObjectModel(const ObjectSpec& spec, double scale, double mass, 
   return BuildObjectModel(spec, LoadObjectMeshes(spec), scale, mass, options);
 }
 
-ObjectModel BuildObjectModel(const ObjectSpec& spec, const ObjectMeshes& meshes, double scale, double mass,
-                             const ObjectModelOptions& options) {
-  options.Validate();
-  const std::string what = "object '" + spec.name + "'";
-  if (!(scale > 0 && std::isfinite(scale))) throw std::invalid_argument(what + ": scale must be > 0, got " + base::FormatG9(scale));
-  if (!(mass > 0 && std::isfinite(mass))) throw std::invalid_argument(what + ": mass must be > 0, got " + base::FormatG9(mass));
-  if (spec.poses.empty()) throw std::invalid_argument(what + ": no resting pose");
+namespace {
 
+// The convex hulls of the collision mesh in O (scaled): one per part for
+// convex_pieces, else one around all of it.
+std::vector<TriangleMesh> CollisionHulls(const ObjectSpec& spec, const ObjectMeshes& meshes, double scale) {
   const std::vector<TriangleMesh>& parts = meshes.collision_parts;
   std::vector<std::vector<Eigen::Vector3d>> piece_points;
   if (spec.convex_pieces) {
@@ -110,7 +107,64 @@ ObjectModel BuildObjectModel(const ObjectSpec& spec, const ObjectMeshes& meshes,
   }
   std::vector<TriangleMesh> hulls;
   for (const auto& points : piece_points) hulls.push_back(ComputeConvexHull(points));
+  return hulls;
+}
 
+MassProperties ScaledMassProperties(const ObjectSpec& spec, const std::vector<TriangleMesh>& hulls, double scale,
+                                    double mass) {
+  if (!spec.solid) return ComputeMassProperties(hulls, mass, spec.collision_mesh);
+  // The importer measured the true solid (the closed visual mesh, or the
+  // union of overlapping pieces): summing overlapping hulls would count
+  // the overlaps twice.
+  MassProperties m;
+  m.volume = spec.solid->volume * scale * scale * scale;
+  m.center_of_mass = scale * spec.solid->center_of_mass;
+  m.inertia = mass * scale * scale * spec.solid->inertia_per_kg;
+  return m;
+}
+
+// The hulls about the centre of mass, each with its core shrunk by the margin.
+std::vector<ConvexPiece> PiecesAbout(const std::vector<TriangleMesh>& hulls, const Eigen::Vector3d& com,
+                                     double collision_margin) {
+  std::vector<ConvexPiece> pieces;
+  for (const auto& hull : hulls) {
+    ConvexPiece piece;
+    for (const auto& v : hull.vertices) piece.hull_O.push_back(v - com);
+    const ShrunkHull core = ShrinkConvexHull(piece.hull_O, collision_margin);
+    piece.core_O = core.vertices;
+    piece.margin = core.shrink;
+    pieces.push_back(std::move(piece));
+  }
+  return pieces;
+}
+
+// The pose's bounding box of the pieces' hulls, rotated into the pose.
+PoseGeometry PoseBox(const RestingPose& pose, const std::vector<ConvexPiece>& pieces) {
+  PoseGeometry g;
+  g.pose = pose;
+  g.box_min = Eigen::Vector3d::Constant(INFINITY);
+  g.box_max = Eigen::Vector3d::Constant(-INFINITY);
+  for (const auto& piece : pieces) {
+    for (const auto& v : piece.hull_O) {
+      const Eigen::Vector3d p = pose.q_OP * v;
+      g.box_min = g.box_min.cwiseMin(p);
+      g.box_max = g.box_max.cwiseMax(p);
+    }
+  }
+  return g;
+}
+
+}  // namespace
+
+ObjectModel BuildObjectModel(const ObjectSpec& spec, const ObjectMeshes& meshes, double scale, double mass,
+                             const ObjectModelOptions& options) {
+  options.Validate();
+  const std::string what = "object '" + spec.name + "'";
+  if (!(scale > 0 && std::isfinite(scale))) throw std::invalid_argument(what + ": scale must be > 0, got " + base::FormatG9(scale));
+  if (!(mass > 0 && std::isfinite(mass))) throw std::invalid_argument(what + ": mass must be > 0, got " + base::FormatG9(mass));
+  if (spec.poses.empty()) throw std::invalid_argument(what + ": no resting pose");
+
+  const std::vector<TriangleMesh> hulls = CollisionHulls(spec, meshes, scale);
   ObjectModel model;
   model.name = spec.name;
   model.scale = scale;
@@ -119,45 +173,13 @@ ObjectModel BuildObjectModel(const ObjectSpec& spec, const ObjectMeshes& meshes,
   model.restitution = spec.restitution;
   model.rolling_friction = spec.rolling_friction;
   model.spinning_friction = spec.spinning_friction;
-  if (spec.solid) {
-    // The importer measured the true solid (the closed visual mesh, or the
-    // union of overlapping pieces): summing overlapping hulls would count
-    // the overlaps twice.
-    model.mass_properties.volume = spec.solid->volume * scale * scale * scale;
-    model.mass_properties.center_of_mass = scale * spec.solid->center_of_mass;
-    model.mass_properties.inertia = mass * scale * scale * spec.solid->inertia_per_kg;
-  } else {
-    model.mass_properties = ComputeMassProperties(hulls, mass, spec.collision_mesh);
-  }
+  model.mass_properties = ScaledMassProperties(spec, hulls, scale, mass);
   PrincipalAxes(model.mass_properties.inertia, &model.R_OB, &model.principal_inertia);
   const Eigen::Vector3d com = model.mass_properties.center_of_mass;
-
-  for (const auto& hull : hulls) {
-    ConvexPiece piece;
-    for (const auto& v : hull.vertices) piece.hull_O.push_back(v - com);
-    const ShrunkHull core = ShrinkConvexHull(piece.hull_O, options.collision_margin);
-    piece.core_O = core.vertices;
-    piece.margin = core.shrink;
-    model.pieces.push_back(std::move(piece));
-  }
-
+  model.pieces = PiecesAbout(hulls, com, options.collision_margin);
   model.visual = meshes.visual;
   for (auto& v : model.visual.vertices) v = scale * (spec.X_OV * v) - com;
-
-  for (const auto& pose : spec.poses) {
-    PoseGeometry g;
-    g.pose = pose;
-    g.box_min = Eigen::Vector3d::Constant(INFINITY);
-    g.box_max = Eigen::Vector3d::Constant(-INFINITY);
-    for (const auto& piece : model.pieces) {
-      for (const auto& v : piece.hull_O) {
-        const Eigen::Vector3d p = pose.q_OP * v;
-        g.box_min = g.box_min.cwiseMin(p);
-        g.box_max = g.box_max.cwiseMax(p);
-      }
-    }
-    model.poses.push_back(g);
-  }
+  for (const auto& pose : spec.poses) model.poses.push_back(PoseBox(pose, model.pieces));
   return model;
 }
 
