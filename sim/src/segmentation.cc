@@ -152,16 +152,15 @@ void SegmentationOptions::Validate() const {
           "large enough for the workspace (< 2e6 cubes of tolerance / sqrt(3) per axis)", cluster_tolerance);
 }
 
-TableClusters SegmentClusters(const pcl::PointCloud<pcl::PointXYZ>& cloud_W, const SegmentationOptions& options) {
-  options.Validate();
-  TableClusters result;
+namespace {
 
-  // 1. Crop to the workspace.
+// Step 1: the indices of the points inside the workspace box, ascending. In
+// blocks: a pass the compiler vectorises, then the compaction. A NaN or
+// infinite coordinate fails its comparison with the finite bounds, so the
+// box test alone excludes them.
+std::vector<int> CropToWorkspace(const pcl::PointCloud<pcl::PointXYZ>& cloud_W, const SegmentationOptions& options) {
   const Eigen::Array3f lo = options.workspace_min_W.cast<float>().array();
   const Eigen::Array3f hi = options.workspace_max_W.cast<float>().array();
-  // In blocks: a pass the compiler vectorises, then the compaction. A NaN
-  // or infinite coordinate fails its comparison with the finite bounds, so
-  // the box test alone excludes them.
   std::vector<int> workspace(cloud_W.size());
   std::size_t inside = 0;
   constexpr std::size_t kBlock = 256;
@@ -182,12 +181,10 @@ TableClusters SegmentClusters(const pcl::PointCloud<pcl::PointXYZ>& cloud_W, con
     }
   }
   workspace.resize(inside);
-  if (workspace.size() < 3) {
-    result.reason = InvalidReason::kEmptyWorkspace;
-    return result;
-  }
+  return workspace;
+}
 
-  // 2. The table plane, near-horizontal.
+PlaneFitOptions TablePlaneFit(const SegmentationOptions& options) {
   PlaneFitOptions fit;
   fit.distance_threshold = options.plane_distance_threshold;
   fit.max_iterations = options.plane_max_iterations;
@@ -195,7 +192,47 @@ TableClusters SegmentClusters(const pcl::PointCloud<pcl::PointXYZ>& cloud_W, con
   fit.axis = Eigen::Vector3d::UnitZ();
   fit.max_tilt_deg = options.plane_max_tilt_deg;
   fit.max_refit_points = options.plane_refit_max_points;
-  const std::optional<PlaneFit> plane = FitPlane(cloud_W, workspace, fit);
+  return fit;
+}
+
+// Step 4: Euclidean clusters of `above`, then the size filter and the
+// flat-patch filter. `above` is ascending, so each cluster is too and the
+// clusters come by smallest index.
+std::vector<std::vector<int>> ObjectSizedClusters(const pcl::PointCloud<pcl::PointXYZ>& cloud_W,
+                                                  const std::vector<int>& above, const TableSurface& table,
+                                                  const SegmentationOptions& options) {
+  EuclideanClusterOptions clustering;
+  clustering.tolerance = options.cluster_tolerance;
+  auto tall_enough = [&](const std::vector<int>& c) {
+    return std::any_of(c.begin(), c.end(), [&](int i) {
+      return table.Height(cloud_W[static_cast<std::size_t>(i)].getVector3fMap().cast<double>()) >=
+             options.min_cluster_height;
+    });
+  };
+  std::vector<std::vector<int>> kept;
+  for (std::vector<int>& c : EuclideanClusters(cloud_W, above, clustering)) {
+    const auto size = static_cast<long>(c.size());
+    if (size >= options.min_cluster_points && size <= options.max_cluster_points && tall_enough(c))
+      kept.push_back(std::move(c));
+  }
+  return kept;
+}
+
+}  // namespace
+
+TableClusters SegmentClusters(const pcl::PointCloud<pcl::PointXYZ>& cloud_W, const SegmentationOptions& options) {
+  options.Validate();
+  TableClusters result;
+
+  // 1. Crop to the workspace.
+  const std::vector<int> workspace = CropToWorkspace(cloud_W, options);
+  if (workspace.size() < 3) {
+    result.reason = InvalidReason::kEmptyWorkspace;
+    return result;
+  }
+
+  // 2. The table plane, near-horizontal.
+  const std::optional<PlaneFit> plane = FitPlane(cloud_W, workspace, TablePlaneFit(options));
   if (!plane || plane->inlier_fraction < options.min_table_fraction) {
     result.reason = InvalidReason::kNoTablePlane;
     return result;
@@ -212,22 +249,8 @@ TableClusters SegmentClusters(const pcl::PointCloud<pcl::PointXYZ>& cloud_W, con
   const TableSurface& table = result.table_surface;
   const std::vector<int> above = PointsAboveSurface(table, n, cloud_W, workspace, options.object_min_height);
 
-  // 4. Euclidean clusters of the points, then the size filter and the
-  // flat-patch filter. `above` is ascending, so each cluster is too and the
-  // clusters come by smallest index.
-  EuclideanClusterOptions clustering;
-  clustering.tolerance = options.cluster_tolerance;
-  auto tall_enough = [&](const std::vector<int>& c) {
-    return std::any_of(c.begin(), c.end(), [&](int i) {
-      return table.Height(cloud_W[static_cast<std::size_t>(i)].getVector3fMap().cast<double>()) >=
-             options.min_cluster_height;
-    });
-  };
-  for (std::vector<int>& c : EuclideanClusters(cloud_W, above, clustering)) {
-    const auto size = static_cast<long>(c.size());
-    if (size >= options.min_cluster_points && size <= options.max_cluster_points && tall_enough(c))
-      result.clusters.push_back(std::move(c));
-  }
+  // 4. Clusters of object size.
+  result.clusters = ObjectSizedClusters(cloud_W, above, table, options);
   if (result.clusters.empty()) {
     result.reason = InvalidReason::kNoObjectInView;
     return result;
