@@ -157,12 +157,14 @@ void EuclideanClusterOptions::Validate() const {
                   tolerance);
 }
 
-std::vector<std::vector<int>> EuclideanClusters(const pcl::PointCloud<pcl::PointXYZ>& cloud,
-                                                const std::vector<int>& indices, const EuclideanClusterOptions& options) {
-  options.Validate();
-  if (indices.empty()) return {};
-  Eigen::Array3d lo = Eigen::Array3d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Array3d hi = -lo;
+namespace {
+
+// The bounding box of the indexed points, which must be in the cloud and
+// finite.
+void CheckedBounds(const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<int>& indices, Eigen::Array3d* lo,
+                   Eigen::Array3d* hi) {
+  *lo = Eigen::Array3d::Constant(std::numeric_limits<double>::infinity());
+  *hi = -*lo;
   for (int i : indices) {
     if (i < 0 || static_cast<std::size_t>(i) >= cloud.size()) {
       throw std::invalid_argument("euclidean clustering: index " + std::to_string(i) + " is outside the cloud of " +
@@ -172,18 +174,16 @@ std::vector<std::vector<int>> EuclideanClusters(const pcl::PointCloud<pcl::Point
     if (!p.isFinite().all()) {
       throw std::invalid_argument("euclidean clustering: point " + std::to_string(i) + " is not finite");
     }
-    lo = lo.min(p);
-    hi = hi.max(p);
+    *lo = lo->min(p);
+    *hi = hi->max(p);
   }
-  const double side = options.tolerance / std::sqrt(3.0) * (1 - kSlack);
-  const double cubes_per_axis = ((hi - lo) / side).maxCoeff();
-  if (!(cubes_per_axis < static_cast<double>(kMaxCubes))) {
-    throw std::invalid_argument("euclidean clustering: the points span " + base::FormatG9((hi - lo).maxCoeff()) +
-                                " m, more than 2^21 - 8 cubes of tolerance / sqrt(3) = " + base::FormatG9(side) +
-                                " m");
-  }
+}
 
-  // Cube keys, sorted; ties keep the order of `indices`.
+// Each point's cube key and its position in `indices`, sorted by key; ties
+// keep the order of `indices`.
+std::vector<std::pair<std::int64_t, int>> SortedCubeKeys(const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                                                         const std::vector<int>& indices, const Eigen::Array3d& lo,
+                                                         double side) {
   std::vector<std::pair<std::int64_t, int>> keyed(indices.size());
   std::vector<Eigen::Array3i> cube_at(indices.size());
   for (std::size_t n = 0; n < indices.size(); ++n) {
@@ -194,13 +194,26 @@ std::vector<std::vector<int>> EuclideanClusters(const pcl::PointCloud<pcl::Point
     keyed[n] = {(i << (2 * kBits)) | (j << kBits) | k, static_cast<int>(n)};
   }
   SortKeyed(cube_at, &keyed);
+  return keyed;
+}
 
+// The occupied cubes in key order, their points laid out in that order, and
+// each point's cube (by position in `indices`).
+struct CubeLayout {
   Sorted points;
+  std::vector<Cube> cubes;
+  std::vector<int> cube_of;
+};
+
+CubeLayout LayOutCubes(const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<int>& indices,
+                       const std::vector<std::pair<std::int64_t, int>>& keyed) {
+  CubeLayout layout;
+  Sorted& points = layout.points;
+  std::vector<Cube>& cubes = layout.cubes;
   points.x.resize(keyed.size());
   points.y.resize(keyed.size());
   points.z.resize(keyed.size());
-  std::vector<Cube> cubes;
-  std::vector<int> cube_of(indices.size());  // by position in `indices`
+  layout.cube_of.resize(indices.size());
   for (std::size_t s = 0; s < keyed.size(); ++s) {
     const pcl::PointXYZ& p = cloud[static_cast<std::size_t>(indices[static_cast<std::size_t>(keyed[s].second)])];
     points.x[s] = p.x;
@@ -216,13 +229,15 @@ std::vector<std::vector<int>> EuclideanClusters(const pcl::PointCloud<pcl::Point
       c.lo[a] = std::min(c.lo[a], q[a]);
       c.hi[a] = std::max(c.hi[a], q[a]);
     }
-    cube_of[static_cast<std::size_t>(keyed[s].second)] = static_cast<int>(cubes.size()) - 1;
+    layout.cube_of[static_cast<std::size_t>(keyed[s].second)] = static_cast<int>(cubes.size()) - 1;
   }
+  return layout;
+}
 
-  // The forward half of each cube's 5×5×5 neighbourhood, one sweep per
-  // (di, dj): the cubes (i + di, j + dj, k + dk) for dk in [dk_lo, 2] have
-  // consecutive keys, and their start moves forward with the cube.
-  Linker linker(cubes, points, options.tolerance);
+// The forward half of each cube's 5×5×5 neighbourhood, one sweep per
+// (di, dj): the cubes (i + di, j + dj, k + dk) for dk in [dk_lo, 2] have
+// consecutive keys, and their start moves forward with the cube.
+void LinkNeighbours(const std::vector<Cube>& cubes, Linker* linker) {
   const auto n_cubes = static_cast<int>(cubes.size());
   for (int di = 0; di <= 2; ++di) {
     for (int dj = di == 0 ? 0 : -2; dj <= 2; ++dj) {
@@ -233,16 +248,19 @@ std::vector<std::vector<int>> EuclideanClusters(const pcl::PointCloud<pcl::Point
         const std::int64_t first = cubes[static_cast<std::size_t>(c)].key + shift + dk_lo;
         const std::int64_t last = cubes[static_cast<std::size_t>(c)].key + shift + 2;
         while (q < n_cubes && cubes[static_cast<std::size_t>(q)].key < first) ++q;
-        for (int r = q; r < n_cubes && cubes[static_cast<std::size_t>(r)].key <= last; ++r) linker.TryLink(c, r);
+        for (int r = q; r < n_cubes && cubes[static_cast<std::size_t>(r)].key <= last; ++r) linker->TryLink(c, r);
       }
     }
   }
+}
 
-  // Components in order of first appearance in `indices`.
-  std::vector<int> cluster_of_root(cubes.size(), -1);
+// The components as lists of indices, in order of first appearance in
+// `indices`.
+std::vector<std::vector<int>> Components(const std::vector<int>& indices, const CubeLayout& layout, Linker* linker) {
+  std::vector<int> cluster_of_root(layout.cubes.size(), -1);
   std::vector<std::vector<int>> clusters;
   for (std::size_t n = 0; n < indices.size(); ++n) {
-    const int root = linker.Root(cube_of[n]);
+    const int root = linker->Root(layout.cube_of[n]);
     int& id = cluster_of_root[static_cast<std::size_t>(root)];
     if (id < 0) {
       id = static_cast<int>(clusters.size());
@@ -251,6 +269,27 @@ std::vector<std::vector<int>> EuclideanClusters(const pcl::PointCloud<pcl::Point
     clusters[static_cast<std::size_t>(id)].push_back(indices[n]);
   }
   return clusters;
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> EuclideanClusters(const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                                                const std::vector<int>& indices, const EuclideanClusterOptions& options) {
+  options.Validate();
+  if (indices.empty()) return {};
+  Eigen::Array3d lo, hi;
+  CheckedBounds(cloud, indices, &lo, &hi);
+  const double side = options.tolerance / std::sqrt(3.0) * (1 - kSlack);
+  const double cubes_per_axis = ((hi - lo) / side).maxCoeff();
+  if (!(cubes_per_axis < static_cast<double>(kMaxCubes))) {
+    throw std::invalid_argument("euclidean clustering: the points span " + base::FormatG9((hi - lo).maxCoeff()) +
+                                " m, more than 2^21 - 8 cubes of tolerance / sqrt(3) = " + base::FormatG9(side) +
+                                " m");
+  }
+  const CubeLayout layout = LayOutCubes(cloud, indices, SortedCubeKeys(cloud, indices, lo, side));
+  Linker linker(layout.cubes, layout.points, options.tolerance);
+  LinkNeighbours(layout.cubes, &linker);
+  return Components(indices, layout, &linker);
 }
 
 }  // namespace agpush::sim
