@@ -145,6 +145,79 @@ PatchBounds GrownPatchBounds(const TableSurface& s) {
 
 }  // namespace
 
+namespace {
+
+// PointsAboveSurface's fast test, in float: it settles a point only when the
+// margin covers float's rounding: |h_float - h| <= 6 · 2^-24 · (|x| + |y| +
+// |z| + |d|) for a unit normal, and the margin takes 1e-6 times that sum, ~3
+// times more. The cell it finds is within one of Offset's for any point
+// within 10^4 m, and the grown bounds allow for that.
+struct FastTest {
+  float n0, n1, n2, n3, abs_d;
+  float fixed_margin;  // the thresholds' own rounding to float
+  Eigen::Vector3f e1, e2;
+  float s0, t0, inverse_cell, max_c0, max_r0;
+  float floor_f, ceiling_f, min_height_f;
+  int cols;
+};
+
+// The fast test's constants; the band's floor and ceiling as the exact test
+// computes them.
+FastTest MakeFastTest(const TableSurface& surface, const Eigen::Vector4d& plane_W, double min_height) {
+  const double surely_below = min_height + surface.min_offset;
+  const double surely_above = min_height + surface.max_offset;
+  FastTest f;
+  f.n0 = static_cast<float>(plane_W[0]), f.n1 = static_cast<float>(plane_W[1]);
+  f.n2 = static_cast<float>(plane_W[2]), f.n3 = static_cast<float>(plane_W[3]);
+  f.abs_d = std::abs(f.n3);
+  f.fixed_margin =
+      static_cast<float>(1e-9 + 1e-7 * (std::abs(surely_below) + std::abs(surely_above) + std::abs(min_height)));
+  f.e1 = surface.e1_W.cast<float>();
+  f.e2 = surface.e2_W.cast<float>();
+  f.s0 = static_cast<float>(surface.first_centre[0]), f.t0 = static_cast<float>(surface.first_centre[1]);
+  f.inverse_cell = static_cast<float>(1 / surface.cell_size);
+  f.max_c0 = static_cast<float>(std::max(surface.cols - 2, 0));
+  f.max_r0 = static_cast<float>(std::max(surface.rows - 2, 0));
+  f.floor_f = static_cast<float>(surely_below), f.ceiling_f = static_cast<float>(surely_above);
+  f.min_height_f = static_cast<float>(min_height);
+  f.cols = surface.cols;
+  return f;
+}
+
+// One block of points, small enough for L1. Members of one struct, so that
+// the compiler knows the arrays do not overlap and vectorises the passes.
+constexpr int kBlock = 256;
+struct Block {
+  alignas(16) float x[kBlock], y[kBlock], z[kBlock], h[kBlock], margin[kBlock];
+  alignas(16) int cell[kBlock];
+  alignas(16) std::uint8_t verdict[kBlock];  // 0 below, 1 above, 2 doubtful
+};
+
+// The fast test's verdicts on the block's first m points: a pass the compiler
+// vectorises (height, margin, cell), then a branch-free verdict (under Kinect
+// noise table points fall on either side at random). `f` by value: a local
+// copy that no store to the block can alias, so its fields stay in registers.
+inline void JudgeBlock(const FastTest f, const PatchBounds& bounds, int m, Block& b) {
+  for (int k = 0; k < m; ++k) {
+    b.h[k] = f.n0 * b.x[k] + f.n1 * b.y[k] + f.n2 * b.z[k] + f.n3;
+    b.margin[k] = 1e-6f * (std::abs(b.x[k]) + std::abs(b.y[k]) + std::abs(b.z[k]) + f.abs_d) + f.fixed_margin;
+    const float s = std::min(std::max((f.e1.x() * b.x[k] + f.e1.y() * b.y[k] + f.e1.z() * b.z[k] - f.s0) * f.inverse_cell, 0.0f), f.max_c0);
+    const float t = std::min(std::max((f.e2.x() * b.x[k] + f.e2.y() * b.y[k] + f.e2.z() * b.z[k] - f.t0) * f.inverse_cell, 0.0f), f.max_r0);
+    b.cell[k] = static_cast<int>(t) * f.cols + static_cast<int>(s);
+  }
+  for (int k = 0; k < m; ++k) {
+    const float room = b.h[k] - f.min_height_f;  // above iff the offset under the point <= room
+    const float lo = bounds.lo[static_cast<std::size_t>(b.cell[k])], hi = bounds.hi[static_cast<std::size_t>(b.cell[k])];
+    const int clears_band = static_cast<int>(b.h[k] >= f.ceiling_f + b.margin[k]);
+    const int clears_patch = static_cast<int>(b.h[k] >= f.floor_f + b.margin[k]) & static_cast<int>(room >= hi + b.margin[k]);
+    const int in = clears_band | clears_patch;
+    const int out = static_cast<int>(b.h[k] < f.floor_f - b.margin[k]) | static_cast<int>(room < lo - b.margin[k]);
+    b.verdict[k] = static_cast<std::uint8_t>(in | (((in | out) ^ 1) << 1));
+  }
+}
+
+}  // namespace
+
 std::vector<int> PointsAboveSurface(const TableSurface& surface, const Eigen::Vector4d& plane_W,
                                     const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<int>& indices,
                                     double min_height) {
@@ -163,34 +236,11 @@ std::vector<int> PointsAboveSurface(const TableSurface& surface, const Eigen::Ve
     if (h < surely_below) return false;
     return h >= surely_above || h - surface.Offset(p.getVector3fMap().cast<double>()) >= min_height;
   };
-
-  // The fast test, in float, settles a point only when the margin covers
-  // float's rounding: |h_float - h| <= 6 · 2^-24 · (|x| + |y| + |z| + |d|)
-  // for a unit normal, and the margin takes 1e-6 times that sum, ~3 times
-  // more. The cell it finds is within one of Offset's for any point within
-  // 10^4 m, and the grown bounds allow for that.
+  const FastTest fast = MakeFastTest(surface, plane_W, min_height);
   const PatchBounds bounds = GrownPatchBounds(surface);
-  const float n0 = static_cast<float>(plane_W[0]), n1 = static_cast<float>(plane_W[1]),
-              n2 = static_cast<float>(plane_W[2]), n3 = static_cast<float>(plane_W[3]);
-  const float abs_d = std::abs(n3);
-  // And the thresholds' own rounding to float.
-  const auto fixed_margin =
-      static_cast<float>(1e-9 + 1e-7 * (std::abs(surely_below) + std::abs(surely_above) + std::abs(min_height)));
-  const Eigen::Vector3f e1 = surface.e1_W.cast<float>(), e2 = surface.e2_W.cast<float>();
-  const auto s0 = static_cast<float>(surface.first_centre[0]), t0 = static_cast<float>(surface.first_centre[1]);
-  const auto inverse_cell = static_cast<float>(1 / surface.cell_size);
-  const auto max_c0 = static_cast<float>(std::max(surface.cols - 2, 0));
-  const auto max_r0 = static_cast<float>(std::max(surface.rows - 2, 0));
-  const auto floor_f = static_cast<float>(surely_below), ceiling_f = static_cast<float>(surely_above);
-  const auto min_height_f = static_cast<float>(min_height);
 
-  // Blocks small enough for L1: a gather, a pass the compiler vectorises
-  // (height, margin, cell), a branch-free verdict (under Kinect noise table
-  // points fall on either side at random), then the rare doubtful points.
-  constexpr int kBlock = 256;
-  alignas(16) float x[kBlock], y[kBlock], z[kBlock], h[kBlock], margin[kBlock];
-  alignas(16) int cell[kBlock];
-  alignas(16) std::uint8_t verdict[kBlock];  // 0 below, 1 above, 2 doubtful
+  // By blocks: a gather, the fast verdicts, then the rare doubtful points.
+  Block b;
   std::vector<int> above;
   above.reserve(indices.size() / 16);
   for (std::size_t start = 0; start < indices.size(); start += kBlock) {
@@ -198,56 +248,49 @@ std::vector<int> PointsAboveSurface(const TableSurface& surface, const Eigen::Ve
     const int* block = indices.data() + start;
     for (int k = 0; k < m; ++k) {
       const pcl::PointXYZ& p = cloud[static_cast<std::size_t>(block[k])];
-      x[k] = p.x;
-      y[k] = p.y;
-      z[k] = p.z;
+      b.x[k] = p.x;
+      b.y[k] = p.y;
+      b.z[k] = p.z;
     }
+    JudgeBlock(fast, bounds, m, b);
     for (int k = 0; k < m; ++k) {
-      h[k] = n0 * x[k] + n1 * y[k] + n2 * z[k] + n3;
-      margin[k] = 1e-6f * (std::abs(x[k]) + std::abs(y[k]) + std::abs(z[k]) + abs_d) + fixed_margin;
-      const float s = std::min(std::max((e1.x() * x[k] + e1.y() * y[k] + e1.z() * z[k] - s0) * inverse_cell, 0.0f), max_c0);
-      const float t = std::min(std::max((e2.x() * x[k] + e2.y() * y[k] + e2.z() * z[k] - t0) * inverse_cell, 0.0f), max_r0);
-      cell[k] = static_cast<int>(t) * surface.cols + static_cast<int>(s);
-    }
-    for (int k = 0; k < m; ++k) {
-      const float room = h[k] - min_height_f;  // above iff the offset under the point <= room
-      const float lo = bounds.lo[static_cast<std::size_t>(cell[k])], hi = bounds.hi[static_cast<std::size_t>(cell[k])];
-      const int clears_band = static_cast<int>(h[k] >= ceiling_f + margin[k]);
-      const int clears_patch = static_cast<int>(h[k] >= floor_f + margin[k]) & static_cast<int>(room >= hi + margin[k]);
-      const int in = clears_band | clears_patch;
-      const int out = static_cast<int>(h[k] < floor_f - margin[k]) | static_cast<int>(room < lo - margin[k]);
-      verdict[k] = static_cast<std::uint8_t>(in | (((in | out) ^ 1) << 1));
-    }
-    for (int k = 0; k < m; ++k) {
-      if (verdict[k] == 1 || (verdict[k] == 2 && exact(block[k]))) above.push_back(block[k]);
+      if (b.verdict[k] == 1 || (b.verdict[k] == 2 && exact(block[k]))) above.push_back(block[k]);
     }
   }
   return above;
 }
 
-TableSurface FitTableSurface(const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<int>& indices,
-                             const Eigen::Vector4d& plane_W, const TableSurfaceOptions& options) {
-  options.Validate();
-  TableSurface surface;
+namespace {
+
+// In-plane axes: x_W and y_W projected onto the plane, as near to them as the
+// tilt allows, so that the grid's rows run across the view. Sets plane_W
+// (normalised), e1_W and e2_W.
+void SetPlaneAxes(const Eigen::Vector4d& plane_W, TableSurface* surface) {
   const Eigen::Vector3d n = plane_W.head<3>().normalized();
-  surface.plane_W << n, plane_W[3] / plane_W.head<3>().norm();
-  // In-plane axes: x_W and y_W projected onto the plane, as near to them as
-  // the tilt allows, so that the grid's rows run across the view.
+  surface->plane_W << n, plane_W[3] / plane_W.head<3>().norm();
   const Eigen::Vector3d x_W = Eigen::Vector3d::UnitX();
   Eigen::Vector3d e1 = x_W - x_W.dot(n) * n;
   if (e1.norm() < 1e-6) e1 = Eigen::Vector3d::UnitY() - n.y() * n;
   e1.normalize();
-  surface.e1_W = e1;
-  surface.e2_W = n.cross(e1);
+  surface->e1_W = e1;
+  surface->e2_W = n.cross(e1);
+}
 
-  // The candidates of an even subsample, in plane coordinates.
+// The points of an even subsample within the band, in plane coordinates,
+// and their bounds in (s, t).
+struct Candidates {
+  std::vector<Candidate> points;
+  Eigen::Array2d lo = Eigen::Array2d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+};
+
+Candidates BandCandidates(const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<int>& indices,
+                          const TableSurface& surface, const TableSurfaceOptions& options) {
   const std::size_t stride =
       std::max<std::size_t>(1, (indices.size() + static_cast<std::size_t>(options.max_fit_points) - 1) /
                                    static_cast<std::size_t>(options.max_fit_points));
-  std::vector<Candidate> candidates;
-  candidates.reserve(indices.size() / stride + 1);
-  Eigen::Array2d lo = Eigen::Array2d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  const Eigen::Vector3f nf = surface.plane_W.head<3>().cast<float>(), e1f = e1.cast<float>(),
+  Candidates out;
+  out.points.reserve(indices.size() / stride + 1);
+  const Eigen::Vector3f nf = surface.plane_W.head<3>().cast<float>(), e1f = surface.e1_W.cast<float>(),
                         e2f = surface.e2_W.cast<float>();
   const auto df = static_cast<float>(surface.plane_W[3]), band = static_cast<float>(options.band);
   for (std::size_t k = 0; k < indices.size(); k += stride) {
@@ -260,13 +303,16 @@ TableSurface FitTableSurface(const pcl::PointCloud<pcl::PointXYZ>& cloud, const 
     const float h = nf.dot(p) + df;
     if (!(std::abs(h) <= band)) continue;
     const Candidate c{e1f.dot(p), e2f.dot(p), h};
-    candidates.push_back(c);
-    lo = lo.min(Eigen::Array2d(c.s, c.t));
-    hi = hi.max(Eigen::Array2d(c.s, c.t));
+    out.points.push_back(c);
+    out.lo = out.lo.min(Eigen::Array2d(c.s, c.t));
+    out.hi = out.hi.max(Eigen::Array2d(c.s, c.t));
   }
-  if (candidates.empty()) return surface;
+  return out;
+}
 
-  const double cell = options.cell_size;
+// Sizes the grid of cells to cover the candidates' bounds.
+void SetGrid(const Candidates& candidates, double cell, TableSurface* surface) {
+  const Eigen::Array2d &lo = candidates.lo, &hi = candidates.hi;
   const long cols = static_cast<long>(std::floor((hi[0] - lo[0]) / cell)) + 1;
   const long rows = static_cast<long>(std::floor((hi[1] - lo[1]) / cell)) + 1;
   if (cols * rows > kMaxCells) {
@@ -274,39 +320,60 @@ TableSurface FitTableSurface(const pcl::PointCloud<pcl::PointXYZ>& cloud, const 
                                 std::to_string(rows) + " cells of " + base::FormatG9(cell) +
                                 " m, more than 4e6; use larger cells");
   }
-  surface.cell_size = cell;
-  surface.cols = static_cast<int>(cols);
-  surface.rows = static_cast<int>(rows);
-  surface.first_centre = lo.matrix() + Eigen::Vector2d::Constant(cell / 2);
+  surface->cell_size = cell;
+  surface->cols = static_cast<int>(cols);
+  surface->rows = static_cast<int>(rows);
+  surface->first_centre = lo.matrix() + Eigen::Vector2d::Constant(cell / 2);
+}
 
-  // Histograms of height per cell.
+// Each cell's level from the histogram of its candidates' heights; `known`
+// marks the cells that have one.
+void MeasureCells(const Candidates& candidates, const TableSurface& surface, const TableSurfaceOptions& options,
+                  std::vector<float>* level, std::vector<char>* known) {
+  const long cols = surface.cols, rows = surface.rows;
+  const double cell = surface.cell_size;
   const auto n_cells = static_cast<std::size_t>(cols * rows);
   std::vector<int> count(n_cells * kBins, 0);
   std::vector<float> sum(n_cells * kBins, 0.0f);
   const double bin_width = 2 * options.band / kBins;
-  for (const Candidate& c : candidates) {
-    const long col = std::min(cols - 1, static_cast<long>((c.s - lo[0]) / cell));
-    const long row = std::min(rows - 1, static_cast<long>((c.t - lo[1]) / cell));
+  for (const Candidate& c : candidates.points) {
+    const long col = std::min(cols - 1, static_cast<long>((c.s - candidates.lo[0]) / cell));
+    const long row = std::min(rows - 1, static_cast<long>((c.t - candidates.lo[1]) / cell));
     const int bin = std::clamp(static_cast<int>((c.h + options.band) / bin_width), 0, kBins - 1);
     const std::size_t at = static_cast<std::size_t>(row * cols + col) * kBins + static_cast<std::size_t>(bin);
     ++count[at];
     sum[at] += c.h;
   }
-
-  // Each cell's level, then the unmeasured ones from their neighbours.
-  std::vector<float> level(n_cells, 0.0f);
-  std::vector<char> known(n_cells, 0);
+  level->assign(n_cells, 0.0f);
+  known->assign(n_cells, 0);
   for (std::size_t at = 0; at < n_cells; ++at) {
     if (const auto l = CellLevel(&count[at * kBins], &sum[at * kBins], options.band, options.min_cell_points)) {
-      level[at] = *l;
-      known[at] = 1;
+      (*level)[at] = *l;
+      (*known)[at] = 1;
     }
   }
+}
+
+}  // namespace
+
+TableSurface FitTableSurface(const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<int>& indices,
+                             const Eigen::Vector4d& plane_W, const TableSurfaceOptions& options) {
+  options.Validate();
+  TableSurface surface;
+  SetPlaneAxes(plane_W, &surface);
+  const Candidates candidates = BandCandidates(cloud, indices, surface, options);
+  if (candidates.points.empty()) return surface;
+  SetGrid(candidates, options.cell_size, &surface);
+
+  // Each cell's level, then the unmeasured ones from their neighbours.
+  std::vector<float> level;
+  std::vector<char> known;
+  MeasureCells(candidates, surface, options, &level, &known);
   if (std::find(known.begin(), known.end(), 1) == known.end()) {
-    surface.offset.assign(n_cells, 0.0f);
+    surface.offset.assign(level.size(), 0.0f);
     return surface;
   }
-  FillUnmeasured(rows, cols, known, level);
+  FillUnmeasured(surface.rows, surface.cols, known, level);
   surface.offset = std::move(level);
   const auto [mn, mx] = std::minmax_element(surface.offset.begin(), surface.offset.end());
   surface.min_offset = *mn;
