@@ -69,6 +69,54 @@ TriangleMesh MakeTableMesh(const TableRectangle& t) {
   return m;
 }
 
+// Throws unless every triangle of the mesh indexes its vertices; `item`
+// names the render item.
+void CheckTriangles(const TriangleMesh& mesh, std::size_t item) {
+  const auto n = static_cast<int>(mesh.vertices.size());
+  for (const auto& t : mesh.triangles) {
+    for (int i : t) {
+      if (i < 0 || i >= n) {
+        throw std::invalid_argument("depth renderer: render item " + std::to_string(item) + ": vertex index " +
+                                    std::to_string(i) + " out of range (" + std::to_string(n) + " vertices)");
+      }
+    }
+  }
+}
+
+// Appends the mesh's vertices in the camera frame, as floats, and its
+// triangles' indices, which CheckTriangles has checked.
+void AppendMesh(const TriangleMesh& mesh, const Eigen::Isometry3d& X_CM, std::vector<float>* vertices_C,
+                std::vector<unsigned>* indices) {
+  const auto offset = static_cast<unsigned>(vertices_C->size() / 3);
+  for (const auto& p_M : mesh.vertices) {
+    const Eigen::Vector3d p_C = X_CM * p_M;
+    vertices_C->push_back(static_cast<float>(p_C.x()));
+    vertices_C->push_back(static_cast<float>(p_C.y()));
+    vertices_C->push_back(static_cast<float>(p_C.z()));
+  }
+  for (const auto& t : mesh.triangles) {
+    for (int i : t) indices->push_back(offset + static_cast<unsigned>(i));
+  }
+}
+
+// The framebuffer's red channel as a depth image, NaN outside [near, far]
+// (which also covers the cleared value 0, "no surface").
+DepthImage ReadDepth(const CameraIntrinsics& intrinsics) {
+  DepthImage image;
+  image.width = intrinsics.width;
+  image.height = intrinsics.height;
+  image.z.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height));
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, image.width, image.height, GL_RED, GL_FLOAT, image.z.data());
+  const GLenum error = glGetError();
+  if (error != GL_NO_ERROR) throw std::runtime_error("depth renderer: OpenGL error " + std::to_string(error));
+  const float near = static_cast<float>(intrinsics.near), far = static_cast<float>(intrinsics.far);
+  for (float& z : image.z) {
+    if (!(z >= near && z <= far)) z = std::numeric_limits<float>::quiet_NaN();
+  }
+  return image;
+}
+
 }  // namespace
 
 void TableRectangle::Validate() const {
@@ -160,6 +208,28 @@ struct DepthRenderer::Pipeline {
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
     glEnableVertexAttribArray(0);
   }
+  // Draws the triangles through the camera's projection into the bound
+  // framebuffer.
+  void Draw(const CameraIntrinsics& intrinsics, const std::vector<float>& vertices_C,
+            const std::vector<unsigned>& indices) const {
+    // The clip planes only bound the depth test; [near, far] is applied to
+    // the read-back values. 0.05 m keeps the float depth buffer resolution
+    // near 0.02 mm at 4 m.
+    const double clip_near = std::min(0.05, 0.5 * intrinsics.near);
+    const double clip_far = std::max(10.0, 2.0 * intrinsics.far);
+    float clip[16];
+    ClipFromCamera(intrinsics, clip_near, clip_far, clip);
+    glUseProgram(program);
+    glUniformMatrix4fv(clip_from_camera, 1, GL_FALSE, clip);
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices_C.size() * sizeof(float)), vertices_C.data(),
+                 GL_STREAM_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(unsigned)), indices.data(),
+                 GL_STREAM_DRAW);
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indices.size()), GL_UNSIGNED_INT, nullptr);
+  }
+
   ~Pipeline() {
     glDeleteBuffers(1, &ebo);
     glDeleteBuffers(1, &vbo);
@@ -187,6 +257,17 @@ struct DepthRenderer::Target {
   }
   Target(const Target&) = delete;
   Target& operator=(const Target&) = delete;
+
+  // Binds the target, grown to hold a width × height image if it is smaller,
+  // and clears that much of it.
+  void Begin(int w, int h) {
+    if (w > width || h > height) Resize(std::max(w, width), std::max(h, height));
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glViewport(0, 0, w, h);
+    glClearColor(0, 0, 0, 0);  // z = 0 marks "no surface"
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
 
   void Resize(int w, int h) {
     width = w;
@@ -246,74 +327,17 @@ DepthImage DepthRenderer::Render(const std::vector<RenderItem>& items, const Eig
   const Eigen::Isometry3d X_CW = X_WC.inverse();
   vertices_C_.clear();
   indices_.clear();
-  auto append = [&](const TriangleMesh& mesh, const Eigen::Isometry3d& X_WM, std::size_t item) {
-    const Eigen::Isometry3d X_CM = X_CW * X_WM;
-    const auto offset = static_cast<unsigned>(vertices_C_.size() / 3);
-    const auto n = static_cast<int>(mesh.vertices.size());
-    for (const auto& p_M : mesh.vertices) {
-      const Eigen::Vector3d p_C = X_CM * p_M;
-      vertices_C_.push_back(static_cast<float>(p_C.x()));
-      vertices_C_.push_back(static_cast<float>(p_C.y()));
-      vertices_C_.push_back(static_cast<float>(p_C.z()));
-    }
-    for (const auto& t : mesh.triangles) {
-      for (int i : t) {
-        if (i < 0 || i >= n) {
-          throw std::invalid_argument("depth renderer: render item " + std::to_string(item) + ": vertex index " +
-                                      std::to_string(i) + " out of range (" + std::to_string(n) + " vertices)");
-        }
-        indices_.push_back(offset + static_cast<unsigned>(i));
-      }
-    }
-  };
   for (std::size_t i = 0; i < items.size(); ++i) {
     if (!items[i].mesh) throw std::invalid_argument("depth renderer: render item " + std::to_string(i) + " has no mesh");
-    append(*items[i].mesh, items[i].X_WM, i);
+    CheckTriangles(*items[i].mesh, i);
+    AppendMesh(*items[i].mesh, X_CW * items[i].X_WM, &vertices_C_, &indices_);
   }
-  if (options_.draw_table) append(table_, Eigen::Isometry3d::Identity(), items.size());
+  if (options_.draw_table) AppendMesh(table_, X_CW * Eigen::Isometry3d::Identity(), &vertices_C_, &indices_);
 
   const Context::Scope current(*context_);
-  if (intrinsics.width > target_->width || intrinsics.height > target_->height) {
-    target_->Resize(std::max(intrinsics.width, target_->width), std::max(intrinsics.height, target_->height));
-  }
-  glBindFramebuffer(GL_FRAMEBUFFER, target_->fbo);
-  glViewport(0, 0, intrinsics.width, intrinsics.height);
-  glClearColor(0, 0, 0, 0);  // z = 0 marks "no surface"
-  glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-
-  if (!indices_.empty()) {
-    // The clip planes only bound the depth test; [near, far] is applied to
-    // the read-back values. 0.05 m keeps the float depth buffer resolution
-    // near 0.02 mm at 4 m.
-    const double clip_near = std::min(0.05, 0.5 * intrinsics.near);
-    const double clip_far = std::max(10.0, 2.0 * intrinsics.far);
-    float clip_from_camera[16];
-    ClipFromCamera(intrinsics, clip_near, clip_far, clip_from_camera);
-    glUseProgram(pipeline_->program);
-    glUniformMatrix4fv(pipeline_->clip_from_camera, 1, GL_FALSE, clip_from_camera);
-    glBindVertexArray(pipeline_->vao);
-    glBindBuffer(GL_ARRAY_BUFFER, pipeline_->vbo);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices_C_.size() * sizeof(float)), vertices_C_.data(),
-                 GL_STREAM_DRAW);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices_.size() * sizeof(unsigned)), indices_.data(),
-                 GL_STREAM_DRAW);
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indices_.size()), GL_UNSIGNED_INT, nullptr);
-  }
-
-  DepthImage image;
-  image.width = intrinsics.width;
-  image.height = intrinsics.height;
-  image.z.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height));
-  glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glReadPixels(0, 0, image.width, image.height, GL_RED, GL_FLOAT, image.z.data());
-  const GLenum error = glGetError();
-  if (error != GL_NO_ERROR) throw std::runtime_error("depth renderer: OpenGL error " + std::to_string(error));
-  const float near = static_cast<float>(intrinsics.near), far = static_cast<float>(intrinsics.far);
-  for (float& z : image.z) {
-    if (!(z >= near && z <= far)) z = std::numeric_limits<float>::quiet_NaN();
-  }
-  return image;
+  target_->Begin(intrinsics.width, intrinsics.height);
+  if (!indices_.empty()) pipeline_->Draw(intrinsics, vertices_C_, indices_);
+  return ReadDepth(intrinsics);
 }
 
 void ConfigureRasterizerThreads(int threads) {
