@@ -325,6 +325,119 @@ class SmoothRandomField {
   int cached_[4] = {-1, -1, -1, -1};
 };
 
+// Step 2's band: the pixels within edge_window_px of a disparity edge.
+std::vector<std::uint8_t> EdgeBand(const std::vector<float>& disparity, int w, int h, const NoiseOptions& o) {
+  std::vector<std::uint8_t> band(disparity.size(), 0);
+  MarkDisparityEdges(disparity.data(), w, h, static_cast<float>(o.edge_disparity_jump_px), band.data());
+  Dilate(w, h, o.edge_window_px, &band);
+  return band;
+}
+
+// Steps 3 and 4, the spatially correlated disparity errors, one row at a
+// time: the distortion pattern and the matching noise growing with the
+// clean disparity's slope. The knots are drawn at construction, distortion
+// first.
+class CorrelatedErrors {
+ public:
+  CorrelatedErrors(int w, int h, const NoiseOptions& o, Deviates& rand)
+      : w_(w), h_(h), jump_(static_cast<float>(o.edge_disparity_jump_px)) {
+    const double distortion_sigma = o.distortion_sigma_px * o.noise_scale;
+    const double matching_sigma = o.matching_noise_per_slope * o.noise_scale;
+    if (distortion_sigma > 0) distortion_.emplace(w, h, o.distortion_length_px, distortion_sigma, rand);
+    if (matching_sigma > 0) matching_.emplace(w, h, o.matching_noise_length_px, matching_sigma, rand);
+    if (distortion_ || matching_) error_.resize(static_cast<std::size_t>(w));
+    if (matching_) {
+      slope_.resize(static_cast<std::size_t>(w));
+      above_.resize(static_cast<std::size_t>(w));
+      here_.resize(static_cast<std::size_t>(w));
+    }
+  }
+
+  // The errors of row v (w values), or null when there are none. `row` is
+  // the clean disparity of row v, followed in memory by the clean row v + 1;
+  // rows are asked for in increasing order.
+  const float* Row(int v, const float* row) {
+    if (!distortion_ && !matching_) return nullptr;
+    std::fill(error_.begin(), error_.end(), 0.0f);
+    if (distortion_) distortion_->AddRow(v, nullptr, error_.data());
+    if (matching_) {
+      // The slope needs the clean rows v - 1 to v + 1: row v - 1 was
+      // overwritten already, so it is kept from the previous round.
+      std::copy(row, row + w_, here_.begin());
+      DisparitySlopeRow(v > 0 ? above_.data() : nullptr, here_.data(), v + 1 < h_ ? row + w_ : nullptr, w_, jump_,
+                        slope_.data());
+      matching_->AddRow(v, slope_.data(), error_.data());
+      std::swap(above_, here_);
+    }
+    return error_.data();
+  }
+
+ private:
+  int w_, h_;
+  float jump_;
+  std::optional<SmoothRandomField> distortion_, matching_;
+  std::vector<float> error_, slope_, above_, here_;  // one row each
+};
+
+// Steps 2 and 5 and the quantisation, pixel by pixel: dropout in the edge
+// band, the per-pixel noise, the sensor's sub-pixel step, back to z-depth
+// and clipped to [near, far].
+class PixelNoise {
+ public:
+  PixelNoise(const CameraIntrinsics& camera, const NoiseOptions& o, int w)
+      : dropout_(std::min(1.0, o.edge_dropout_probability * o.noise_scale)),
+        sigma_(o.disparity_sigma_px * o.noise_scale),
+        fb_(camera.fx * o.baseline),
+        step_(o.disparity_step_px),
+        inverse_step_(1.0 / step_),
+        near_(static_cast<float>(camera.near)),
+        far_(static_cast<float>(camera.far)),
+        w_(w) {
+    // The depth of every quantisation level a measurable disparity can
+    // reach, so that the pixel loop needs no division.
+    levels_ = static_cast<long long>(std::ceil(fb_ / camera.near * inverse_step_)) + 64;
+    depth_of_level_.resize(static_cast<std::size_t>(levels_));
+    for (long long k = 1; k < levels_; ++k)
+      depth_of_level_[static_cast<std::size_t>(k)] = static_cast<float>(fb_ / (static_cast<double>(k) * step_));
+  }
+
+  double dropout() const { return dropout_; }
+
+  // One row of disparities in place; `band` and `error` may be null (no
+  // dropout band, no correlated errors).
+  void ApplyToRow(float* row, const std::uint8_t* band, const float* error, Deviates& rand) const {
+    // Locals, so that the stores into `row` need not reload them.
+    const double p = dropout_, sigma = sigma_, inverse_step = inverse_step_;
+    const float near = near_, far = far_;
+    for (int u = 0; u < w_; ++u) {
+      float& value = row[u];
+      if (std::isnan(value)) continue;
+      if (band && band[u] && rand.Uniform() < p) {
+        value = kNaN;
+        continue;
+      }
+      double d = value;
+      if (error) d += error[u];
+      if (sigma > 0) d += rand.Normal() * sigma;
+      const long long k = RoundToInt(d * inverse_step);
+      const float z = k > 0 ? LevelDepth(k) : kNaN;
+      value = z >= near && z <= far ? z : kNaN;
+    }
+  }
+
+ private:
+  float LevelDepth(long long k) const {
+    return k < levels_ ? depth_of_level_[static_cast<std::size_t>(k)]
+                       : static_cast<float>(fb_ / (static_cast<double>(k) * step_));
+  }
+
+  double dropout_, sigma_, fb_, step_, inverse_step_;
+  float near_, far_;
+  int w_;
+  long long levels_ = 0;
+  std::vector<float> depth_of_level_;
+};
+
 // Steps 2 to 5 of kinect-v1 on the disparity image: random dropout in a
 // band around disparity edges, then the disparity plus its errors (step 3's
 // distortion pattern, step 4's matching noise growing with the clean
@@ -333,77 +446,17 @@ class SmoothRandomField {
 // that the correlated parts need no image-sized buffers.
 void DropOutAndQuantise(const CameraIntrinsics& camera, const NoiseOptions& o, Deviates& rand, DepthImage* image) {
   const int w = image->width, h = image->height;
-  const double fb = camera.fx * o.baseline;
   std::vector<float>& disparity = image->z;
-
   // Knots first, in a fixed order, so that the pixel draws below come from
   // the same place in the generator's stream whatever the image holds.
-  const double distortion_sigma = o.distortion_sigma_px * o.noise_scale;
-  const double matching_sigma = o.matching_noise_per_slope * o.noise_scale;
-  std::optional<SmoothRandomField> distortion, matching;
-  if (distortion_sigma > 0) distortion.emplace(w, h, o.distortion_length_px, distortion_sigma, rand);
-  if (matching_sigma > 0) matching.emplace(w, h, o.matching_noise_length_px, matching_sigma, rand);
-
-  const double p = std::min(1.0, o.edge_dropout_probability * o.noise_scale);
+  CorrelatedErrors errors(w, h, o, rand);
+  const PixelNoise pixels(camera, o, w);
   std::vector<std::uint8_t> band;
-  const auto jump = static_cast<float>(o.edge_disparity_jump_px);
-  if (p > 0) {
-    band.assign(disparity.size(), 0);
-    MarkDisparityEdges(disparity.data(), w, h, jump, band.data());
-    Dilate(w, h, o.edge_window_px, &band);
-  }
-
-  // The depth of every quantisation level a measurable disparity can reach,
-  // so that the pixel loop needs no division.
-  const double step = o.disparity_step_px, inverse_step = 1.0 / step;
-  const auto levels = static_cast<long long>(std::ceil(fb / camera.near * inverse_step)) + 64;
-  std::vector<float> depth_of_level(static_cast<std::size_t>(levels));
-  for (long long k = 1; k < levels; ++k)
-    depth_of_level[static_cast<std::size_t>(k)] = static_cast<float>(fb / (static_cast<double>(k) * step));
-  auto level_depth = [&](long long k) {
-    return k < levels ? depth_of_level[static_cast<std::size_t>(k)] : static_cast<float>(fb / (static_cast<double>(k) * step));
-  };
-  const float near = static_cast<float>(camera.near), far = static_cast<float>(camera.far);
-
-  const bool correlated = distortion || matching;
-  std::vector<float> error, slope, above, here;  // one row each
-  if (correlated) error.resize(static_cast<std::size_t>(w));
-  if (matching) {
-    slope.resize(static_cast<std::size_t>(w));
-    above.resize(static_cast<std::size_t>(w));
-    here.resize(static_cast<std::size_t>(w));
-  }
-  const double sigma = o.disparity_sigma_px * o.noise_scale;
+  if (pixels.dropout() > 0) band = EdgeBand(disparity, w, h, o);
   for (int v = 0; v < h; ++v) {
     float* row = disparity.data() + Index(0, v, w);
-    if (correlated) {
-      std::fill(error.begin(), error.end(), 0.0f);
-      if (distortion) distortion->AddRow(v, nullptr, error.data());
-      if (matching) {
-        // The slope needs the clean rows v - 1 to v + 1: row v - 1 was
-        // overwritten already, so it is kept from the previous round.
-        std::copy(row, row + w, here.begin());
-        DisparitySlopeRow(v > 0 ? above.data() : nullptr, here.data(), v + 1 < h ? row + w : nullptr, w, jump,
-                          slope.data());
-        matching->AddRow(v, slope.data(), error.data());
-        std::swap(above, here);
-      }
-    }
-    const std::uint8_t* band_row = band.empty() ? nullptr : band.data() + Index(0, v, w);
-    for (int u = 0; u < w; ++u) {
-      float& value = row[u];
-      if (std::isnan(value)) continue;
-      if (band_row && band_row[u] && rand.Uniform() < p) {
-        value = kNaN;
-        continue;
-      }
-      double d = value;
-      if (correlated) d += error[static_cast<std::size_t>(u)];
-      if (sigma > 0) d += rand.Normal() * sigma;
-      const long long k = RoundToInt(d * inverse_step);
-      const float z = k > 0 ? level_depth(k) : kNaN;
-      value = z >= near && z <= far ? z : kNaN;
-    }
+    const float* error = errors.Row(v, row);
+    pixels.ApplyToRow(row, band.empty() ? nullptr : band.data() + Index(0, v, w), error, rand);
   }
 }
 
