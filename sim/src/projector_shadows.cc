@@ -258,17 +258,27 @@ ProjectorShadowFinder::EdgePoint ProjectorShadowFinder::NearSurfaceAtEdge(const 
 // no pixel qualifies and the row is done. (3) The z-buffer over the columns
 // of the pixels that qualify, and their test. (A pixel that only its own
 // neighbours could shadow, at the bottom of a crease sharper than the
-// tolerance, is taken to be lit.)
+// tolerance, is taken to be lit.) Each pass is a loop over the row in a
+// function of its own; the calls cost nothing next to the loops.
 void ProjectorShadowFinder::Row(int v, const float* d, std::uint8_t* shadowed) {
+  std::fill(shadowed, shadowed + width_, std::uint8_t{0});
+  Pixels pixels{0, 0};
+  if (!PixelsToPass(d, &pixels)) return;
+  BuildPieces(v, d, pixels);
+  const Columns columns = MarkCandidates(d, pixels, shadowed);
+  if (columns.last < 0) return;  // nothing to test: all zeros already
+  TestCandidates(d, pixels, columns, shadowed);
+}
+
+// First the common case, cheaply: where, between its first and last valid
+// pixel, a row has no gap and its projector columns rise by more than 0.75 px
+// from pixel to pixel (its disparity rises by less than 0.25 px), no pixel
+// qualifies in Row's pass (2): false. Else only the pixels within the row's
+// disparity range plus 3 px of the pairs that break this need the passes: a
+// shadow reaches that far left of its occluder, and the part of the occluder
+// that casts it that far right.
+bool ProjectorShadowFinder::PixelsToPass(const float* d, Pixels* pixels) const {
   const int w = width_;
-  // First the common case, cheaply: where, between its first and last
-  // valid pixel, a row has no gap and its projector columns rise by more
-  // than 0.75 px from pixel to pixel (its disparity rises by less than
-  // 0.25 px), no pixel qualifies in (2) below. Only the pixels within the
-  // row's disparity range plus 3 px of the pairs that break this need the
-  // passes: a shadow reaches that far left of its occluder, and the part of
-  // the occluder that casts it that far right.
-  std::fill(shadowed, shadowed + w, std::uint8_t{0});
   int u0 = 0, u1 = w - 1;
   while (u0 < w && !Valid(d[u0])) ++u0;
   while (u1 > u0 && !Valid(d[u1])) --u1;
@@ -280,19 +290,24 @@ void ProjectorShadowFinder::Row(int v, const float* d, std::uint8_t* shadowed) {
       last_break = u;
     }
   }
-  if (first_break < 0) return;
+  if (first_break < 0) return false;
   for (int u = u0; u <= u1; ++u)
     if (Valid(d[u])) d_min = std::min(d_min, d[u]), d_max = std::max(d_max, d[u]);
   const int range = static_cast<int>(std::ceil(d_max - d_min)) + 3;
-  const int begin = std::max(u0, first_break - range);
-  const int end = std::min(u1 + 1, last_break + range + 1);  // one past the last pixel to look at
+  pixels->begin = std::max(u0, first_break - range);
+  pixels->end = std::min(u1 + 1, last_break + range + 1);  // one past the last pixel to look at
+  return true;
+}
+
+// Pass (1): pieces_[u] for the pixels to pass.
+void ProjectorShadowFinder::BuildPieces(int v, const float* d, Pixels pixels) {
+  const int w = width_;
   const float offset = static_cast<float>(offset_);
   constexpr float kNone = std::numeric_limits<float>::infinity();
   pieces_.resize(static_cast<std::size_t>(w));
-  reach_.resize(static_cast<std::size_t>(w) + 2);
   const Jump* jump = jumps_.data() + row_start_[static_cast<std::size_t>(v)];
   const Jump* jumps_end = jumps_.data() + row_start_[static_cast<std::size_t>(v) + 1];
-  for (int u = begin; u < end; ++u) {
+  for (int u = pixels.begin; u < pixels.end; ++u) {
     Piece& p = pieces_[static_cast<std::size_t>(u)];
     p.kind = Piece::kNothing;
     if (!Valid(d[u])) {
@@ -326,11 +341,20 @@ void ProjectorShadowFinder::Row(int v, const float* d, std::uint8_t* shadowed) {
     p.edge_q = e.q + offset, p.edge_d = e.d;
     p.lo = std::min(p.lo, p.edge_q), p.hi = std::max(p.hi, p.edge_q);
   }
+}
+
+// Pass (2): shadowed[u] = 1 for the pixels to test, and the projector
+// columns their test reads.
+ProjectorShadowFinder::Columns ProjectorShadowFinder::MarkCandidates(const float* d, Pixels pixels,
+                                                                     std::uint8_t* shadowed) {
+  constexpr float kNone = std::numeric_limits<float>::infinity();
+  const int begin = pixels.begin, end = pixels.end;
   // reach_[u]: the least column reached by the pieces of pixels u and on.
+  reach_.resize(static_cast<std::size_t>(width_) + 2);
   reach_[static_cast<std::size_t>(end)] = reach_[static_cast<std::size_t>(end) + 1] = kNone;
   for (int u = end - 1; u >= begin; --u)
     reach_[static_cast<std::size_t>(u)] = std::min(pieces_[static_cast<std::size_t>(u)].lo, reach_[static_cast<std::size_t>(u) + 1]);
-  int first = std::numeric_limits<int>::max(), last = -1;
+  Columns columns{std::numeric_limits<int>::max(), -1};
   float left_reach = -kNone;  // the greatest column reached by the pieces of pixels < u - 1
   for (int u = begin; u < end; ++u) {
     const Piece& p = pieces_[static_cast<std::size_t>(u)];
@@ -345,12 +369,20 @@ void ProjectorShadowFinder::Row(int v, const float* d, std::uint8_t* shadowed) {
     shadowed[u] = candidate ? 1 : 0;  // for now: whether to test it
     if (candidate) {
       const int k = static_cast<int>(p.q);
-      first = std::min(first, k), last = std::max(last, k + 1);
+      columns.first = std::min(columns.first, k), columns.last = std::max(columns.last, k + 1);
     }
   }
-  if (last < 0) return;  // nothing to test: all zeros already
+  return columns;
+}
+
+// Pass (3): the projector's z-buffer over `columns`, drawn from the pieces
+// that reach them, and the test of the pixels marked in pass (2).
+void ProjectorShadowFinder::TestCandidates(const float* d, Pixels pixels, Columns columns,
+                                           std::uint8_t* shadowed) {
+  const float offset = static_cast<float>(offset_);
+  const int first = columns.first, last = columns.last;
   ProjectorRow row(&buffer_, first, last);
-  for (int u = begin; u < end; ++u) {
+  for (int u = pixels.begin; u < pixels.end; ++u) {
     const Piece& p = pieces_[static_cast<std::size_t>(u)];
     if (p.hi < static_cast<float>(first) || p.lo > static_cast<float>(last)) continue;  // also skips invalid pixels
     if (p.open_left) row.Segment(p.q - 0.5f, d[u], p.q, d[u]);
@@ -372,7 +404,7 @@ void ProjectorShadowFinder::Row(int v, const float* d, std::uint8_t* shadowed) {
         break;
     }
   }
-  for (int u = begin; u < end; ++u)
+  for (int u = pixels.begin; u < pixels.end; ++u)
     if (shadowed[u]) shadowed[u] = row.Shadowed(pieces_[static_cast<std::size_t>(u)].q, d[u], fb_, tolerance_) ? 1 : 0;
 }
 

@@ -49,6 +49,18 @@ class ProjectorShadowFinder {
 
   bool Valid(float d) const { return d > 0 && d <= largest_; }  // false for NaN
 
+  // Row's passes (see there).
+  struct Pixels {
+    int begin, end;  // the pixels [begin, end) of the row that need the passes
+  };
+  struct Columns {
+    int first, last;  // projector columns [first, last] (with the offset); last < 0: none
+  };
+  bool PixelsToPass(const float* d, Pixels* pixels) const;
+  void BuildPieces(int v, const float* d, Pixels pixels);
+  Columns MarkCandidates(const float* d, Pixels pixels, std::uint8_t* shadowed);
+  void TestCandidates(const float* d, Pixels pixels, Columns columns, std::uint8_t* shadowed);
+
   int width_;
   float fb_, largest_, tolerance_, jump_;
   int offset_ = 0;
