@@ -79,7 +79,9 @@ add_subdirectory(features)
 add_subdirectory(sim)
 add_subdirectory(learning)
 add_subdirectory(tools/pipeline)
-add_subdirectory(tools/agpush)  # the CLI
+# The CLI. Its binary stays build/tools/agpush (the README's, the tests' and
+# the scripts' path), so the folder's build tree is named otherwise.
+add_subdirectory(tools/agpush ${PROJECT_BINARY_DIR}/tools/cli)
 if(AGPUSH_BUILD_PYTHON)
   add_subdirectory(tools/python)
 endif()

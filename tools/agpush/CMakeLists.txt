@@ -30,5 +30,6 @@ target_link_libraries(agpush_cli PUBLIC agpush::features agpush::sim agpush::pip
 
 add_executable(agpush main.cc)
 agpush_set_target_defaults(agpush)
+set_target_properties(agpush PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tools)
 target_link_libraries(agpush PRIVATE agpush_cli)
 install(TARGETS agpush RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
