@@ -178,17 +178,67 @@ TEST(Scenario, ResolvedYamlRoundTrips) {
 
 // Roll is opt-in: the round scenario enables it and writes it into the
 // resolved YAML; the paper's resolved YAML has no trace of it.
-// The field lists write the resolved YAML as the hand-written writer did:
-// the paper scenario's hash is the one its datasets carry (a changed hash
-// would refuse to resume them).
+// The field lists write the resolved YAML exactly as the hand-written writer
+// did (this text is what it wrote), so every dataset made before keeps its
+// scenario hash and still resumes.
 TEST(Scenario, FieldListsKeepTheResolvedText) {
-  EXPECT_EQ(ScenarioHash(LoadScenario(test::SourcePath("scenarios/paper.yaml"))), "e1fd72c7044a201f");
+  const Scenario s =
+      ParseScenario("name: t\nsamples:\n  - {object: book, pose: flat, pushes: {centre: 1}}\n", "t.yaml", "/");
+  EXPECT_EQ(ResolvedScenarioYaml(s),
+            std::string(
+      "name: t\n"
+      "seed: 1\n") +
+                "catalogue: " + s.catalogue + "\n" +
+      "samples:\n"
+      "  - start:\n"
+      "      x: [-0.05, 0.05]\n"
+      "      y: [0.72, 0.8]\n"
+      "      yaw_deg: [-15, 15]\n"
+      "    push:\n"
+      "      speed: [0.12, 0.18]\n"
+      "      distance_past_contact: [0.1, 0.14]\n"
+      "      approach_distance: 0.03\n"
+      "      direction_jitter_deg: 2\n"
+      "      lateral_jitter: 0.004\n"
+      "      vertical_jitter: 0.004\n"
+      "      tracker_jitter: 0\n"
+      "      tracker_offset: [0, 0, 0]\n"
+      "    randomisation:\n"
+      "      friction: [1, 1]\n"
+      "      mass: [1, 1]\n"
+      "      scale: [1, 1]\n"
+      "    object: book\n"
+      "    pose: flat\n"
+      "    pushes:\n"
+      "      centre: 1\n"
+      "physics:\n"
+      "  time_step: 0.004166666666666667\n"
+      "labels:\n"
+      "  rest_face_tilt_deg: 20\n"
+      "  rotate_yaw_deg: 15\n"
+      "  min_translation: 0.02\n"
+      "camera:\n"
+      "  height: 0.6\n"
+      "  look_at_distance: 0.75\n"
+      "  intrinsics:\n"
+      "    width: 640\n"
+      "    height: 480\n"
+      "    fx: 570.3\n"
+      "    fy: 570.3\n"
+      "    cx: 319.5\n"
+      "    cy: 239.5\n"
+      "    near: 0.5\n"
+      "    far: 4\n"
+      "noise:\n"
+      "  model: kinect-v1\n"
+      "  scale: 1\n");
   EXPECT_EQ(base::VisitedFieldCount<StartRanges>(), static_cast<int>(base::FieldCount<StartRanges>()));
   EXPECT_EQ(base::VisitedFieldCount<PushRanges>(), static_cast<int>(base::FieldCount<PushRanges>()));
   EXPECT_EQ(base::VisitedFieldCount<Randomisation>(), static_cast<int>(base::FieldCount<Randomisation>()));
   EXPECT_EQ(base::VisitedFieldCount<CameraSettings>(), static_cast<int>(base::FieldCount<CameraSettings>()));
   EXPECT_EQ(base::VisitedFieldCount<sim::CameraIntrinsics>(), static_cast<int>(base::FieldCount<sim::CameraIntrinsics>()));
   EXPECT_EQ(base::VisitedFieldCount<sim::NoiseOptions>(), static_cast<int>(base::FieldCount<sim::NoiseOptions>()));
+  EXPECT_EQ(base::VisitedFieldCount<sim::LabelThresholds>(), static_cast<int>(base::FieldCount<sim::LabelThresholds>()));
 }
 
 // Every NoiseOptions field is a `noise:` key; a field set away from its

@@ -178,60 +178,41 @@ std::pair<double, double> ConfidenceInterval95(const std::vector<double>& v) {
   return {mean - half, mean + half};
 }
 
-Sweep ParseSweep(const std::string& text, const std::string& source, const std::string& base_dir) {
-  const YAML::Node root = yaml::ParseYaml(text, source);
-  const YamlReader r(source);
-  r.CheckKeys(root, {"name", "description", "scenario", "count", "evaluate", "grid"}, "the sweep");
-  Sweep s;
-  s.source = source;
-  s.name = r.Scalar<std::string>(r.Required(root, "name", "the sweep"), "the sweep", "name");
-  const std::string scenario = r.Scalar<std::string>(r.Required(root, "scenario", "the sweep"), "the sweep", "scenario");
+namespace {
+
+// An enum under evaluate:, by its FromString (whose error names the words).
+template <typename FromString>
+auto ReadWord(const YamlReader& r, const YAML::Node& n, const char* key, FromString from_string) {
   try {
-    s.scenario = LoadScenario((fs::path(base_dir) / scenario).lexically_normal().string());
-  } catch (const std::exception& e) {
-    r.Fail(root["scenario"], std::string("scenario: ") + e.what());
+    return from_string(r.Scalar<std::string>(n, "evaluate", key));
+  } catch (const std::invalid_argument& ex) {
+    r.Fail(n, std::string("evaluate: ") + ex.what());
   }
-  if (root["count"]) {
-    s.count = r.Scalar<std::int64_t>(root["count"], "the sweep", "count");
-    if (*s.count < 1) r.Fail(root["count"], "count must be >= 1");
+}
+
+// evaluate: the CV and forest settings every cell shares.
+void ReadEvaluate(const YamlReader& r, const YAML::Node& e, EvaluateOptions* o) {
+  r.CheckKeys(e, {"trials", "folds", "trees", "seed", "importance", "importance_kind", "forest", "jobs"}, "evaluate");
+  if (e["trials"]) o->cv.trials = r.Integer(e["trials"], "evaluate", "trials", 1, learning::kMaxTrials);
+  if (e["folds"]) o->cv.folds = r.Integer(e["folds"], "evaluate", "folds", 2, learning::kMaxFolds);
+  if (e["trees"]) o->forest.trees = r.Integer(e["trees"], "evaluate", "trees", 1, learning::kMaxTrees);
+  if (e["seed"]) o->cv.seed = r.Scalar<std::uint64_t>(e["seed"], "evaluate", "seed");
+  if (e["jobs"]) o->cv.jobs = o->features.jobs = r.Scalar<int>(e["jobs"], "evaluate", "jobs");
+  if (e["forest"]) o->forest.backend = ReadWord(r, e["forest"], "forest", learning::ForestBackendFromString);
+  if (e["importance_kind"]) {
+    o->cv.importance_kind = ReadWord(r, e["importance_kind"], "importance_kind", learning::ImportanceKindFromString);
   }
-  s.evaluate.cv.importance = learning::ImportanceMode::kNone;
-  if (const YAML::Node e = root["evaluate"]) {
-    r.CheckKeys(e, {"trials", "folds", "trees", "seed", "importance", "importance_kind", "forest", "jobs"}, "evaluate");
-    if (e["trials"]) s.evaluate.cv.trials = r.Integer(e["trials"], "evaluate", "trials", 1, learning::kMaxTrials);
-    if (e["folds"]) s.evaluate.cv.folds = r.Integer(e["folds"], "evaluate", "folds", 2, learning::kMaxFolds);
-    if (e["trees"]) s.evaluate.forest.trees = r.Integer(e["trees"], "evaluate", "trees", 1, learning::kMaxTrees);
-    if (e["seed"]) s.evaluate.cv.seed = r.Scalar<std::uint64_t>(e["seed"], "evaluate", "seed");
-    if (e["jobs"]) s.evaluate.cv.jobs = s.evaluate.features.jobs = r.Scalar<int>(e["jobs"], "evaluate", "jobs");
-    if (e["forest"]) {
-      try {
-        s.evaluate.forest.backend = learning::ForestBackendFromString(r.Scalar<std::string>(e["forest"], "evaluate", "forest"));
-      } catch (const std::invalid_argument& ex) {
-        r.Fail(e["forest"], std::string("evaluate: ") + ex.what());
-      }
-    }
-    if (e["importance_kind"]) {
-      try {
-        s.evaluate.cv.importance_kind =
-            learning::ImportanceKindFromString(r.Scalar<std::string>(e["importance_kind"], "evaluate", "importance_kind"));
-      } catch (const std::invalid_argument& ex) {
-        r.Fail(e["importance_kind"], std::string("evaluate: ") + ex.what());
-      }
-    }
-    if (e["importance"]) {
-      try {
-        s.evaluate.cv.importance = learning::ImportanceModeFromString(r.Scalar<std::string>(e["importance"], "evaluate", "importance"));
-      } catch (const std::invalid_argument& ex) {
-        r.Fail(e["importance"], std::string("evaluate: ") + ex.what());
-      }
-    }
-    try {
-      s.evaluate.Validate();
-    } catch (const std::invalid_argument& ex) {
-      r.Fail(e, std::string("evaluate: ") + ex.what());
-    }
+  if (e["importance"]) o->cv.importance = ReadWord(r, e["importance"], "importance", learning::ImportanceModeFromString);
+  try {
+    o->Validate();
+  } catch (const std::invalid_argument& ex) {
+    r.Fail(e, std::string("evaluate: ") + ex.what());
   }
-  const YAML::Node grid = r.Required(root, "grid", "the sweep");
+}
+
+// grid: the axes, "descriptors" first (agosf-3 when absent).
+void ReadGrid(const YamlReader& r, const YAML::Node& grid, Sweep* sweep) {
+  Sweep& s = *sweep;
   if (grid["labels.topple_tilt_deg"]) r.Fail(grid["labels.topple_tilt_deg"], std::string("grid: ") + kRetiredToppleTilt);
   std::vector<std::string> names;
   for (const auto& a : SweepAxisKinds()) names.emplace_back(a.name);
@@ -259,6 +240,30 @@ Sweep ParseSweep(const std::string& text, const std::string& source, const std::
       }
     }
   }
+}
+
+}  // namespace
+
+Sweep ParseSweep(const std::string& text, const std::string& source, const std::string& base_dir) {
+  const YAML::Node root = yaml::ParseYaml(text, source);
+  const YamlReader r(source);
+  r.CheckKeys(root, {"name", "description", "scenario", "count", "evaluate", "grid"}, "the sweep");
+  Sweep s;
+  s.source = source;
+  s.name = r.Scalar<std::string>(r.Required(root, "name", "the sweep"), "the sweep", "name");
+  const std::string scenario = r.Scalar<std::string>(r.Required(root, "scenario", "the sweep"), "the sweep", "scenario");
+  try {
+    s.scenario = LoadScenario((fs::path(base_dir) / scenario).lexically_normal().string());
+  } catch (const std::exception& e) {
+    r.Fail(root["scenario"], std::string("scenario: ") + e.what());
+  }
+  if (root["count"]) {
+    s.count = r.Scalar<std::int64_t>(root["count"], "the sweep", "count");
+    if (*s.count < 1) r.Fail(root["count"], "count must be >= 1");
+  }
+  s.evaluate.cv.importance = learning::ImportanceMode::kNone;
+  if (const YAML::Node e = root["evaluate"]) ReadEvaluate(r, e, &s.evaluate);
+  ReadGrid(r, r.Required(root, "grid", "the sweep"), &s);
   return s;
 }
 

@@ -243,27 +243,11 @@ bool IsUnseenSweepText(const std::string& text) {
   }
 }
 
-UnseenSweep ParseUnseenSweep(const std::string& text, const std::string& source, const std::string& base_dir) {
-  const YAML::Node root = yaml::ParseYaml(text, source);
-  const YamlReader r(source);
-  r.CheckKeys(root, {"kind", "name", "description", "split", "train", "test", "evaluate", "plan_eval", "real", "grid"},
-              "the sweep");
-  if (r.Scalar<std::string>(r.Required(root, "kind", "the sweep"), "the sweep", "kind") != kKind) {
-    r.Fail(root["kind"], std::string("kind must be ") + kKind);
-  }
-  UnseenSweep s;
-  s.source = source;
-  s.name = r.Scalar<std::string>(r.Required(root, "name", "the sweep"), "the sweep", "name");
-  const YAML::Node split = r.Required(root, "split", "the sweep");
-  try {
-    s.split = LoadObjectSplit((fs::path(base_dir) / r.Scalar<std::string>(split, "the sweep", "split")).lexically_normal().string());
-  } catch (const std::exception& e) {
-    r.Fail(split, std::string("split: ") + e.what());
-  }
-  s.train = ReadSide(r, root, "train", base_dir);
-  s.test = ReadSide(r, root, "test", base_dir);
-  CheckSide(r, root["train"], s.train, s.split, SplitSide::kTrain, "train");
-  CheckSide(r, root["test"], s.test, s.split, SplitSide::kTest, "test");
+namespace {
+
+// evaluate, plan_eval and real: what every cell shares.
+void ReadCellSettings(const YamlReader& r, const YAML::Node& root, const std::string& base_dir, UnseenSweep* sweep) {
+  UnseenSweep& s = *sweep;
   s.evaluate.cv.importance = learning::ImportanceMode::kNone;
   s.evaluate.cv.trials = 3;
   if (const YAML::Node e = root["evaluate"]) {
@@ -285,7 +269,12 @@ UnseenSweep ParseUnseenSweep(const std::string& text, const std::string& source,
       r.Fail(real, "real: " + s.real + " is not a dataset folder (no dataset.yaml)");
     }
   }
-  const YAML::Node grid = r.Required(root, "grid", "the sweep");
+}
+
+// grid: descriptors (ranges expanded), train_objects (counts or all) and
+// train_samples.
+void ReadUnseenGrid(const YamlReader& r, const YAML::Node& grid, UnseenSweep* sweep) {
+  UnseenSweep& s = *sweep;
   r.CheckKeys(grid, {"descriptors", "train_objects", "train_samples"}, "grid");
   auto list = [&](const std::string& axis) {
     const YAML::Node n = r.Required(grid, axis, "grid");
@@ -311,6 +300,33 @@ UnseenSweep ParseUnseenSweep(const std::string& text, const std::string& source,
   for (const YAML::Node& v : list("train_samples")) {
     s.train_samples.push_back(r.Integer<std::int64_t>(v, "grid", "train_samples", 1, std::int64_t{1} << 40));
   }
+}
+
+}  // namespace
+
+UnseenSweep ParseUnseenSweep(const std::string& text, const std::string& source, const std::string& base_dir) {
+  const YAML::Node root = yaml::ParseYaml(text, source);
+  const YamlReader r(source);
+  r.CheckKeys(root, {"kind", "name", "description", "split", "train", "test", "evaluate", "plan_eval", "real", "grid"},
+              "the sweep");
+  if (r.Scalar<std::string>(r.Required(root, "kind", "the sweep"), "the sweep", "kind") != kKind) {
+    r.Fail(root["kind"], std::string("kind must be ") + kKind);
+  }
+  UnseenSweep s;
+  s.source = source;
+  s.name = r.Scalar<std::string>(r.Required(root, "name", "the sweep"), "the sweep", "name");
+  const YAML::Node split = r.Required(root, "split", "the sweep");
+  try {
+    s.split = LoadObjectSplit((fs::path(base_dir) / r.Scalar<std::string>(split, "the sweep", "split")).lexically_normal().string());
+  } catch (const std::exception& e) {
+    r.Fail(split, std::string("split: ") + e.what());
+  }
+  s.train = ReadSide(r, root, "train", base_dir);
+  s.test = ReadSide(r, root, "test", base_dir);
+  CheckSide(r, root["train"], s.train, s.split, SplitSide::kTrain, "train");
+  CheckSide(r, root["test"], s.test, s.split, SplitSide::kTest, "test");
+  ReadCellSettings(r, root, base_dir, &s);
+  ReadUnseenGrid(r, r.Required(root, "grid", "the sweep"), &s);
   return s;
 }
 
@@ -398,6 +414,41 @@ SweepData LoadSweepData(const UnseenSweep& s, const std::string& out_dir, std::s
   return d;
 }
 
+// The row of a cell whose objects hold fewer samples than it asks for.
+std::string LeftOutRow(const SweepData& d, const std::vector<std::string>& objects, const std::string& n_test,
+                       const std::string& settings) {
+  const std::set<std::string> chosen(objects.begin(), objects.end());
+  std::size_t available = 0;
+  for (const auto& o : d.row_objects) available += chosen.count(o);
+  return ",left out: its " + std::to_string(objects.size()) + " objects hold " + std::to_string(available) +
+         " describable samples," + std::to_string(available) + "," + n_test + std::string(25, ',') + "," + settings;
+}
+
+void WritePlanEvalCell(const PlanEvalResult& plan, const std::string& out_dir, std::size_t index) {
+  const fs::path dir = fs::path(out_dir) / "plan-eval";
+  fs::create_directories(dir);
+  base::WriteFileAtomically((dir / ("cell-" + std::to_string(index) + ".csv")).string(),
+                            FormatPlanEvalCsv(SummarisePlanEval(plan)));
+}
+
+// real_samples, real_accuracy, real_f1: every trial's predictions of the real
+// dataset in turn, scored by their summed confusion as f1 pools.
+std::string RealColumns(const SweepData& d, const std::vector<std::string>& classes,
+                        const std::vector<std::vector<int>>& real_predicted) {
+  if (!d.real) return ",,,";
+  if (d.real_truth.empty()) return ",0,,";
+  ModelHeader header;
+  header.classes = classes;
+  Predictions p;
+  for (const auto& predicted : real_predicted) {
+    p.predicted.insert(p.predicted.end(), predicted.begin(), predicted.end());
+    p.truth.insert(p.truth.end(), d.real_truth.begin(), d.real_truth.end());
+  }
+  const std::optional<PredictionScore> score = ScorePredictions(header, p);
+  return "," + std::to_string(d.real_truth.size()) + "," + base::FormatG9(score->accuracy) + "," +
+         base::FormatG9(score->macro_f1);
+}
+
 // One cell's row after `cell,descriptor,train_objects,train_samples`.
 std::string ComputeCell(const UnseenSweep& s, const SweepData& d, const Cell& c, std::size_t index,
                         const std::string& out_dir, const std::string& settings) {
@@ -407,13 +458,7 @@ std::string ComputeCell(const UnseenSweep& s, const SweepData& d, const Cell& c,
   const std::vector<std::string> objects(all_objects.begin(), all_objects.begin() + static_cast<std::ptrdiff_t>(n_objects));
   const auto picked = NestedTrainingRows(d.row_objects, objects, c.samples);
   const std::string n_test = std::to_string(d.test_table.samples.size());
-  if (!picked) {
-    const std::set<std::string> chosen(objects.begin(), objects.end());
-    std::size_t available = 0;
-    for (const auto& o : d.row_objects) available += chosen.count(o);
-    return ",left out: its " + std::to_string(n_objects) + " objects hold " + std::to_string(available) +
-           " describable samples," + std::to_string(available) + "," + n_test + std::string(25, ',') + "," + settings;
-  }
+  if (!picked) return LeftOutRow(d, objects, n_test, settings);
   const std::size_t k = static_cast<std::size_t>(
       std::find(s.descriptors.begin(), s.descriptors.end(), c.descriptor) - s.descriptors.begin());
   EvaluateOptions options = s.evaluate;
@@ -443,33 +488,13 @@ std::string ComputeCell(const UnseenSweep& s, const SweepData& d, const Cell& c,
   std::optional<PlanEvalResult> plan;
   if (votes) {
     plan = ScoreSharedPlanEval(*d.plan, votes->Mean(), report.classes);
-    const fs::path dir = fs::path(out_dir) / "plan-eval";
-    fs::create_directories(dir);
-    base::WriteFileAtomically((dir / ("cell-" + std::to_string(index) + ".csv")).string(),
-                              FormatPlanEvalCsv(SummarisePlanEval(*plan)));
+    WritePlanEvalCell(*plan, out_dir, index);
   }
   std::string row = ",ok," + std::to_string(picked->size()) + "," + n_test;
   for (const double v : {cv.pooled_f1.macro_f1, f1_ci.lo, f1_ci.hi, cv.accuracy, acc.lo, acc.hi, r2[0], r2[1]}) {
     row += "," + base::FormatG9(v);
   }
-  row += PlanColumns(plan);
-  if (d.real && d.real_truth.empty()) {
-    row += ",0,,";
-  } else if (d.real) {
-    // Every trial's predictions in turn: their summed confusion, as f1 pools.
-    ModelHeader header;
-    header.classes = report.classes;
-    Predictions p;
-    for (const auto& predicted : real_predicted) {
-      p.predicted.insert(p.predicted.end(), predicted.begin(), predicted.end());
-      p.truth.insert(p.truth.end(), d.real_truth.begin(), d.real_truth.end());
-    }
-    const std::optional<PredictionScore> score = ScorePredictions(header, p);
-    row += "," + std::to_string(d.real_truth.size()) + "," + base::FormatG9(score->accuracy) + "," +
-           base::FormatG9(score->macro_f1);
-  } else {
-    row += ",,,";
-  }
+  row += PlanColumns(plan) + RealColumns(d, report.classes, real_predicted);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return row + "," + base::FormatG9(seconds) + "," + settings;
 }

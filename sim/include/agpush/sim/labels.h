@@ -28,6 +28,7 @@
 /// Before issue 15, rule 1 also counted any instant past `topple_tilt_deg`
 /// (45°); scenario files that still set that key are refused, naming it.
 
+#include "agpush/base/field_list.h"
 #include <Eigen/Geometry>
 
 #include <array>
@@ -99,6 +100,16 @@ struct LabelThresholds {
   double roll_height_tolerance = 0.005; ///< [m], > 0: how far the centre of mass may rise or sink
   bool rolls() const;                   ///< classes hold kRoll
   void Validate() const;                ///< throws std::invalid_argument naming the field
+  /// The field list (base/field_list.h): the scenario's `labels:` keys.
+  template <typename Archive>
+  void Serialize(Archive* a) {
+    a->Visit(AGPUSH_NVP(rest_face_tilt_deg));
+    a->Visit(AGPUSH_NVP(rotate_yaw_deg));
+    a->Visit(AGPUSH_NVP(min_translation));
+    a->Visit(AGPUSH_NVP(classes));
+    a->Visit(AGPUSH_NVP(roll_deg));
+    a->Visit(AGPUSH_NVP(roll_height_tolerance));
+  }
 };
 
 /// The continuous outcome of a push, also kept for regression.

@@ -26,22 +26,6 @@ using yaml::YamlReader;
 
 namespace {
 
-// labels.classes: a list of label names (LabelThresholds::Validate checks
-// which and how many).
-std::vector<sim::Label> LabelClasses(const YamlReader& r, const YAML::Node& n) {
-  if (!n.IsSequence() || n.size() == 0) r.Fail(n, "labels: classes must be a non-empty list of labels");
-  std::vector<sim::Label> out;
-  for (const YAML::Node& item : n) {
-    try {
-      out.push_back(sim::LabelFromString(r.Scalar<std::string>(item, "labels", "classes")));
-    } catch (const std::invalid_argument& e) {
-      r.Fail(item, std::string("labels: classes: ") + e.what());
-    }
-  }
-  return out;
-}
-
-
 double Positive(const YamlReader& r, const YAML::Node& n, const std::string& context, const std::string& what,
                 bool allow_zero) {
   const double v = r.Number(n, context, what);
@@ -98,6 +82,20 @@ void ReadOverrides(const YamlReader& r, const YAML::Node& n, const std::string& 
   if (n["push"]) yaml::ReadFields(r, n["push"], context + ": push", &s->push);
   if (n["randomisation"]) yaml::ReadFields(r, n["randomisation"], context + ": randomisation", &s->randomisation);
   if (n["distractors"]) ReadDistractors(r, n["distractors"], context + ": distractors", catalogue, &s->distractors);
+}
+
+// physics: {time_step}: a step that divides the 60 Hz recording.
+double ReadTimeStep(const YamlReader& r, const YAML::Node& physics) {
+  r.CheckKeys(physics, {"time_step"}, "physics");
+  const double default_step = Scenario{}.time_step;
+  const YAML::Node n = physics["time_step"];
+  if (!n) return default_step;
+  const double step = Positive(r, n, "physics", "time_step", false);
+  const double per_record = 1.0 / (60.0 * step);
+  if (std::abs(per_record - std::round(per_record)) > 1e-6 || std::round(per_record) < 1) {
+    r.Fail(n, "physics: time_step must divide 1/60 s (the 60 Hz recording), got " + n.Scalar());
+  }
+  return step;
 }
 
 const sim::RestingPose& CheckObjectPose(const YamlReader& r, const YAML::Node& at, const sim::Catalogue& catalogue,
@@ -300,34 +298,10 @@ Scenario ParseScenario(const std::string& text, const std::string& source, const
   if (root["push"]) yaml::ReadFields(r, root["push"], "push", &s.defaults.push);
   if (root["randomisation"]) yaml::ReadFields(r, root["randomisation"], "randomisation", &s.defaults.randomisation);
   if (root["distractors"]) ReadDistractors(r, root["distractors"], "distractors", catalogue, &s.defaults.distractors);
-  if (root["physics"]) {
-    r.CheckKeys(root["physics"], {"time_step"}, "physics");
-    if (root["physics"]["time_step"]) {
-      s.time_step = Positive(r, root["physics"]["time_step"], "physics", "time_step", false);
-      const double per_record = 1.0 / (60.0 * s.time_step);
-      if (std::abs(per_record - std::round(per_record)) > 1e-6 || std::round(per_record) < 1) {
-        r.Fail(root["physics"]["time_step"], "physics: time_step must divide 1/60 s (the 60 Hz recording), got " +
-                                                 root["physics"]["time_step"].Scalar());
-      }
-    }
-  }
+  if (root["physics"]) s.time_step = ReadTimeStep(r, root["physics"]);
   if (root["labels"]) {
-    const YAML::Node n = root["labels"];
-    if (n["topple_tilt_deg"]) r.Fail(n["topple_tilt_deg"], kRetiredToppleTilt);
-    r.CheckKeys(n, {"rest_face_tilt_deg", "rotate_yaw_deg", "min_translation", "classes", "roll_deg",
-                    "roll_height_tolerance"}, "labels");
-    if (n["classes"]) s.labels.classes = LabelClasses(r, n["classes"]);
-    if (n["roll_deg"]) s.labels.roll_deg = r.Number(n["roll_deg"], "labels", "roll_deg");
-    if (n["roll_height_tolerance"])
-      s.labels.roll_height_tolerance = r.Number(n["roll_height_tolerance"], "labels", "roll_height_tolerance");
-    if (n["rest_face_tilt_deg"]) s.labels.rest_face_tilt_deg = r.Number(n["rest_face_tilt_deg"], "labels", "rest_face_tilt_deg");
-    if (n["rotate_yaw_deg"]) s.labels.rotate_yaw_deg = r.Number(n["rotate_yaw_deg"], "labels", "rotate_yaw_deg");
-    if (n["min_translation"]) s.labels.min_translation = r.Number(n["min_translation"], "labels", "min_translation");
-    try {
-      s.labels.Validate();
-    } catch (const std::invalid_argument& e) {
-      r.Fail(n, std::string("labels: ") + e.what());
-    }
+    if (root["labels"]["topple_tilt_deg"]) r.Fail(root["labels"]["topple_tilt_deg"], kRetiredToppleTilt);
+    yaml::ReadFields(r, root["labels"], "labels", &s.labels);
   }
   if (root["camera"]) yaml::ReadFields(r, root["camera"], "camera", &s.camera);
   if (root["noise"]) yaml::ReadFields(r, root["noise"], "noise", &s.noise);
@@ -374,15 +348,9 @@ std::string ResolvedScenarioYaml(const Scenario& s) {
     }
   }
   root["physics"]["time_step"] = Num(s.time_step);
-  root["labels"]["rest_face_tilt_deg"] = Num(s.labels.rest_face_tilt_deg);
-  root["labels"]["rotate_yaw_deg"] = Num(s.labels.rotate_yaw_deg);
-  root["labels"]["min_translation"] = Num(s.labels.min_translation);
-  if (s.labels.rolls()) {  // only then: the paper's four keep today's resolved text
-    YAML::Node classes(YAML::NodeType::Sequence);
-    for (sim::Label l : s.labels.classes) classes.push_back(sim::ToString(l));
-    root["labels"]["classes"] = classes;
-    root["labels"]["roll_deg"] = Num(s.labels.roll_deg);
-    root["labels"]["roll_height_tolerance"] = Num(s.labels.roll_height_tolerance);
+  root["labels"] = yaml::WriteFields(s.labels);
+  if (!s.labels.rolls()) {  // the paper's four keep the resolved text they always had
+    for (const char* key : {"classes", "roll_deg", "roll_height_tolerance"}) root["labels"].remove(key);
   }
   root["camera"] = yaml::WriteFields(s.camera);
   // Model and scale always (they were the only noise keys once); the other
@@ -421,6 +389,100 @@ bool UsesProceduralObjects(const Scenario& s, const sim::Catalogue& catalogue) {
   return false;
 }
 
+namespace {
+
+// Which object, pose, category and ranges sample `index` uses: drawn from
+// the mixture, or its place in the explicit arrangement.
+struct Slot {
+  std::string object, pose;
+  sim::PushCategory category = sim::PushCategory::kCentre;
+  const SampleRanges* ranges = nullptr;
+};
+
+Slot SlotFor(const Scenario& s, std::int64_t index, std::mt19937_64& rng) {
+  Slot slot;
+  if (s.mixture) {
+    std::vector<std::pair<std::size_t, double>> objects;
+    for (std::size_t i = 0; i < s.mixture->objects.size(); ++i) objects.push_back({i, s.mixture->objects[i].weight});
+    const MixtureObject& o = s.mixture->objects[Choose(rng, objects)];
+    slot.object = o.object;
+    slot.pose = Choose(rng, o.poses);
+    slot.category = Choose(rng, s.mixture->categories);
+    slot.ranges = &o.ranges;
+    return slot;
+  }
+  std::int64_t k = index;
+  for (const auto& g : s.samples) {
+    for (const auto& [c, count] : g.pushes) {
+      if (k < count) return {g.object, g.pose, c, &g.ranges};
+      k -= count;
+    }
+  }
+  return slot;  // unreachable: SampleSetupFor checked the index
+}
+
+// The setup stream's draws, in the order every dataset was made with.
+void DrawPushAndObject(const SampleRanges& r, const sim::ObjectSpec& spec, std::mt19937_64& rng, SampleSetup* out,
+                       double* mass_factor) {
+  sim::PushSetup& p = out->push;
+  p.start_xy = Eigen::Vector2d(Draw(rng, r.start.x), Draw(rng, r.start.y));
+  p.start_yaw_deg = Draw(rng, r.start.yaw_deg);
+  p.lateral_offset = Uniform(rng, -r.push.lateral_jitter, r.push.lateral_jitter);
+  p.vertical_offset = Uniform(rng, -r.push.vertical_jitter, r.push.vertical_jitter);
+  p.direction_jitter_deg = Uniform(rng, -r.push.direction_jitter_deg, r.push.direction_jitter_deg);
+  p.speed = Draw(rng, r.push.speed);
+  p.distance_past_contact = Draw(rng, r.push.distance_past_contact);
+  p.approach_distance = r.push.approach_distance;
+  out->scale = Draw(rng, r.randomisation.scale);
+  *mass_factor = Draw(rng, r.randomisation.mass);
+  out->mass = spec.mass * *mass_factor;
+}
+
+// A procedural object's dimensions and density, from their own stream so
+// that the setup draws stay those of a catalogue object.
+void DrawProceduralShape(const sim::ProceduralShape& shape, std::uint64_t seed, double mass_factor, SampleSetup* out) {
+  std::mt19937_64 shape_rng(SubSeed(seed, kProceduralStream));
+  // A cylinder's third dimension is NaN: an empty samples.csv field.
+  Eigen::Vector3d dims = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  const int n = shape.kind == sim::ProceduralShape::Kind::kBox ? 3 : 2;
+  for (int a = 0; a < n; ++a) dims[a] = Uniform(shape_rng, shape.ranges[a][0], shape.ranges[a][1]);
+  const double density = Uniform(shape_rng, shape.density[0], shape.density[1]);
+  out->dims = dims;
+  out->mass = density * shape.Volume(dims) * mass_factor;
+}
+
+// The `random` category's line, from its own stream so that the setup draws
+// stay those of every category; the fractions already spread the contact,
+// so no jitter.
+void DrawRandomLine(std::uint64_t seed, sim::PushSetup* p) {
+  std::mt19937_64 line_rng(SubSeed(seed, kRandomLineStream));
+  p->lateral_offset = 0;
+  p->vertical_offset = 0;
+  p->random_lateral_fraction = Uniform(line_rng, 0, 1);
+  p->random_height_fraction = Uniform(line_rng, kRandomHeightRange.lo, kRandomHeightRange.hi);
+  p->direction_jitter_deg = Uniform(line_rng, -kRandomDirectionDeg, kRandomDirectionDeg);
+}
+
+std::vector<sim::DistractorDraw> DrawDistractors(const DistractorRanges& d, const sim::Catalogue& catalogue,
+                                                 std::uint64_t seed) {
+  std::vector<sim::DistractorDraw> out;
+  if (d.count_hi <= 0) return out;
+  std::mt19937_64 clutter_rng(SubSeed(seed, kDistractorStream));
+  const int n = std::uniform_int_distribution<int>(d.count_lo, d.count_hi)(clutter_rng);
+  for (int k = 0; k < n; ++k) {
+    sim::DistractorDraw draw;
+    draw.object = d.objects[std::uniform_int_distribution<std::size_t>(0, d.objects.size() - 1)(clutter_rng)];
+    draw.pose = catalogue.Find(draw.object).UsablePoses().front()->name;
+    draw.side = static_cast<sim::DistractorSide>(std::uniform_int_distribution<int>(0, 2)(clutter_rng));
+    draw.gap = Draw(clutter_rng, d.gap);
+    draw.yaw_deg = Uniform(clutter_rng, -180, 180);
+    out.push_back(draw);
+  }
+  return out;
+}
+
+}  // namespace
+
 SampleSetup SampleSetupFor(const Scenario& s, const sim::Catalogue& catalogue, std::int64_t index) {
   if (index < 0 || (!s.mixture && index >= s.count())) {
     throw std::invalid_argument("sample " + std::to_string(index) + " is outside scenario '" + s.name + "' (" +
@@ -430,87 +492,24 @@ SampleSetup SampleSetupFor(const Scenario& s, const sim::Catalogue& catalogue, s
   out.index = index;
   out.seed = SampleSeed(s.seed, index);
   std::mt19937_64 rng(SubSeed(out.seed, kSetupStream));
-  const SampleRanges* ranges = nullptr;
-  sim::PushCategory category = sim::PushCategory::kCentre;
-  if (s.mixture) {
-    std::vector<std::pair<std::size_t, double>> objects;
-    for (std::size_t i = 0; i < s.mixture->objects.size(); ++i) objects.push_back({i, s.mixture->objects[i].weight});
-    const MixtureObject& o = s.mixture->objects[Choose(rng, objects)];
-    out.object = o.object;
-    out.pose = Choose(rng, o.poses);
-    category = Choose(rng, s.mixture->categories);
-    ranges = &o.ranges;
-  } else {
-    std::int64_t k = index;
-    for (const auto& g : s.samples) {
-      for (const auto& [c, count] : g.pushes) {
-        if (ranges == nullptr && k < count) {
-          out.object = g.object;
-          out.pose = g.pose;
-          category = c;
-          ranges = &g.ranges;
-        }
-        if (ranges == nullptr) k -= count;
-      }
-    }
-  }
+  const Slot slot = SlotFor(s, index, rng);
+  out.object = slot.object;
+  out.pose = slot.pose;
   const sim::ObjectSpec& spec = catalogue.Find(out.object);
   sim::PushSetup& p = out.push;
   p.pose = out.pose;
-  p.category = category;
-  p.start_xy = Eigen::Vector2d(Draw(rng, ranges->start.x), Draw(rng, ranges->start.y));
-  p.start_yaw_deg = Draw(rng, ranges->start.yaw_deg);
-  p.lateral_offset = Uniform(rng, -ranges->push.lateral_jitter, ranges->push.lateral_jitter);
-  p.vertical_offset = Uniform(rng, -ranges->push.vertical_jitter, ranges->push.vertical_jitter);
-  p.direction_jitter_deg = Uniform(rng, -ranges->push.direction_jitter_deg, ranges->push.direction_jitter_deg);
-  p.speed = Draw(rng, ranges->push.speed);
-  p.distance_past_contact = Draw(rng, ranges->push.distance_past_contact);
-  p.approach_distance = ranges->push.approach_distance;
-  out.scale = Draw(rng, ranges->randomisation.scale);
-  const double mass_factor = Draw(rng, ranges->randomisation.mass);
-  out.mass = spec.mass * mass_factor;
-  if (spec.procedural) {
-    // Its own stream: the draws above are those of a catalogue object.
-    std::mt19937_64 shape_rng(SubSeed(out.seed, kProceduralStream));
-    const sim::ProceduralShape& shape = *spec.procedural;
-    // A cylinder's third dimension is NaN: an empty samples.csv field.
-    Eigen::Vector3d dims = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
-    const int n = shape.kind == sim::ProceduralShape::Kind::kBox ? 3 : 2;
-    for (int a = 0; a < n; ++a) dims[a] = Uniform(shape_rng, shape.ranges[a][0], shape.ranges[a][1]);
-    const double density = Uniform(shape_rng, shape.density[0], shape.density[1]);
-    out.dims = dims;
-    out.mass = density * shape.Volume(dims) * mass_factor;
-  }
-  out.friction = spec.friction * Draw(rng, ranges->randomisation.friction);
+  p.category = slot.category;
+  double mass_factor = 1;
+  DrawPushAndObject(*slot.ranges, spec, rng, &out, &mass_factor);
+  if (spec.procedural) DrawProceduralShape(*spec.procedural, out.seed, mass_factor, &out);
+  out.friction = spec.friction * Draw(rng, slot.ranges->randomisation.friction);
   p.friction = out.friction;
-  p.tracker.position_stddev = ranges->push.tracker_jitter;
-  p.tracker.sensor_offset_W = ranges->push.tracker_offset;
+  p.tracker.position_stddev = slot.ranges->push.tracker_jitter;
+  p.tracker.sensor_offset_W = slot.ranges->push.tracker_offset;
   p.noise_seed = SubSeed(out.seed, kTrackerStream);
   out.depth_noise_seed = SubSeed(out.seed, kDepthNoiseStream);
-  if (category == sim::PushCategory::kRandom) {
-    // Its own stream, so that the setup draws above stay those of every
-    // category; the fractions already spread the contact, so no jitter.
-    std::mt19937_64 line_rng(SubSeed(out.seed, kRandomLineStream));
-    p.lateral_offset = 0;
-    p.vertical_offset = 0;
-    p.random_lateral_fraction = Uniform(line_rng, 0, 1);
-    p.random_height_fraction = Uniform(line_rng, kRandomHeightRange.lo, kRandomHeightRange.hi);
-    p.direction_jitter_deg = Uniform(line_rng, -kRandomDirectionDeg, kRandomDirectionDeg);
-  }
-  const DistractorRanges& d = ranges->distractors;
-  if (d.count_hi > 0) {
-    std::mt19937_64 clutter_rng(SubSeed(out.seed, kDistractorStream));
-    const int n = std::uniform_int_distribution<int>(d.count_lo, d.count_hi)(clutter_rng);
-    for (int k = 0; k < n; ++k) {
-      sim::DistractorDraw draw;
-      draw.object = d.objects[std::uniform_int_distribution<std::size_t>(0, d.objects.size() - 1)(clutter_rng)];
-      draw.pose = catalogue.Find(draw.object).UsablePoses().front()->name;
-      draw.side = static_cast<sim::DistractorSide>(std::uniform_int_distribution<int>(0, 2)(clutter_rng));
-      draw.gap = Draw(clutter_rng, d.gap);
-      draw.yaw_deg = Uniform(clutter_rng, -180, 180);
-      out.distractors.push_back(draw);
-    }
-  }
+  if (slot.category == sim::PushCategory::kRandom) DrawRandomLine(out.seed, &p);
+  out.distractors = DrawDistractors(slot.ranges->distractors, catalogue, out.seed);
   return out;
 }
 

@@ -46,4 +46,23 @@ void ReadValue(const yaml::YamlReader& r, const YAML::Node& n, const std::string
 
 YAML::Node WriteValue(NoiseModel v) { return YAML::Node(ToString(v)); }
 
+void ReadValue(const yaml::YamlReader& r, const YAML::Node& n, const std::string& context, const std::string& key,
+               std::vector<Label>* v) {
+  if (!n.IsSequence() || n.size() == 0) r.Fail(n, context + ": " + key + " must be a non-empty list of labels");
+  v->clear();
+  for (const YAML::Node& item : n) {
+    try {
+      v->push_back(LabelFromString(r.Scalar<std::string>(item, context, key)));
+    } catch (const std::invalid_argument& e) {
+      r.Fail(item, context + ": " + key + ": " + e.what());
+    }
+  }
+}
+
+YAML::Node WriteValue(const std::vector<Label>& v) {
+  YAML::Node n(YAML::NodeType::Sequence);
+  for (Label l : v) n.push_back(ToString(l));
+  return n;
+}
+
 }  // namespace agpush::sim

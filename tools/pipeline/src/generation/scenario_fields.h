@@ -26,4 +26,9 @@ void ReadValue(const yaml::YamlReader& r, const YAML::Node& n, const std::string
                NoiseModel* v);
 YAML::Node WriteValue(NoiseModel v);
 
+/// A non-empty list of label names (LabelThresholds::Validate checks which).
+void ReadValue(const yaml::YamlReader& r, const YAML::Node& n, const std::string& context, const std::string& key,
+               std::vector<Label>* v);
+YAML::Node WriteValue(const std::vector<Label>& v);
+
 }  // namespace agpush::sim

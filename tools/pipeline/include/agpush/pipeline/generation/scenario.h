@@ -45,12 +45,22 @@
 ///   look_at_distance: 0.75         # the point on the table it looks at, along +y [m]
 ///   intrinsics: {width: 640, height: 480, fx: 570.3, fy: 570.3, cx: 319.5, cy: 239.5, near: 0.5, far: 4.0}
 /// noise: {model: kinect-v1, scale: 1.0}   # none | gaussian | kinect-v1
+///   # and every other sim::NoiseOptions field by its name (depth_noise.h
+///   # documents each): axial_sigma_base, axial_sigma_quadratic,
+///   # axial_sigma_z0, lateral_sigma_px, baseline, disparity_step_px,
+///   # disparity_sigma_px, matching_noise_per_slope, matching_noise_length_px,
+///   # distortion_sigma_px, distortion_length_px, shadow_tolerance,
+///   # edge_disparity_jump_px, edge_window_px, edge_dropout_probability;
+///   # the resolved YAML keeps those only where they differ from the default
 /// distractors: {count: [0, 3], objects: [book, coffee_cup], gap: [0.02, 0.10]}  # clutter; none by default
 /// ```
 /// `start`, `push`, `randomisation` and `distractors` may also appear inside
 /// a `samples` entry or a mixture object, overriding the top-level values key
 /// by key. Distractors at their default (none) are left out of the resolved
-/// YAML, so scenarios without them keep their ScenarioHash.
+/// YAML, so scenarios without them keep their ScenarioHash. The keys of
+/// start, push, randomisation, labels, camera and noise are their structs'
+/// field lists (Serialize, base/field_list.h): adding a field there adds the
+/// key to the reader, the resolved YAML and the sweep's checks at once.
 
 #include "agpush/base/field_list.h"
 #include "agpush/sim/camera.h"
