@@ -29,3 +29,8 @@ endif()
 if(AGPUSH_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# The house limit on function length (tools/scripts/function_lengths.sh):
+# seconds of ctags, so it runs with every test command.
+add_test(NAME FunctionLengths COMMAND ${PROJECT_SOURCE_DIR}/tools/scripts/function_lengths.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(FunctionLengths PROPERTIES LABELS "function_lengths" TIMEOUT 60)

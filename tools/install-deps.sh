@@ -25,7 +25,8 @@
 # python3-pandas and python3-open3d read datasets without agpush there;
 # python3-sklearn and r-cran-ranger are the forest baselines
 # (tools/scripts/bench/rf_compare.sh); slurm-wlm and munge run the one-node cluster
-# test. The ROS bag reader of import-real (an optional CMake component: about
+# test; universal-ctags measures function lengths (tools/scripts/function_lengths.sh).
+# The ROS bag reader of import-real (an optional CMake component: about
 # 80 packages, so not in the runtime profile) and the python3 ROS messages
 # that write its test bags.
 #
@@ -58,6 +59,7 @@ TEST=(
   python3-sklearn
   r-cran-ranger
   slurm-wlm munge
+  universal-ctags
   librosbag-dev libsensor-msgs-dev libgeometry-msgs-dev libtf2-dev libtf2-msgs-dev
   python3-rosbag python3-sensor-msgs python3-geometry-msgs python3-tf2-msgs
 )
