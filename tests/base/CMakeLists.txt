@@ -1,4 +1,4 @@
-foreach(name check csv field_count files hash names npy numbers parallel random)
+foreach(name check csv enum_names field_count files hash names npy numbers option_error parallel random)
   agpush_add_test(${name} LIBS agpush::base)
 endforeach()
 # zlib builds a PNG by hand, independently of any encoder of agpush's.

@@ -10,6 +10,7 @@ agpush_add_library(base SOURCES
   src/names.cc
   src/npy.cc
   src/numbers.cc
+  src/option_error.cc
   src/parallel.cc
   src/png.cc
 )
