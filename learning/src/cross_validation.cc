@@ -2,6 +2,7 @@
 
 #include "agpush/learning/seeding.h"
 #include "dataset_checks.h"
+#include "agpush/base/option_error.h"
 #include "agpush/base/enum_names.h"
 #include "agpush/base/parallel.h"
 
@@ -157,8 +158,8 @@ FitPlan MakePlan(int n_fits, ImportanceMode mode) {
 void CheckImportanceKind(const ForestOptions& forest, const CvOptions& options) {
   if (options.importance != ImportanceMode::kNone && options.importance_kind == ImportanceKind::kImpurity &&
       forest.backend == ForestBackend::kOpenCvRTrees) {
-    throw std::invalid_argument(
-        "CvOptions::importance_kind impurity needs the agpush forest: opencv-rtrees keeps no per-node sample counts");
+    throw base::OptionError({"CvOptions", "importance_kind"},
+                            "impurity needs the agpush forest: opencv-rtrees keeps no per-node sample counts");
   }
 }
 

@@ -1,5 +1,6 @@
 #include "agpush/pipeline/dataset/sample_picture.h"
 #include "agpush/base/check.h"
+#include "agpush/base/option_error.h"
 
 #include "agpush/base/files.h"
 #include "agpush/figures/drawing.h"
@@ -223,8 +224,8 @@ void SamplePictureOptions::Validate() const {
 
 void SheetOptions::Validate() const {
   if (per_label < 1 || per_label > kMaxPerLabel) {
-    throw std::invalid_argument("SheetOptions::per_label must be in [1, " + std::to_string(kMaxPerLabel) + "], got " +
-                                std::to_string(per_label));
+    throw base::OptionError({"SheetOptions", "per_label"},
+                            "must be in [1, " + std::to_string(kMaxPerLabel) + "], got " + std::to_string(per_label));
   }
   CheckPanel("SheetOptions::panel_size", panel_size);
   CheckWidth("SheetOptions::top_down_width_m", top_down_width_m);

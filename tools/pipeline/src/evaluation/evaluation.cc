@@ -1,5 +1,6 @@
 #include "agpush/pipeline/evaluation/evaluation.h"
 
+#include "agpush/base/option_error.h"
 #include "agpush/learning/importance.h"
 #include "agpush/learning/seeding.h"
 
@@ -19,7 +20,7 @@ std::string GroupValue(const SampleRow& row, const std::string& column) {
   if (column == "object") return row.object;
   if (column == "pose") return row.object + "/" + row.pose;
   if (column == "push_category") return sim::ToString(row.push_category);
-  throw std::invalid_argument("EvaluateOptions::group_by must be object, pose or push_category, got '" + column + "'");
+  throw base::OptionError({"EvaluateOptions", "group_by"}, "must be object, pose or push_category, got '" + column + "'");
 }
 
 DescriptorResult Finish(const DescriptorMatrix& m, learning::CvResult cv, const EvaluateOptions& options,

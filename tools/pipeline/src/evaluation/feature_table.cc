@@ -2,6 +2,7 @@
 
 #include "agpush/pipeline/evaluation/describe_sample.h"
 #include "agpush/pipeline/evaluation/feature_cache.h"
+#include "agpush/base/option_error.h"
 #include "agpush/base/hash.h"
 #include "agpush/base/parallel.h"
 
@@ -125,7 +126,7 @@ bool ReadDatasetFeatures(const Dataset& d, const features::DescriptorSpec& spec,
 
 void FeatureTableOptions::Validate() const {
   descriptors.Validate();
-  if (jobs < 0) throw std::invalid_argument("FeatureTableOptions::jobs must be >= 0, got " + std::to_string(jobs));
+  if (jobs < 0) throw base::OptionError({"FeatureTableOptions", "jobs"}, "must be >= 0, got " + std::to_string(jobs));
 }
 
 std::string DatasetFingerprint(const Dataset& d) {

@@ -1,6 +1,7 @@
 #include "agpush/pipeline/generation/generator.h"
 
 #include "agpush/base/files.h"
+#include "agpush/base/option_error.h"
 #include "agpush/base/parallel.h"
 #include "agpush/pipeline/dataset/consistency.h"
 #include "agpush/pipeline/dataset/layout.h"
@@ -157,14 +158,14 @@ void GenerateProfile::Add(const GenerateProfile& o) {
 }
 
 void GenerateOptions::Validate() const {
-  if (out_dir.empty()) throw std::invalid_argument("generate: GenerateOptions::out_dir is empty");
-  if (jobs < 0) throw std::invalid_argument("generate: GenerateOptions::jobs must be >= 0, got " + std::to_string(jobs));
+  if (out_dir.empty()) throw base::OptionError::Missing({"GenerateOptions", "out_dir"}, "generate");
+  if (jobs < 0) throw base::OptionError({"GenerateOptions", "jobs"}, "must be >= 0, got " + std::to_string(jobs), "generate");
   if (shard_count < 1) throw std::invalid_argument("generate: shard count must be >= 1, got " + std::to_string(shard_count));
   if (shard_index < 0 || shard_index >= shard_count) {
     throw std::invalid_argument("generate: shard " + std::to_string(shard_index) + "/" + std::to_string(shard_count) +
                                 " is out of range: the index must be in [0, " + std::to_string(shard_count) + ")");
   }
-  if (count && *count <= 0) throw std::invalid_argument("generate: GenerateOptions::count must be > 0, got " + std::to_string(*count));
+  if (count && *count <= 0) throw base::OptionError({"GenerateOptions", "count"}, "must be > 0, got " + std::to_string(*count), "generate");
   ToString(layout);  // throws for a value outside the enum
   if (!features.empty()) {
     try {
@@ -182,7 +183,7 @@ void GenerateOptions::Validate() const {
     throw std::invalid_argument("generate: the pack size (--pack-size) applies to the tar layout only");
   }
   if (png_compression < 0 || png_compression > 9)
-    throw std::invalid_argument("generate: GenerateOptions::png_compression must be in [0, 9], got " + std::to_string(png_compression));
+    throw base::OptionError({"GenerateOptions", "png_compression"}, "must be in [0, 9], got " + std::to_string(png_compression), "generate");
 }
 
 namespace {
@@ -192,8 +193,10 @@ std::int64_t TotalSamples(const Scenario& scenario, const GenerateOptions& optio
   const std::int64_t total = scenario.count();
   if (!options.count) return total;
   if (!scenario.mixture && *options.count > total) {
-    throw std::invalid_argument("generate: GenerateOptions::count " + std::to_string(*options.count) + " exceeds the " +
-                                std::to_string(total) + " samples scenario '" + scenario.name + "' arranges");
+    throw base::OptionError({"GenerateOptions", "count"},
+                            std::to_string(*options.count) + " exceeds the " + std::to_string(total) + " samples scenario '" +
+                                scenario.name + "' arranges",
+                            "generate");
   }
   return *options.count;
 }

@@ -1,4 +1,5 @@
 #include "agpush/pipeline/generation/import_real.h"
+#include "agpush/base/option_error.h"
 #include "agpush/base/names.h"
 #include "agpush/base/hash.h"
 
@@ -475,7 +476,7 @@ void WriteImportMeta(const std::string& manifest_path, const Manifest& m, const 
 }  // namespace
 
 void ImportOptions::Validate() const {
-  if (out_dir.empty()) throw std::invalid_argument("import-real: ImportOptions::out_dir is empty");
+  if (out_dir.empty()) throw base::OptionError::Missing({"ImportOptions", "out_dir"}, "import-real");
 }
 
 ImportSummary ImportReal(const std::string& manifest_path, const ImportOptions& options) {
