@@ -13,6 +13,7 @@ add_library(agpush_cli STATIC
   inspect.cc
   merge.cc
   convert.cc
+  option_flags.cc
   paper.cc
   plan.cc
   plan_eval.cc
@@ -20,6 +21,7 @@ add_library(agpush_cli STATIC
   progress.cc
   shard_environment.cc
   show.cc
+  subcommand_table.cc
   sweep.cc
   train.cc
 )
