@@ -424,11 +424,7 @@ constexpr base::EnumTable<NoiseModel, 3> kNoiseModelNames = {
 std::string ToString(NoiseModel model) { return base::EnumToString(kNoiseModelNames, model); }
 
 NoiseModel NoiseModelFromString(const std::string& word) {
-  for (const auto& [model, name] : kNoiseModelNames) {
-    if (word == name) return model;
-  }
-  throw std::invalid_argument("noise model: unknown name '" + word + "' (expected " +
-                              base::JoinAlternatives(NoiseModelNames()) + ")");
+  return base::EnumFromString(kNoiseModelNames, word, "noise model");
 }
 
 std::vector<std::string> NoiseModelNames() { return base::EnumWords(kNoiseModelNames); }

@@ -1,5 +1,6 @@
 #include "agpush/sim/png_encoder.h"
 #include "agpush/base/check.h"
+#include "agpush/base/enum_names.h"
 
 #include <libdeflate.h>
 
@@ -12,8 +13,12 @@
 namespace agpush::sim {
 namespace {
 
-constexpr PngFilter kAllFilters[] = {PngFilter::kNone,  PngFilter::kSub,   PngFilter::kUp,
-                                     PngFilter::kAverage, PngFilter::kPaeth, PngFilter::kPerRow};
+constexpr base::EnumTable<PngFilter, 6> kPngFilterNames = {{{PngFilter::kNone, "none"},
+                                                          {PngFilter::kSub, "sub"},
+                                                          {PngFilter::kUp, "up"},
+                                                          {PngFilter::kAverage, "average"},
+                                                          {PngFilter::kPaeth, "paeth"},
+                                                          {PngFilter::kPerRow, "per-row"}}};
 
 // Predictors of PNG spec §9.2 on one byte: a = left, b = above, c = above-left.
 struct PredictNone {
@@ -98,24 +103,10 @@ struct CompressorDeleter {
 
 }  // namespace
 
-std::string ToString(PngFilter filter) {
-  switch (filter) {
-    case PngFilter::kNone: return "none";
-    case PngFilter::kSub: return "sub";
-    case PngFilter::kUp: return "up";
-    case PngFilter::kAverage: return "average";
-    case PngFilter::kPaeth: return "paeth";
-    case PngFilter::kPerRow: return "per-row";
-  }
-  return "invalid(" + std::to_string(static_cast<int>(filter)) + ")";
-}
+std::string ToString(PngFilter filter) { return base::EnumToString(kPngFilterNames, filter); }
 
 PngFilter PngFilterFromString(const std::string& word) {
-  for (PngFilter f : kAllFilters) {
-    if (ToString(f) == word) return f;
-  }
-  throw std::invalid_argument("PNG filter: unknown name '" + word +
-                              "' (expected none, sub, up, average, paeth or per-row)");
+  return base::EnumFromString(kPngFilterNames, word, "PNG filter");
 }
 
 void Gray16PngOptions::Validate() const {

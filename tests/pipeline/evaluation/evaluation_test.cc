@@ -48,6 +48,7 @@ TEST(Evaluation, GroupsAndProtocolsAreChecked) {
   o.protocol = Protocol::kTrainTest;
   EXPECT_THROW(EvaluateDataset(dir, o), std::invalid_argument);
   EXPECT_EQ(ToString(Protocol::kGroupedCv), "grouped-cv");
+  EXPECT_THROW_MESSAGE(ToString(static_cast<Protocol>(9)), std::invalid_argument, "enum value 9 has no name");
   const EvaluationReport tt = EvaluateTrainTest(dir, dir, Quick());
   EXPECT_EQ(tt.protocol, Protocol::kTrainTest);
   EXPECT_EQ(tt.test_samples, 12u);

@@ -1,5 +1,6 @@
 #include "agpush/pipeline/evaluation/evaluation.h"
 
+#include "agpush/base/enum_names.h"
 #include "agpush/base/option_error.h"
 #include "agpush/learning/importance.h"
 #include "agpush/learning/seeding.h"
@@ -50,16 +51,12 @@ std::vector<int> Reindexed(const FeatureTable& t, const std::vector<sim::Label>&
   return out;
 }
 
+constexpr base::EnumTable<Protocol, 3> kProtocolNames = {
+    {{Protocol::kRepeatedCv, "repeated-cv"}, {Protocol::kGroupedCv, "grouped-cv"}, {Protocol::kTrainTest, "train-test"}}};
+
 }  // namespace
 
-std::string ToString(Protocol protocol) {
-  switch (protocol) {
-    case Protocol::kRepeatedCv: return "repeated-cv";
-    case Protocol::kGroupedCv: return "grouped-cv";
-    case Protocol::kTrainTest: return "train-test";
-  }
-  return "?";
-}
+std::string ToString(Protocol protocol) { return base::EnumToString(kProtocolNames, protocol); }
 
 namespace {
 

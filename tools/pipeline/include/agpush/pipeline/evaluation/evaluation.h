@@ -77,7 +77,8 @@ EvaluationReport EvaluateTrainTest(const FeatureTable& train, const FeatureTable
                                    const std::string& test_dir, const EvaluateOptions& options,
                                    const DescriptorProgressFn& progress = {}, const TrainTestObserver& observe = {});
 
-/// "repeated-cv", "grouped-cv", "train-test".
+/// "repeated-cv", "grouped-cv", "train-test"; throws std::invalid_argument for a
+/// value outside the enum.
 std::string ToString(Protocol protocol);
 
 }  // namespace agpush::pipeline
