@@ -423,8 +423,15 @@ constexpr base::EnumTable<NoiseModel, 3> kNoiseModelNames = {
 
 std::string ToString(NoiseModel model) { return base::EnumToString(kNoiseModelNames, model); }
 
+// The table's lookup, in the words scenario files' errors have always used
+// (tests/pipeline/generation/scenario_test.cc pins them).
 NoiseModel NoiseModelFromString(const std::string& word) {
-  return base::EnumFromString(kNoiseModelNames, word, "noise model");
+  try {
+    return base::EnumFromString(kNoiseModelNames, word, "noise model");
+  } catch (const std::invalid_argument&) {
+    throw std::invalid_argument("noise model: unknown name '" + word + "' (expected " +
+                                base::JoinAlternatives(NoiseModelNames()) + ")");
+  }
 }
 
 std::vector<std::string> NoiseModelNames() { return base::EnumWords(kNoiseModelNames); }

@@ -105,8 +105,14 @@ struct CompressorDeleter {
 
 std::string ToString(PngFilter filter) { return base::EnumToString(kPngFilterNames, filter); }
 
+// The table's lookup, in the words its error has always used.
 PngFilter PngFilterFromString(const std::string& word) {
-  return base::EnumFromString(kPngFilterNames, word, "PNG filter");
+  try {
+    return base::EnumFromString(kPngFilterNames, word, "PNG filter");
+  } catch (const std::invalid_argument&) {
+    throw std::invalid_argument("PNG filter: unknown name '" + word + "' (expected " +
+                                base::JoinAlternatives(base::EnumWords(kPngFilterNames)) + ")");
+  }
 }
 
 void Gray16PngOptions::Validate() const {

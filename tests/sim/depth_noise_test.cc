@@ -58,7 +58,7 @@ TEST(NoiseModel, NamesRoundTrip) {
     NoiseModelFromString("kinect");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "unknown noise model 'kinect' (known: none, gaussian, kinect-v1)");
+    EXPECT_STREQ(e.what(), "noise model: unknown name 'kinect' (expected none, gaussian or kinect-v1)");
   }
 }
 

@@ -151,7 +151,8 @@ TEST(PngFilter, NamesRoundTrip) {
     PngFilterFromString("adaptive");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), "unknown PNG filter 'adaptive' (known: none, sub, up, average, paeth, per-row)");
+    EXPECT_EQ(std::string(e.what()),
+              "PNG filter: unknown name 'adaptive' (expected none, sub, up, average, paeth or per-row)");
   }
 }
 
