@@ -1,5 +1,7 @@
 #include "agpush/option_flags.h"
 
+#include "agpush/pipeline/sweep.h"
+
 #include "agpush/base/option_error.h"
 #include "agpush/learning/cross_validation.h"
 #include "agpush/pipeline/dataset/sample_picture.h"
@@ -86,6 +88,12 @@ std::map<std::string, Trigger> Triggers() {
                                     o.Validate();
                                   },
                                   "--per-label must be in [1, 200], got 0"};
+  t["RunSweep::only_cell"] = {[] {
+                                pipeline::Sweep sweep;
+                                sweep.axes.push_back({"descriptors", {pipeline::SweepValue{"agsf", std::string("agsf")}}});
+                                pipeline::RunSweep(sweep, test::MakeScratchDir(), {}, 7);
+                              },
+                              "sweep: --cell 7 is out of range: the sweep has 1 cells (0..0)"};
   return t;
 }
 
@@ -110,13 +118,6 @@ TEST(OptionFlags, OtherErrorsAreShownAsTheyAre) {
   EXPECT_EQ(ErrorMessageForUser(std::runtime_error("a.csv: cannot open")), "a.csv: cannot open");
   const base::OptionError unmapped({"PushOptions", "speed"}, "must be > 0, got 0");
   EXPECT_EQ(ErrorMessageForUser(unmapped), "PushOptions::speed must be > 0, got 0");
-}
-
-// Until pipeline/src/sweep.cc throws OptionError (see option_flags.cc).
-TEST(OptionFlags, SweepsMessagesInFlagTermsMeanwhile) {
-  EXPECT_EQ(ErrorMessageForUser(std::invalid_argument("sweep: RunSweep's only_cell 7 is out of range: the sweep has 2 "
-                                                      "cells (0..1)")),
-            "sweep: --cell 7 is out of range: the sweep has 2 cells (0..1)");
 }
 
 }  // namespace

@@ -14,10 +14,6 @@
 namespace agpush::cli {
 namespace {
 
-constexpr const char* kCatalogueUsage =
-    "usage: agpush catalogue import URDF_OR_DIR... --out FILE.yaml [options]\n"
-    "  import   catalogue entries from URDF objects: mass from the meshes, resting poses by physics\n";
-
 constexpr const char* kImportHelp =
     "Writes catalogue entries (sim/catalogue.h) for URDF objects: a URDF file, or a folder\n"
     "whose subfolders hold one each (an object is named after its folder). Mass is the\n"
@@ -128,13 +124,6 @@ int RunImport(const std::vector<std::string>& argv) {
 
 }  // namespace
 
-int RunCatalogue(const std::vector<std::string>& args) {
-  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    std::cout << kCatalogueUsage;
-    return args.empty() ? 1 : 0;
-  }
-  if (args[0] == "import") return RunImport(std::vector<std::string>(args.begin() + 1, args.end()));
-  throw std::invalid_argument("catalogue: unknown action '" + args[0] + "' (known: import)");
-}
+int RunCatalogueImport(const std::vector<std::string>& args) { return RunImport(args); }
 
 }  // namespace agpush::cli

@@ -2,30 +2,8 @@
 
 #include "agpush/base/option_error.h"
 
-#include <utility>
 
 namespace agpush::cli {
-namespace {
-
-// RunSweep's only_cell (--cell) is not an OptionError yet: its message is
-// rewritten here until pipeline/src/sweep.cc throws one. Then this goes, and
-// {"RunSweep::only_cell", "--cell"} joins OptionFlags().
-std::string InFlagTermsUntilSweepThrowsOptionError(std::string message) {
-  static const std::pair<std::string, std::string> kNotYetTyped[] = {
-      {"RunSweep's only_cell", "--cell"},
-      // A sweep's YAML wraps EvaluateOptions::Validate()'s message in its own.
-      {"CvOptions::importance_kind impurity", "--importance-kind impurity"},
-  };
-  for (const auto& [words, flag] : kNotYetTyped) {
-    for (auto at = message.find(words); at != std::string::npos; at = message.find(words, at)) {
-      message.replace(at, words.size(), flag);
-    }
-  }
-  return message;
-}
-
-}  // namespace
-
 const std::vector<OptionFlag>& OptionFlags() {
   static const std::vector<OptionFlag> kFlags = {
       {"GenerateOptions::out_dir", "--out"},
@@ -37,6 +15,7 @@ const std::vector<OptionFlag>& OptionFlags() {
       {"EvaluateOptions::group_by", "--group-by"},
       {"CvOptions::importance_kind", "--importance-kind"},
       {"SheetOptions::per_label", "--per-label"},
+      {"RunSweep::only_cell", "--cell"},
   };
   return kFlags;
 }
@@ -47,7 +26,7 @@ std::string ErrorMessageForUser(const std::exception& error) {
       if (f.field == option->about().Name()) return option->Naming(f.flag);
     }
   }
-  return InFlagTermsUntilSweepThrowsOptionError(error.what());
+  return error.what();
 }
 
 }  // namespace agpush::cli

@@ -27,14 +27,6 @@ int RunVersion(const std::vector<std::string>&) {
   return 0;
 }
 
-// catalogue.cc dispatches its actions itself and keeps RunImport private;
-// until it exposes it, the table's action goes in through the same door.
-int RunCatalogueImport(const std::vector<std::string>& args) {
-  std::vector<std::string> with_action = {"import"};
-  with_action.insert(with_action.end(), args.begin(), args.end());
-  return RunCatalogue(with_action);
-}
-
 Subcommand Catalogue() {
   Subcommand c = Leaf("catalogue", "import URDF objects as catalogue entries (mass, resting poses by physics)", nullptr);
   c.actions = {Leaf("import", "catalogue entries from URDF objects: mass from the meshes, resting poses by physics",

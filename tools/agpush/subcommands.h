@@ -24,7 +24,9 @@ struct GenerateRequest {
 /// Throws std::invalid_argument naming the flag.
 std::optional<GenerateRequest> ParseGenerateArgs(const std::vector<std::string>& args);
 
-int RunCatalogue(const std::vector<std::string>& args);
+/// `agpush catalogue import` (the catalogue subcommand's one action: its
+/// dispatch and usage are the subcommand table's).
+int RunCatalogueImport(const std::vector<std::string>& args);
 int RunCompare(const std::vector<std::string>& args);
 int RunDescribe(const std::vector<std::string>& args);
 int RunEvaluate(const std::vector<std::string>& args);

@@ -4,6 +4,7 @@
 #include "agpush/base/files.h"
 #include "agpush/base/names.h"
 #include "agpush/base/numbers.h"
+#include "agpush/base/option_error.h"
 #include "agpush/learning/plots.h"
 #include "agpush/learning/seeding.h"
 #include "agpush/pipeline/generation/generator.h"
@@ -205,6 +206,8 @@ void ReadEvaluate(const YamlReader& r, const YAML::Node& e, EvaluateOptions* o) 
   if (e["importance"]) o->cv.importance = ReadWord(r, e["importance"], "importance", learning::ImportanceModeFromString);
   try {
     o->Validate();
+  } catch (const base::OptionError& ex) {
+    r.Fail(e, std::string("evaluate: ") + ex.Naming(ex.about().field));  // the file's own key
   } catch (const std::invalid_argument& ex) {
     r.Fail(e, std::string("evaluate: ") + ex.what());
   }
@@ -420,8 +423,10 @@ SweepSummary RunSweep(const Sweep& s, const std::string& out_dir, const std::fun
   const std::vector<Cell> cells = Cells(s);
   std::map<std::string, std::string> done = DoneCells(s, cells, header, csv_path, cells_dir);
   if (only_cell && *only_cell >= cells.size()) {
-    throw std::invalid_argument("sweep: RunSweep's only_cell " + std::to_string(*only_cell) + " is out of range: the sweep has " +
-                                std::to_string(cells.size()) + " cells (0.." + std::to_string(cells.size() - 1) + ")");
+    throw base::OptionError({"RunSweep", "only_cell"},
+                            std::to_string(*only_cell) + " is out of range: the sweep has " +
+                                std::to_string(cells.size()) + " cells (0.." + std::to_string(cells.size() - 1) + ")",
+                            "sweep");
   }
   SweepSummary summary;
   summary.cells = cells.size();
