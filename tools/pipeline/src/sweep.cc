@@ -40,9 +40,10 @@ std::optional<double> PlotX(const SweepValue& v) {
 // One cell: the value of every axis, in Sweep::axes order.
 using Cell = std::vector<SweepValue>;
 
-std::vector<std::string> Texts(const Cell& cell) {
+// The canonical texts of typed values: a cell's key, an axis's listing.
+std::vector<std::string> Texts(const std::vector<SweepValue>& values) {
   std::vector<std::string> texts;
-  for (const auto& v : cell) texts.push_back(v.text);
+  for (const auto& v : values) texts.push_back(v.text);
   return texts;
 }
 
@@ -157,11 +158,7 @@ std::size_t Sweep::cells() const {
   return n;
 }
 
-std::vector<std::string> SweepAxis::texts() const {
-  std::vector<std::string> out;
-  for (const auto& v : values) out.push_back(v.text);
-  return out;
-}
+std::vector<std::string> SweepAxis::texts() const { return Texts(values); }
 
 std::vector<std::string> DescriptorAxisNames(const std::string& value) {
   std::vector<std::string> names;
