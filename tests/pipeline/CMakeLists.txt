@@ -7,7 +7,7 @@ add_subdirectory(evaluation)
 add_subdirectory(generation)
 add_subdirectory(model)
 
-add_library(agpush_pipeline_test_support STATIC small_dataset.cc)
+add_library(agpush_pipeline_test_support STATIC small_dataset.cc pushed_box.cc)
 agpush_set_target_defaults(agpush_pipeline_test_support)
 target_include_directories(agpush_pipeline_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(agpush_pipeline_test_support PUBLIC agpush::pipeline agpush_test_support)

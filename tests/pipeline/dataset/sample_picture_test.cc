@@ -2,6 +2,7 @@
 
 #include "agpush/pipeline/generation/generator.h"
 #include "agpush/pipeline/generation/scenario.h"
+#include "pipeline/pushed_box.h"
 #include "pipeline/small_dataset.h"
 #include "support/expect_throws_message.h"
 #include "support/test_data.h"
@@ -18,34 +19,11 @@ namespace {
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
-features::ObjectCloud CloudOf(const std::vector<Eigen::Vector3f>& points,
-                              const Eigen::Isometry3d& X_WC = Eigen::Isometry3d::Identity()) {
-  pcl::PointCloud<pcl::PointXYZ> cloud;
-  for (const auto& p : points) cloud.push_back({p.x(), p.y(), p.z()});
-  return features::MakeObjectCloud(cloud, X_WC);
-}
+using test::CloudOf;
 
-// Two cloud points whose x-y bounding box has its middle at (0, 0.75), a
-// contact 2 cm in front of it and a push along +y; no depth image.
-SampleContent PushAlongY() {
-  SampleContent c;
-  c.row.index = 3;
-  c.row.object = "box";
-  c.row.pose = "upright";
-  c.row.push_category = sim::PushCategory::kBottom;
-  c.row.label = sim::Label::kTranslate;
-  c.row.status = sim::SampleStatus::kValid;
-  c.row.contact_true_x = 0, c.row.contact_true_y = 0.73, c.row.contact_true_z = 0.05;
-  c.row.push_dx = 0, c.row.push_dy = 1, c.row.push_dz = 0;
-  c.cloud = CloudOf({{-0.02f, 0.74f, 0.01f}, {0.02f, 0.76f, 0.10f}});
-  sim::PoseSample first, last;
-  first.p_WO = {0, 0.75, 0.05};
-  last.t = 1;
-  last.p_WO = {0.05, 0.80, 0.05};
-  c.poses = {first, last};
-  c.missing = {"depth image"};
-  return c;
-}
+// test::PushedBox: two cloud points whose x-y bounding box has its middle at
+// (0, 0.75), a contact 2 cm in front of it and a push along +y; no depth image.
+SampleContent PushAlongY() { return test::PushedBox(); }
 
 // The default panel: 480 px across 0.40 m, 1200 px per metre; without a
 // depth image or camera the depth panel is 480 * 4 / 3 = 640 px wide, so the
@@ -123,6 +101,28 @@ TEST(SamplePicture, TitleNamesIdObjectPosePushAndLabel) {
   invalid.label = sim::Label::kUnknown;
   invalid.reason = sim::InvalidReason::kNoContact;
   EXPECT_EQ(SampleTitle(invalid), "00000003  box upright  push bottom  invalid: no_contact");
+}
+
+TEST(SamplePicture, SubtitleGivesTheReasonAndWhatIsMissing) {
+  SampleContent c = PushAlongY();
+  EXPECT_EQ(SampleSubtitle(c), "not in the dataset: depth image");
+  c.missing.clear();
+  EXPECT_EQ(SampleSubtitle(c), "");
+  c.row.status = sim::SampleStatus::kInvalid;
+  c.row.reason = sim::InvalidReason::kLeftTable;
+  EXPECT_EQ(SampleSubtitle(c), "invalid sample (left_table)");
+  c.missing = {"cloud", "object poses"};
+  EXPECT_EQ(SampleSubtitle(c), "invalid sample (left_table); not in the dataset: cloud, object poses");
+  EXPECT_EQ(SheetCaption(c.row), "3 box upright");
+}
+
+// plots.h's white-to-navy heatmap, (247, 251, 255) + f (8 - 247, 48 - 251,
+// 107 - 255), from f = 0.3 (light blue, the lowest point) to 1 (navy).
+TEST(SamplePicture, HeightRampIsTheHeatmapFromLightBlueToNavy) {
+  EXPECT_EQ(HeightRgb(0), std::vector<int>({175, 190, 211}));
+  EXPECT_EQ(HeightRgb(0.5), std::vector<int>({92, 119, 159}));  // f = 0.65
+  EXPECT_EQ(HeightRgb(1), std::vector<int>({8, 48, 107}));
+  EXPECT_EQ(HeightRgb(2), HeightRgb(1));
 }
 
 // An invalid sample without a cloud still draws, with its reason in red in
@@ -209,6 +209,13 @@ TEST(SamplePicture, SheetTakesTheFirstValidIdsOfEachLabelInClassOrder) {
   const Picture p = DrawLabelSheet(d, ReadDatasetMeta(d.layout.DatasetYaml().string()), o);
   EXPECT_EQ(p.width, 150 + 2 * (160 + 6) + 6);
   EXPECT_EQ(p.height, 44 + 3 * (160 + 22) + 6);
+  const auto contents = ReadSheetContent(d, ReadDatasetMeta(d.layout.DatasetYaml().string()), 2);
+  ASSERT_EQ(contents.size(), 3u);
+  EXPECT_EQ(contents[0].size(), 2u);
+  EXPECT_EQ(contents[0][1].row.index, 3);
+  EXPECT_EQ(contents[2][0].row.label, sim::Label::kRotateLeft);
+  EXPECT_EQ(contents[2][0].cloud->points->size(), features::LoadObjectCloud(d.layout.Cloud(4).string()).points->size());
+  EXPECT_FALSE(contents[2][0].depth.has_value());
   // The translate row has one sample: its second cell stays blank.
   EXPECT_EQ(p.at(150 + 166 + 80, 44 + 182 + 80), std::vector<int>({255, 255, 255}));
 }

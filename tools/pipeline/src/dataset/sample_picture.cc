@@ -76,8 +76,7 @@ Eigen::Isometry3d FinalMotion(const std::vector<sim::PoseSample>& poses) {
 
 cv::Point ToCv(const Eigen::Vector2i& p) { return {p.x(), p.y()}; }
 
-// Light blue (low) to navy (high): the ColorBrewer "Blues" ramp of plots.h's heatmap.
-cv::Scalar HeightColour(double fraction) { return Bgr(learning::HeatmapRgb(0.3 + 0.7 * std::clamp(fraction, 0.0, 1.0))); }
+cv::Scalar HeightColour(double fraction) { return Bgr(HeightRgb(fraction)); }
 
 // The pixel of table point (x, y) within the panel view.
 cv::Point PanelPixel(const TopDownMapping& m, double x, double y) { return ToCv(m.Pixel(x, y)) - cv::Point(m.left, m.top); }
@@ -262,7 +261,10 @@ std::vector<int> OverlayRgb() { return {255, 0, 255}; }
 std::vector<int> FinalPoseRgb() { return {44, 160, 44}; }
 std::vector<int> TrajectoryRgb() { return {110, 110, 110}; }
 
-SampleContent ReadSampleContent(const Dataset& dataset, const DatasetMeta& meta, std::int64_t id) {
+// The ColorBrewer "Blues" ramp of plots.h's heatmap, without its near-white end.
+std::vector<int> HeightRgb(double fraction) { return learning::HeatmapRgb(0.3 + 0.7 * std::clamp(fraction, 0.0, 1.0)); }
+
+SampleContent ReadSampleContent(const Dataset& dataset, const DatasetMeta& meta, std::int64_t id, bool with_depth) {
   const auto it = std::find_if(dataset.rows.begin(), dataset.rows.end(), [&](const SampleRow& r) { return r.index == id; });
   if (it == dataset.rows.end()) {
     std::string range = dataset.rows.empty() ? "it has no samples"
@@ -271,7 +273,7 @@ SampleContent ReadSampleContent(const Dataset& dataset, const DatasetMeta& meta,
     throw std::invalid_argument(dataset.layout.root.string() + ": no sample with id " + std::to_string(id) + " (" +
                                 range + ")");
   }
-  return ReadContent(dataset, ReadSampleCameras(dataset, meta), *it, true);
+  return ReadContent(dataset, ReadSampleCameras(dataset, meta), *it, with_depth);
 }
 
 std::optional<Eigen::Vector2d> ProjectToImage(const Eigen::Vector3d& p_W, const Eigen::Isometry3d& X_WC,
@@ -338,6 +340,13 @@ std::string SampleTitle(const SampleRow& r) {
   return t;
 }
 
+std::string SampleSubtitle(const SampleContent& c) {
+  std::string line;
+  if (!c.row.valid()) line = "invalid sample (" + sim::ToString(c.row.reason) + ")";
+  if (!c.missing.empty()) line += (line.empty() ? "" : "; ") + std::string("not in the dataset: ") + Join(c.missing);
+  return line;
+}
+
 Picture DrawSamplePicture(const SampleContent& c, const SamplePictureOptions& o) {
   o.Validate();
   const int depth_width = DepthPanelWidth(c, o);
@@ -345,9 +354,7 @@ Picture DrawSamplePicture(const SampleContent& c, const SamplePictureOptions& o)
   cv::Mat image(kTitleHeight + o.panel_size, depth_width + o.panel_size, CV_8UC3, kWhite);
   const std::string title = SampleTitle(c.row);
   PutText(image, title, 10, 18, FitScale(title, 0.7, 2, image.cols - 20), kBlack, 2);
-  std::string second;
-  if (!c.row.valid()) second = "invalid sample (" + sim::ToString(c.row.reason) + ")";
-  if (!c.missing.empty()) second += (second.empty() ? "" : "; ") + std::string("not in the dataset: ") + Join(c.missing);
+  const std::string second = SampleSubtitle(c);
   if (!second.empty()) {
     PutText(image, second, 10, 46, FitScale(second, 0.5, 1, image.cols - 20), c.row.valid() ? kAxis : kInvalidText);
   }
@@ -367,28 +374,41 @@ std::vector<std::vector<std::int64_t>> SheetIds(const Dataset& d, int per_label)
   return ids;
 }
 
+std::vector<std::vector<SampleContent>> ReadSheetContent(const Dataset& d, const DatasetMeta& meta, int per_label) {
+  const auto cameras = ReadSampleCameras(d, meta);
+  std::vector<std::vector<SampleContent>> contents;
+  for (const auto& ids : SheetIds(d, per_label)) {
+    contents.emplace_back();
+    for (std::int64_t id : ids) {
+      const auto row = std::find_if(d.rows.begin(), d.rows.end(), [&](const SampleRow& r) { return r.index == id; });
+      contents.back().push_back(ReadContent(d, cameras, *row, false));
+    }
+  }
+  return contents;
+}
+
+std::string SheetCaption(const SampleRow& row) { return std::to_string(row.index) + " " + row.object + " " + row.pose; }
+
 Picture DrawLabelSheet(const Dataset& d, const DatasetMeta& meta, const SheetOptions& o) {
   o.Validate();
   constexpr int kLabelColumn = 150, kCaption = 22, kTitle = 44;
-  const auto ids = SheetIds(d, o.per_label);
-  const int rows = std::max<int>(1, static_cast<int>(ids.size()));
+  const auto contents = ReadSheetContent(d, meta, o.per_label);
+  const int rows = std::max<int>(1, static_cast<int>(contents.size()));
   const int cell_h = o.panel_size + kCaption;
   cv::Mat image(kTitle + rows * cell_h + 6, kLabelColumn + o.per_label * (o.panel_size + 6) + 6, CV_8UC3, kWhite);
   const std::string title = d.layout.root.filename().string() + ": the first " + std::to_string(o.per_label) +
                             " valid samples of each label (top-down, x right, y up)";
   PutText(image, title, 10, 20, FitScale(title, 0.6, 2, image.cols - 20), kBlack, 2);
-  if (ids.empty()) PutText(image, "no valid samples", 10, kTitle + cell_h / 2, 0.6, kInvalidText);
-  const auto cameras = ReadSampleCameras(d, meta);
-  for (std::size_t i = 0; i < ids.size(); ++i) {
+  if (contents.empty()) PutText(image, "no valid samples", 10, kTitle + cell_h / 2, 0.6, kInvalidText);
+  for (std::size_t i = 0; i < contents.size(); ++i) {
     const int top = kTitle + static_cast<int>(i) * cell_h;
     const std::string name = sim::ToString(d.classes[i]);
     PutText(image, name, 10, top + o.panel_size / 2, FitScale(name, 0.6, 1, kLabelColumn - 20), kBlack, 1);
-    for (std::size_t j = 0; j < ids[i].size(); ++j) {
-      const auto row = std::find_if(d.rows.begin(), d.rows.end(), [&](const SampleRow& r) { return r.index == ids[i][j]; });
-      const SampleContent c = ReadContent(d, cameras, *row, false);
+    for (std::size_t j = 0; j < contents[i].size(); ++j) {
+      const SampleContent& c = contents[i][j];
       const int left = kLabelColumn + static_cast<int>(j) * (o.panel_size + 6);
       DrawTopDown(image, c, TopDownMappingFor(c, left, top, o.panel_size, o.top_down_width_m), true);
-      const std::string caption = std::to_string(row->index) + " " + row->object + " " + row->pose;
+      const std::string caption = SheetCaption(c.row);
       PutText(image, caption, left + 2, top + o.panel_size + kCaption / 2, FitScale(caption, 0.4, 1, o.panel_size - 4),
               kAxis);
     }

@@ -45,9 +45,12 @@ struct SampleContent {
   std::vector<std::string> missing;
 };
 
-/// Reads sample `id` of `dataset`. Throws std::invalid_argument naming the id
-/// when the dataset has no such row; malformed files throw as their readers do.
-SampleContent ReadSampleContent(const Dataset& dataset, const DatasetMeta& meta, std::int64_t id);
+/// Reads sample `id` of `dataset`, its depth image too unless `with_depth`
+/// is false (the 3-D view draws none). Throws std::invalid_argument naming
+/// the id when the dataset has no such row; malformed files throw as their
+/// readers do.
+SampleContent ReadSampleContent(const Dataset& dataset, const DatasetMeta& meta, std::int64_t id,
+                                bool with_depth = true);
 
 struct SamplePictureOptions {
   int panel_size = 480;             ///< height of both panels and width of the top-down one [px], >= 64
@@ -111,15 +114,31 @@ std::vector<int> OverlayRgb();      ///< cloud points in the depth panel
 std::vector<int> FinalPoseRgb();    ///< the cloud at the final pose, and the path of the centre of mass
 std::vector<int> TrajectoryRgb();   ///< the fingertip trajectory
 
+/// Colour (R, G, B) of a cloud point `fraction` (0..1) of the way from the
+/// cloud's lowest point to its highest: light blue to navy.
+std::vector<int> HeightRgb(double fraction);
+
 /// The title: "00000003  marshmallow_box upright  push top  label topple"
 /// ("invalid: no_contact" in place of the label for an invalid sample).
 std::string SampleTitle(const SampleRow& row);
+
+/// The line under the title: "invalid sample (no_contact)" and/or "not in
+/// the dataset: depth image, object poses"; "" when neither applies.
+std::string SampleSubtitle(const SampleContent& content);
 
 Picture DrawSamplePicture(const SampleContent& content, const SamplePictureOptions& options = {});
 
 /// The ids a sheet shows: for each of dataset.classes in order, the first
 /// `per_label` valid ids with that label, in id order.
 std::vector<std::vector<std::int64_t>> SheetIds(const Dataset& dataset, int per_label);
+
+/// A sheet cell's caption: "3 marshmallow_box upright".
+std::string SheetCaption(const SampleRow& row);
+
+/// The samples of SheetIds(dataset, per_label), row by row, without depth
+/// images (a sheet draws none).
+std::vector<std::vector<SampleContent>> ReadSheetContent(const Dataset& dataset, const DatasetMeta& meta,
+                                                         int per_label);
 
 /// One row per class of the dataset (label name on the left) of small
 /// top-down cells captioned with id, object and pose.
