@@ -90,10 +90,50 @@ TEST(ShowCli, ExactlyOneOfIdAndSheet) {
   EXPECT_EQ(r.err, "agpush: error: show: give exactly one of --id N and --sheet\n");
   r = RunCommand(test::AgpushExecutable() + " show " + Real() + " --id 1 --sheet", dir);
   EXPECT_EQ(r.exit_code, 1);
-  r = RunCommand(test::AgpushExecutable() + " show " + Real() + " --id 1 --out x.jpg", dir);
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, "agpush: error: x.jpg: a figure path must end in .png\n");
   EXPECT_TRUE(DirectoryIsEmpty(dir));
+}
+
+// The extension of --out chooses a picture or a 3-D view; any other is
+// named, before anything is read or written.
+TEST(ShowCli, UnknownOutputExtensionIsAnErrorNamingIt) {
+  const std::string dir = test::MakeScratchDir();
+  auto r = RunCommand(test::AgpushExecutable() + " show " + Real() + " --id 1 --out x.jpg", dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err,
+            "agpush: error: show: --out x.jpg: unknown extension '.jpg' (.png draws a picture, .html a 3-D view)\n");
+  r = RunCommand(test::AgpushExecutable() + " show " + Real() + " --sheet --out sheet", dir);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "agpush: error: show: --out sheet: no extension (.png draws a picture, .html a 3-D view)\n");
+  EXPECT_TRUE(DirectoryIsEmpty(dir));
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::size_t Count(const std::string& text, const std::string& part) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+  return n;
+}
+
+// A real sample has no poses: its page says so under the title, as the PNG does.
+TEST(ShowCli, OneSampleAndASheetAs3dViews) {
+  const std::string dir = test::MakeScratchDir();
+  auto r = RunCommand(test::AgpushExecutable() + " show " + Real() + " --id 1 --out milk.html", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "milk.html\n");
+  std::string html = ReadText(dir + "/milk.html");
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>\n", 0), 0u);
+  EXPECT_NE(html.find("<h1 id=\"title\">00000001  milk upright  push top  label topple</h1>"), std::string::npos);
+  EXPECT_NE(html.find("<p id=\"subtitle\">not in the dataset: object poses, contact point</p>"), std::string::npos);
+  r = RunCommand(test::AgpushExecutable() + " show " + Real() + " --sheet --per-label 2 --out sheet.html", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  html = ReadText(dir + "/sheet.html");
+  EXPECT_EQ(Count(html, "<div class=\"sheet-row\">"), 4u);  // topple, translate, rotate_left, rotate_right
+  EXPECT_EQ(Count(html, "<div class=\"cell-view\""), 8u);
+  EXPECT_EQ(Count(html, "<canvas"), 1u);  // one WebGL canvas for every cell
 }
 
 }  // namespace

@@ -7,6 +7,32 @@ file(READ ${PROJECT_SOURCE_DIR}/scenarios/paper.yaml AGPUSH_PAPER_SCENARIO_TEXT)
 set(AGPUSH_SCENARIOS_DIR ${PROJECT_SOURCE_DIR}/scenarios)
 configure_file(src/generation/embedded_scenarios.cc.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenarios.cc @ONLY)
 
+# The 3-D view of `agpush show --out X.html` inlines three.js (vendored,
+# third_party/three/README.md) and its own script and style: compiled in as
+# raw strings, so that editing one reconfigures. A page keeps each text in a
+# <script> or <style> element, which `</script` or `<!--` would end or
+# confuse, and a raw string ends at `)agpush_view"`: refused here.
+set(AGPUSH_VIEW_FILES
+  THREE_MODULE ${PROJECT_SOURCE_DIR}/third_party/three/three.module.min.js
+  THREE_ORBIT ${PROJECT_SOURCE_DIR}/third_party/three/OrbitControls.js
+  THREE_LICENCE ${PROJECT_SOURCE_DIR}/third_party/three/LICENSE
+  SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/src/dataset/sample_view.js
+  STYLE ${CMAKE_CURRENT_SOURCE_DIR}/src/dataset/sample_view.css)
+while(AGPUSH_VIEW_FILES)
+  list(POP_FRONT AGPUSH_VIEW_FILES name file)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+  file(READ ${file} text)
+  string(TOLOWER "${text}" lower)
+  foreach(bad "</script" "<!--" ")agpush_view\"")
+    string(FIND "${lower}" "${bad}" at)
+    if(NOT at EQUAL -1)
+      message(FATAL_ERROR "${file}: holds '${bad}', which the pages of agpush show cannot inline")
+    endif()
+  endforeach()
+  set(AGPUSH_VIEW_${name} "${text}")
+endwhile()
+configure_file(src/dataset/embedded_view.cc.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_view.cc @ONLY)
+
 agpush_add_library(pipeline SOURCES
   src/catalogue/catalogue_check.cc
   src/catalogue/catalogue_import.cc
@@ -14,6 +40,7 @@ agpush_add_library(pipeline SOURCES
   src/catalogue/urdf_object.cc
   src/dataset/consistency.cc
   src/dataset/convert.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_view.cc
   src/dataset/derived_folder.cc
   src/dataset/feature_packs.cc
   src/dataset/inspect.cc
@@ -23,6 +50,7 @@ agpush_add_library(pipeline SOURCES
   src/dataset/poses_csv.cc
   src/dataset/reader.cc
   src/dataset/sample_picture.cc
+  src/dataset/sample_view.cc
   src/dataset/sample_source.cc
   src/dataset/samples_csv.cc
   src/dataset/samples_writer.cc
