@@ -28,7 +28,11 @@
 # test; universal-ctags measures function lengths (tools/scripts/function_lengths.sh).
 # The ROS bag reader of import-real (an optional CMake component: about
 # 80 packages, so not in the runtime profile) and the python3 ROS messages
-# that write its test bags.
+# that write its test bags. chromium opens the 3-D views of `show --out
+# X.html` in the browser test (tests/browser), driven by playwright-core from
+# npm: --test runs `npm ci` in tests/browser (its package-lock.json pins it)
+# with the machine's node, and installs Debian's nodejs and npm only when
+# there is no `node` command (another Node, e.g. a newer one, will do).
 #
 # Idempotent: packages already present are skipped, and `apt-get update` runs
 # at most once, only when something is missing.
@@ -62,11 +66,26 @@ TEST=(
   universal-ctags
   librosbag-dev libsensor-msgs-dev libgeometry-msgs-dev libtf2-dev libtf2-msgs-dev
   python3-rosbag python3-sensor-msgs python3-geometry-msgs python3-tf2-msgs
+  chromium
 )
 
+BROWSER_TEST_DIR="$(cd "$(dirname "$0")/.." && pwd)/tests/browser"
+# The browser test's npm packages, unless the pinned ones are there already.
+browser_test_packages() {
+  command -v npm >/dev/null || { echo "install-deps: node is installed but npm is not" >&2; exit 1; }
+  if npm ls --prefix "$BROWSER_TEST_DIR" --depth=0 >/dev/null 2>&1; then return; fi
+  echo "install-deps: npm ci in $BROWSER_TEST_DIR"
+  npm ci --prefix "$BROWSER_TEST_DIR" --no-audit --no-fund --loglevel=error
+}
+
+WITH_TESTS=false
 case "${1:-}" in
   "") PACKAGES=("${RUNTIME[@]}") ;;
-  --test) PACKAGES=("${RUNTIME[@]}" "${TEST[@]}") ;;
+  --test)
+    PACKAGES=("${RUNTIME[@]}" "${TEST[@]}")
+    command -v node >/dev/null || PACKAGES+=(nodejs npm)
+    WITH_TESTS=true
+    ;;
   --list) printf '%s\n' "${RUNTIME[@]}"; exit 0 ;;
   --list-test) printf '%s\n' "${RUNTIME[@]}" "${TEST[@]}"; exit 0 ;;
   *)
@@ -84,12 +103,12 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#PACKAGES[@]} packages already installed"
-  exit 0
+else
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  echo "install-deps: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
-
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-echo "install-deps: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+if $WITH_TESTS; then browser_test_packages; fi
