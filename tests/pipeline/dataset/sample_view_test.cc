@@ -160,6 +160,12 @@ TEST(SampleView, TitleIsThePicturesAndTheLegendGivesTheHeights) {
   EXPECT_EQ(data["ramp"].as<std::vector<std::vector<int>>>(),
             std::vector<std::vector<int>>({{175, 190, 211}, {8, 48, 107}}));
   EXPECT_THAT(html, HasSubstr("linear-gradient(to top, rgb(175, 190, 211), rgb(8, 48, 107))"));
+  // The view's other colours are the PNG's, as the legend gives them.
+  EXPECT_EQ(data["colours"]["moved"].as<std::vector<int>>(), FinalPoseRgb());
+  EXPECT_EQ(data["colours"]["trajectory"].as<std::vector<int>>(), TrajectoryRgb());
+  EXPECT_EQ(data["colours"]["push"].as<std::vector<int>>(), PushArrowRgb());
+  EXPECT_EQ(data["colours"]["contact"].as<std::vector<int>>(), ContactRgb());
+  EXPECT_THAT(html, HasSubstr("<li><span class=\"swatch\" style=\"background: rgb(220, 20, 60)\"></span>the contact</li>"));
 }
 
 TEST(SampleView, InvalidSampleWithoutCloudGivesItsReason) {

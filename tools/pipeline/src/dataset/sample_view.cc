@@ -142,10 +142,17 @@ std::string RampJson() {
   return out + "]";
 }
 
+// The PNG's colours, which the legend shows.
+std::string ColoursJson() {
+  auto rgb = [](const std::vector<int>& c) { return JsonNumbers({double(c[0]), double(c[1]), double(c[2])}); };
+  return "{\"moved\": " + rgb(FinalPoseRgb()) + ", \"trajectory\": " + rgb(TrajectoryRgb()) +
+         ", \"push\": " + rgb(PushArrowRgb()) + ", \"contact\": " + rgb(ContactRgb()) + "}";
+}
+
 std::string DataJson(const std::string& kind, const std::string& title, const std::vector<SampleContent>& samples,
                      const std::string& rows) {
   std::string out = "{\"kind\": " + JsonString(kind) + ", \"title\": " + JsonString(title) +
-                    ", \"ramp\": " + RampJson() + ",\n\"samples\": [";
+                    ", \"ramp\": " + RampJson() + ", \"colours\": " + ColoursJson() + ",\n\"samples\": [";
   for (std::size_t i = 0; i < samples.size(); ++i) out += (i ? ",\n" : "\n") + SampleJson(samples[i]);
   return out + "]" + (rows.empty() ? "" : ",\n\"rows\": " + rows) + "}";
 }

@@ -17,11 +17,8 @@ const { OrbitControls } = await import(moduleUrl(orbitText.replace("from 'three'
 THREE.ColorManagement.enabled = false;
 const BACKGROUND = new THREE.Color(1, 1, 1);
 const GRID = new THREE.Color(0.86, 0.86, 0.86);
-const colour = (rgb) => new THREE.Color(rgb[0] / 255, rgb[1] / 255, rgb[2] / 255);
-const COLOURS = {
-  moved: colour([44, 160, 44]), trajectory: colour([110, 110, 110]),
-  push: colour([255, 140, 0]), contact: colour([220, 20, 60]),
-};
+const COLOURS = Object.fromEntries(Object.entries(data.colours).map(
+  ([name, rgb]) => [name, new THREE.Color(rgb[0] / 255, rgb[1] / 255, rgb[2] / 255)]));
 const ARROW_LENGTH = 0.08;   // [m], as in the PNG
 const REACH = 0.15;          // [m]: farther fingertip points do not widen the view
 const GRID_STEP = 0.05;      // [m]

@@ -20,9 +20,11 @@
 /// network. Its data is the JSON of `<script type="application/json"
 /// id="agpush-data">`:
 ///   {"kind": "sample" | "sheet", "title": TEXT, "ramp": [[R, G, B], ...],
+///    "colours": {"moved": RGB, "trajectory": RGB, "push": RGB, "contact": RGB},
 ///    "samples": [SAMPLE, ...],
 ///    "rows": [{"label": NAME, "samples": [INDEX, ...]}, ...]}   (a sheet's)
-/// where "ramp" is HeightRgb at equal steps from 0 to 1 and a SAMPLE is
+/// where "ramp" is HeightRgb at equal steps from 0 to 1, "colours" are
+/// FinalPoseRgb, TrajectoryRgb, PushArrowRgb and ContactRgb, and a SAMPLE is
 ///   {"id": N, "title": SampleTitle, "subtitle": SampleSubtitle,
 ///    "caption": SheetCaption, "cloud": B64 | null, "height_range": [lo, hi],
 ///    "sensor": [x, y, z] | null, "poses": B64, "trajectory": B64,
